@@ -1,0 +1,130 @@
+package org.areaprotection.cli;
+
+import java.io.PrintStream;
+import java.nio.file.Path;
+import java.util.HashSet;
+import java.util.List;
+import java.util.Set;
+import org.areaprotection.InputException;
+import org.areaprotection.Params;
+import org.areaprotection.grid.GridMap;
+import org.areaprotection.grid.Rect;
+import org.areaprotection.sim.Instance;
+import org.areaprotection.sim.InstanceGenerator;
+import org.areaprotection.sim.PlanFile;
+import org.areaprotection.sim.Placement;
+import org.areaprotection.sim.RunResult;
+import org.areaprotection.sim.Simulation;
+import org.areaprotection.strategy.Strategies;
+import org.areaprotection.strategy.Strategy;
+
+/** {@code run}: one instance, one strategy, one seed; prints the score and optionally writes the plan. */
+final class RunCommand implements Command {
+    @Override
+    public String name() {
+        return "run";
+    }
+
+    @Override
+    public String summary() {
+        return "play one instance with one strategy and print the score";
+    }
+
+    @Override
+    public String help() {
+        return """
+                usage: run --map FILE [--attackers N] [--defenders N] [areas] [--strategy NAME] [--seed S] ...
+
+                Draws an instance (starts and targets uniformly from the given rectangles, from the seed),
+                lets the strategy allocate the defenders' goals, plays T steps of LRA* for both teams and
+                prints the score. The last line on stdout is always
+                  result arrived=K attackers=M defenders=N steps=T
+
+                  --map FILE             MovingAI .map file (required)
+                  --attackers N          number of attackers (default 100)
+                  --defenders N          number of defenders (default 100)
+                  --attacker-area x0,y0,x1,y1   where attackers start (default: whole map)
+                  --defender-area x0,y0,x1,y1   where defenders start (default: the attacker area)
+                  --target-area x0,y0,x1,y1     where the targets lie (default: whole map)
+                                         corners inclusive, x = column, y = row, (0,0) top-left
+                  --steps T              number of steps (default 150)
+                  --seed S               seed of the instance, the strategy and the movers (default 1)
+                  --strategy NAME        %s (default %s)
+                  --param KEY=VALUE      a parameter, repeatable; %s
+                  --plan-out FILE        write the whole run as a plan file (SPEC section 8)
+                  --verbose              also print timings: allocation and the simulation itself
+                """.formatted(String.join(", ", Strategies.names()), Strategies.defaultName(), paramHelp());
+    }
+
+    private static String paramHelp() {
+        Set<String> keys = knownParams();
+        return "known: " + String.join(", ", new java.util.TreeSet<>(keys));
+    }
+
+    static Set<String> knownParams() {
+        Set<String> keys = new HashSet<>(Strategies.allParameters());
+        keys.addAll(Simulation.parameters());
+        return keys;
+    }
+
+    @Override
+    public int run(List<String> argList, PrintStream out, PrintStream err) {
+        Args args = new Args("run")
+                .option("--map").option("--attackers").option("--defenders")
+                .option("--attacker-area").option("--defender-area").option("--target-area")
+                .option("--steps").option("--seed").option("--strategy").option("--param")
+                .option("--plan-out").flag("--verbose")
+                .parse(argList);
+        if (!args.positional().isEmpty()) {
+            throw new InputException("unexpected argument '" + args.positional().get(0) + "' (see: run --help)");
+        }
+        GridMap map = GridMap.load(Path.of(args.require("--map")));
+        int attackers = args.getInt("--attackers", 100, 0);
+        int defenders = args.getInt("--defenders", 100, 0);
+        int steps = args.getInt("--steps", 150, 0);
+        long seed = args.getLong("--seed", 1);
+        Rect whole = new Rect(0, 0, map.width() - 1, map.height() - 1);
+        Rect attackerArea = area(args, "--attacker-area", whole, map);
+        Rect defenderArea = area(args, "--defender-area", attackerArea, map);
+        Rect targetArea = area(args, "--target-area", whole, map);
+        Params params = params(args);
+        Strategy strategy = Strategies.create(args.get("--strategy", Strategies.defaultName()), params);
+
+        Instance instance = InstanceGenerator.generate(map, new Placement(attackerArea, defenderArea, targetArea),
+                attackers, defenders, steps, seed);
+        boolean record = args.has("--plan-out");
+        RunResult result = new Simulation(instance, strategy, seed).params(params).recording(record).run();
+        if (record) {
+            PlanFile.write(result, Path.of(args.get("--plan-out", null)));
+        }
+        out.println("map " + map + ", strategy " + result.strategy() + ", seed " + seed);
+        if (args.has("--verbose")) {
+            out.printf("time allocation=%.3f ms simulation=%.3f ms%n", result.allocationNanos() / 1e6, result.simulationNanos() / 1e6);
+            out.println("objectives distance-sum=" + result.finalDistanceSum() + " captured-steps=" + result.capturedSteps());
+        }
+        out.println(result.summaryLine());
+        return 0;
+    }
+
+    static Params params(Args args) {
+        Params p = Params.empty();
+        for (String kv : args.all("--param")) {
+            p = p.with(kv);
+        }
+        p.requireKnown(knownParams());
+        return p;
+    }
+
+    private static Rect area(Args args, String flag, Rect def, GridMap map) {
+        String v = args.get(flag, null);
+        if (v == null) {
+            return def;
+        }
+        Rect r = Rect.parse(v, flag);
+        if (!r.fits(map)) {
+            throw new InputException(flag + " " + v + " is off the map (" + map.width() + " x " + map.height()
+                    + ": x in 0.." + (map.width() - 1) + ", y in 0.." + (map.height() - 1) + ")");
+        }
+        return r;
+    }
+}

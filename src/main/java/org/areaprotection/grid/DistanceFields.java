@@ -1,0 +1,109 @@
+package org.areaprotection.grid;
+
+import java.util.Arrays;
+import java.util.concurrent.atomic.AtomicReferenceArray;
+
+/**
+ * Exact obstacle-only distances to a goal, one BFS field per goal cell, computed on first use and kept.
+ *
+ * <p>A field is an {@code int[cells]} with the number of moves from each cell to the goal, or
+ * {@link #UNREACHABLE}. It is both the exact heuristic of A* (admissible and consistent, since agents
+ * only ever add obstacles) and the shortest-path metric the strategies use. Computing one costs
+ * O(cells); every later lookup costs an array load. Thread-safe: two threads asking for the same new
+ * field may both compute it, and both get equal arrays.
+ *
+ * <p>Fields are never modified after publication; callers must not write into them.
+ */
+public final class DistanceFields {
+    /** Distance of a cell from which the goal cannot be reached (or that is blocked). */
+    public static final int UNREACHABLE = Integer.MAX_VALUE;
+
+    private final GridMap map;
+    private final AtomicReferenceArray<int[]> byGoal;
+
+    DistanceFields(GridMap map) {
+        this.map = map;
+        this.byGoal = new AtomicReferenceArray<>(map.cells());
+    }
+
+    /**
+     * The distance field towards {@code goal}. O(cells) the first time for each goal, O(1) after.
+     *
+     * @throws IllegalArgumentException if goal is not a cell of the map
+     */
+    public int[] to(int goal) {
+        if (goal < 0 || goal >= map.cells()) {
+            throw new IllegalArgumentException("goal " + goal + " is not a cell of " + map.name());
+        }
+        int[] field = byGoal.get(goal);
+        if (field == null) {
+            field = bfs(map, goal, new int[map.cells()], new int[map.cells()]);
+            if (!byGoal.compareAndSet(goal, null, field)) {
+                field = byGoal.get(goal);
+            }
+        }
+        return field;
+    }
+
+    /** Shortest-path distance between two cells on the static map, or {@link #UNREACHABLE}. */
+    public int between(int from, int goal) {
+        return to(goal)[from];
+    }
+
+    /** Number of fields held now. */
+    public int cachedCount() {
+        int n = 0;
+        for (int i = 0; i < byGoal.length(); i++) {
+            if (byGoal.get(i) != null) {
+                n++;
+            }
+        }
+        return n;
+    }
+
+    /**
+     * Plain BFS from {@code source} over passable cells into {@code dist} (filled, returned), with
+     * {@code queue} as scratch of at least {@code cells} entries. Not cached: for callers that need a
+     * one-off field, e.g. a multi-source start, use the overload.
+     */
+    public static int[] bfs(GridMap map, int source, int[] dist, int[] queue) {
+        return bfs(map, new int[] {source}, dist, queue);
+    }
+
+    /** Multi-source BFS: the distance from each cell to the nearest of {@code sources}. */
+    public static int[] bfs(GridMap map, int[] sources, int[] dist, int[] queue) {
+        Arrays.fill(dist, UNREACHABLE);
+        int head = 0;
+        int tail = 0;
+        for (int s : sources) {
+            if (map.isPassable(s) && dist[s] != 0) {
+                dist[s] = 0;
+                queue[tail++] = s;
+            }
+        }
+        int w = map.width();
+        int cells = map.cells();
+        while (head < tail) {
+            int c = queue[head++];
+            int nd = dist[c] + 1;
+            int x = c % w;
+            if (c >= w && map.isPassable(c - w) && dist[c - w] == UNREACHABLE) {
+                dist[c - w] = nd;
+                queue[tail++] = c - w;
+            }
+            if (x > 0 && map.isPassable(c - 1) && dist[c - 1] == UNREACHABLE) {
+                dist[c - 1] = nd;
+                queue[tail++] = c - 1;
+            }
+            if (x < w - 1 && map.isPassable(c + 1) && dist[c + 1] == UNREACHABLE) {
+                dist[c + 1] = nd;
+                queue[tail++] = c + 1;
+            }
+            if (c + w < cells && map.isPassable(c + w) && dist[c + w] == UNREACHABLE) {
+                dist[c + w] = nd;
+                queue[tail++] = c + w;
+            }
+        }
+        return dist;
+    }
+}

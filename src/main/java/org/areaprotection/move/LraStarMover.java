@@ -1,0 +1,413 @@
+package org.areaprotection.move;
+
+import java.util.Arrays;
+import java.util.Objects;
+import java.util.SplittableRandom;
+import org.areaprotection.grid.DistanceFields;
+import org.areaprotection.grid.GridMap;
+
+/**
+ * LRA* (local repair A*) for both teams of one run (SPEC §4), and the agents' positions it moves.
+ *
+ * <p>Each agent keeps a path to its goal, planned by {@link AStar} with static obstacles and the other
+ * team's current cells blocked (its own team is ignored). In its team's phase an agent proposes the next
+ * cell of its path, replanning first if that cell holds an opponent or the path is gone; with no path it
+ * waits. An agent that has not advanced for {@code repairAfter} phases replans with the agents next to it
+ * (both teams) blocked too: the local repair. Proposals are then resolved against the three rules:
+ * a cell is entered only if empty or being left, no swaps, no two agents into one cell. Trains and
+ * rotations of three or more agents move; contested cells go to the first claimant in an order drawn
+ * from the run's generator.
+ *
+ * <p>Cost: per phase O(agents) plus the searches, whose buffers are allocated once; a failed search
+ * marks the team so that later searches in the same blocked situation first compare component labels
+ * (one O(cells) labelling, redone only after the opponents moved) and fail in O(1) when start and goal
+ * are apart. Nothing is allocated per step except when a path outgrows its buffer.
+ *
+ * <p>Not thread-safe: one mover per run.
+ */
+public final class LraStarMover {
+    private static final int NO_CELL = -1;
+
+    private final GridMap map;
+    private final DistanceFields fields;
+    private final int attackers;
+    private final int agents;
+    private final int repairAfter;
+    private final SplittableRandom rng;
+    private final AStar astar;
+
+    private final int[] cell;
+    private final int[] occupant;
+    private final int[] goal;
+    private final boolean[] frozen;
+    private final int[][] path;
+    private final int[] pathLen;
+    private final int[] stuck;
+
+    // per-phase scratch, sized once
+    private final int[] proposers;
+    private final int[] want;
+    private final int[] claim;       // cell -> phase id of its claim
+    private final int[] keptMark;    // agent -> phase id when its proposal survived the claims
+    private final int[] visitMark;   // agent -> phase id when put on a resolution chain
+    private final int[] doneMark;    // agent -> phase id when its move was decided
+    private final int[] chainPos;
+    private final boolean[] moves;
+    private final int[] chain;
+    private final int[] repairMark;  // cell -> repair stamp
+    private int repairStamp;
+    private int phaseId;
+
+    // fast failure: component labels of (passable minus opponents of the labelled team)
+    private final int[] component;
+    private final int[] bfsQueue;
+    private Team labelledTeam;
+    private long labelledVersion = -1;
+    private final long[] movedVersion = new long[2];
+    private final boolean[] failureSeen = new boolean[2];
+
+    private long searches;
+
+    /**
+     * @param starts       start cell per agent, attackers first; distinct passable cells
+     * @param goals        initial goal per agent
+     * @param repairAfter  phases without advancing before a local repair (at least 1)
+     * @param rng          the run's movement generator (tie-breaks between claimants)
+     */
+    public LraStarMover(GridMap map, int attackers, int[] starts, int[] goals, int repairAfter, SplittableRandom rng) {
+        this.map = Objects.requireNonNull(map, "map");
+        this.rng = Objects.requireNonNull(rng, "rng");
+        Objects.requireNonNull(starts, "starts");
+        Objects.requireNonNull(goals, "goals");
+        if (starts.length != goals.length) {
+            throw new IllegalArgumentException("starts and goals differ in length");
+        }
+        if (attackers < 0 || attackers > starts.length) {
+            throw new IllegalArgumentException("attackers " + attackers + " out of 0.." + starts.length);
+        }
+        if (repairAfter < 1) {
+            throw new IllegalArgumentException("repairAfter must be at least 1, got " + repairAfter);
+        }
+        this.fields = map.distances();
+        this.attackers = attackers;
+        this.agents = starts.length;
+        this.repairAfter = repairAfter;
+        this.astar = new AStar(map);
+        this.cell = starts.clone();
+        this.goal = goals.clone();
+        this.occupant = new int[map.cells()];
+        Arrays.fill(occupant, NO_CELL);
+        for (int a = 0; a < agents; a++) {
+            int c = cell[a];
+            if (c < 0 || c >= map.cells() || !map.isPassable(c)) {
+                throw new IllegalArgumentException("agent " + a + " starts on a blocked or off-map cell " + c);
+            }
+            if (occupant[c] != NO_CELL) {
+                throw new IllegalArgumentException("agents " + occupant[c] + " and " + a + " share cell " + map.format(c));
+            }
+            occupant[c] = a;
+        }
+        this.frozen = new boolean[agents];
+        this.path = new int[agents][16];
+        this.pathLen = new int[agents];
+        this.stuck = new int[agents];
+        this.proposers = new int[agents];
+        this.want = new int[agents];
+        this.claim = new int[map.cells()];
+        this.keptMark = new int[agents];
+        this.visitMark = new int[agents];
+        this.doneMark = new int[agents];
+        this.chainPos = new int[agents];
+        this.moves = new boolean[agents];
+        this.chain = new int[agents + 1];
+        this.repairMark = new int[map.cells()];
+        this.component = new int[map.cells()];
+        this.bfsQueue = new int[map.cells()];
+    }
+
+    public int cellOf(int agent) {
+        return cell[agent];
+    }
+
+    /** Copies every agent's cell into {@code out} (length at least agents). */
+    public void copyCells(int[] out) {
+        System.arraycopy(cell, 0, out, 0, agents);
+    }
+
+    public int goalOf(int agent) {
+        return goal[agent];
+    }
+
+    /** Gives an agent a new goal; its path is dropped and replanned in its next phase. */
+    public void setGoal(int agent, int newGoal) {
+        if (newGoal < 0 || newGoal >= map.cells()) {
+            throw new IllegalArgumentException("goal " + newGoal + " is off the map");
+        }
+        if (goal[agent] != newGoal) {
+            goal[agent] = newGoal;
+            pathLen[agent] = 0;
+            stuck[agent] = 0;
+        }
+    }
+
+    /** Fixes an agent in place for the rest of the run (an arrived attacker). */
+    public void freeze(int agent) {
+        frozen[agent] = true;
+        pathLen[agent] = 0;
+    }
+
+    /** Number of A* searches run, for benchmarks. */
+    public long searches() {
+        return searches;
+    }
+
+    /** Number of A* node expansions, for benchmarks. */
+    public long expansions() {
+        return astar.expanded();
+    }
+
+    /**
+     * Plays one phase: every agent of {@code team} that is not frozen may move one cell.
+     *
+     * @return the number of agents that moved
+     */
+    public int movePhase(Team team) {
+        phaseId++;
+        int lo = team == Team.ATTACKERS ? 0 : attackers;
+        int hi = team == Team.ATTACKERS ? attackers : agents;
+        int opLo = team == Team.ATTACKERS ? attackers : 0;
+        int opHi = team == Team.ATTACKERS ? agents : attackers;
+        int np = 0;
+        for (int a = lo; a < hi; a++) {
+            if (frozen[a]) {
+                continue;
+            }
+            if (cell[a] == goal[a]) {
+                pathLen[a] = 0;
+                stuck[a] = 0;
+                continue;
+            }
+            if (stuck[a] >= repairAfter) {
+                stuck[a] = 0;
+                repair(a, team, opLo, opHi);
+            }
+            int next = pathLen[a] > 0 ? path[a][pathLen[a] - 1] : NO_CELL;
+            if (next == NO_CELL || isOpponent(occupant[next], opLo, opHi)) {
+                plan(a, team, opLo, opHi, false);
+                next = pathLen[a] > 0 ? path[a][pathLen[a] - 1] : NO_CELL;
+            }
+            if (next == NO_CELL) {
+                stuck[a]++;
+            } else {
+                want[a] = next;
+                proposers[np++] = a;
+            }
+        }
+        return resolveAndApply(team, np);
+    }
+
+    private static boolean isOpponent(int o, int opLo, int opHi) {
+        return o >= opLo && o < opHi;
+    }
+
+    /** Ordinary replanning: opponents blocked. Leaves pathLen 0 when there is no path. */
+    private void plan(int a, Team team, int opLo, int opHi, boolean repair) {
+        int start = cell[a];
+        int g = goal[a];
+        pathLen[a] = 0;
+        if (failureSeen[team.ordinal()] && apart(start, g, team, opLo, opHi)) {
+            return;
+        }
+        int[] h = fields.to(g);
+        int stamp = repair ? repairStamp : 0;
+        int[] extra = repair ? repairMark : null;
+        searches++;
+        int len = astar.search(start, g, h, occupant, opLo, opHi, extra, stamp, path[a]);
+        if (len > path[a].length) {
+            path[a] = new int[Math.max(len, path[a].length * 2)];
+            len = astar.search(start, g, h, occupant, opLo, opHi, extra, stamp, path[a]);
+        }
+        if (len < 0) {
+            if (!repair && h[start] != DistanceFields.UNREACHABLE && !isOpponent(occupant[g], opLo, opHi)) {
+                failureSeen[team.ordinal()] = true;
+            }
+            return;
+        }
+        pathLen[a] = len;
+    }
+
+    /** Local repair: replan with every agent next to {@code a} blocked; keeps the old path if that fails. */
+    private void repair(int a, Team team, int opLo, int opHi) {
+        repairStamp++;
+        int c = cell[a];
+        int w = map.width();
+        int x = c % w;
+        markIfOccupied(c - w, c >= w);
+        markIfOccupied(c - 1, x > 0);
+        markIfOccupied(c + 1, x < w - 1);
+        markIfOccupied(c + w, c + w < map.cells());
+        int[] saved = path[a];
+        int savedLen = pathLen[a];
+        path[a] = new int[Math.max(16, saved.length)];
+        plan(a, team, opLo, opHi, true);
+        if (pathLen[a] == 0) {
+            path[a] = saved;
+            pathLen[a] = savedLen;
+        }
+    }
+
+    private void markIfOccupied(int c, boolean inside) {
+        if (inside && occupant[c] != NO_CELL) {
+            repairMark[c] = repairStamp;
+        }
+    }
+
+    /**
+     * True when start and goal lie in different components of the map with the opponents blocked. The
+     * labelling is reused until the opponents move again.
+     */
+    private boolean apart(int start, int g, Team team, int opLo, int opHi) {
+        long version = movedVersion[team.opponent().ordinal()];
+        if (labelledTeam != team || labelledVersion != version) {
+            label(opLo, opHi);
+            labelledTeam = team;
+            labelledVersion = version;
+        }
+        int cg = component[g];
+        return cg < 0 || component[start] != cg;
+    }
+
+    private void label(int opLo, int opHi) {
+        Arrays.fill(component, -1);
+        int w = map.width();
+        int cells = map.cells();
+        int next = 0;
+        for (int s = 0; s < cells; s++) {
+            if (component[s] >= 0 || !map.isPassable(s) || isOpponent(occupant[s], opLo, opHi)) {
+                continue;
+            }
+            int id = next++;
+            int head = 0;
+            int tail = 0;
+            component[s] = id;
+            bfsQueue[tail++] = s;
+            while (head < tail) {
+                int c = bfsQueue[head++];
+                int x = c % w;
+                if (c >= w) {
+                    tail = visit(c - w, id, tail, opLo, opHi);
+                }
+                if (x > 0) {
+                    tail = visit(c - 1, id, tail, opLo, opHi);
+                }
+                if (x < w - 1) {
+                    tail = visit(c + 1, id, tail, opLo, opHi);
+                }
+                if (c + w < cells) {
+                    tail = visit(c + w, id, tail, opLo, opHi);
+                }
+            }
+        }
+    }
+
+    private int visit(int c, int id, int tail, int opLo, int opHi) {
+        if (component[c] < 0 && map.isPassable(c) && !isOpponent(occupant[c], opLo, opHi)) {
+            component[c] = id;
+            bfsQueue[tail++] = c;
+        }
+        return tail;
+    }
+
+    private int resolveAndApply(Team team, int np) {
+        // Random claim order: the first claimant of a cell keeps its proposal.
+        for (int i = np - 1; i > 0; i--) {
+            int j = rng.nextInt(i + 1);
+            int t = proposers[i];
+            proposers[i] = proposers[j];
+            proposers[j] = t;
+        }
+        int kept = 0;
+        for (int i = 0; i < np; i++) {
+            int a = proposers[i];
+            if (claim[want[a]] == phaseId) {
+                stuck[a]++;
+            } else {
+                claim[want[a]] = phaseId;
+                keptMark[a] = phaseId;
+                proposers[kept++] = a;
+            }
+        }
+        // Each claimed cell now has one claimant: proposals form chains and cycles.
+        for (int i = 0; i < kept; i++) {
+            resolve(proposers[i]);
+        }
+        int moved = 0;
+        for (int i = 0; i < kept; i++) {
+            int a = proposers[i];
+            if (moves[a]) {
+                occupant[cell[a]] = NO_CELL;
+            }
+        }
+        for (int i = 0; i < kept; i++) {
+            int a = proposers[i];
+            if (moves[a]) {
+                cell[a] = want[a];
+                occupant[cell[a]] = a;
+                pathLen[a]--;
+                stuck[a] = 0;
+                moved++;
+            } else {
+                stuck[a]++;
+            }
+        }
+        if (moved > 0) {
+            movedVersion[team.ordinal()]++;
+        }
+        return moved;
+    }
+
+    /**
+     * Decides whether {@code start} moves by following the chain of kept proposals whose cells are
+     * wanted: a chain ending on an empty cell moves, one ending on an agent that stays does not; a cycle
+     * of two is a swap and stays, a longer cycle rotates.
+     */
+    private void resolve(int start) {
+        int depth = 0;
+        int a = start;
+        boolean result;
+        while (true) {
+            if (doneMark[a] == phaseId) {
+                result = moves[a];
+                break;
+            }
+            if (visitMark[a] == phaseId) {
+                int cycleStart = chainPos[a];
+                boolean rotation = depth - cycleStart >= 3;
+                for (int i = cycleStart; i < depth; i++) {
+                    moves[chain[i]] = rotation;
+                    doneMark[chain[i]] = phaseId;
+                }
+                depth = cycleStart;
+                result = rotation;
+                break;
+            }
+            visitMark[a] = phaseId;
+            chainPos[a] = depth;
+            chain[depth++] = a;
+            int o = occupant[want[a]];
+            if (o == NO_CELL) {
+                result = true;
+                break;
+            }
+            if (keptMark[o] != phaseId) {
+                result = false; // the occupant stays where it is
+                break;
+            }
+            a = o;
+        }
+        for (int i = 0; i < depth; i++) {
+            moves[chain[i]] = result;
+            doneMark[chain[i]] = phaseId;
+        }
+    }
+}

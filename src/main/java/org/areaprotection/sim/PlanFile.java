@@ -1,0 +1,250 @@
+package org.areaprotection.sim;
+
+import java.io.IOException;
+import java.io.UncheckedIOException;
+import java.io.Writer;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.NoSuchFileException;
+import java.nio.file.Path;
+import java.nio.file.StandardCopyOption;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Objects;
+import org.areaprotection.InputException;
+import org.areaprotection.grid.GridMap;
+
+/**
+ * Plan files (SPEC §8): a run's whole course as text in the mapf-visualizer style. Header lines
+ * {@code map_file}, {@code agents}, {@code attackers}, {@code defenders}, {@code steps}, {@code starts},
+ * {@code goals}, then {@code solution=} and one line per frame {@code k:(x,y),(x,y),...,}.
+ *
+ * <p>{@link #write} goes through a temporary file and a rename, so a crash never leaves half a plan.
+ * {@link #read} is strict: every header key in order, every frame present and numbered in order, each
+ * with one pair per agent on the map; the first problem is an {@link InputException} naming the line.
+ */
+public final class PlanFile {
+    /** A plan as read back. {@code trajectory} holds frames 0..2T. */
+    public record Plan(String mapFile, int attackers, int defenders, int steps, int[] starts, int[] goals,
+            Trajectory trajectory) {
+    }
+
+    private PlanFile() {
+    }
+
+    /** The plan text of a recorded run. */
+    public static String format(RunResult result) {
+        Trajectory tr = result.trajectory();
+        if (tr == null) {
+            throw new IllegalArgumentException("the run was not recorded; use Simulation.recording(true)");
+        }
+        Instance inst = result.instance();
+        GridMap map = inst.map();
+        int m = inst.attackers();
+        int[] goals = new int[inst.agents()];
+        for (int a = 0; a < m; a++) {
+            goals[a] = inst.attackerTarget(a);
+        }
+        for (int d = 0; d < inst.defenders(); d++) {
+            goals[m + d] = result.allocation().goal(d);
+        }
+        StringBuilder sb = new StringBuilder(64 + tr.frames() * tr.agents() * 10);
+        sb.append("map_file=").append(map.name()).append('\n');
+        sb.append("agents=").append(inst.agents()).append('\n');
+        sb.append("attackers=").append(m).append('\n');
+        sb.append("defenders=").append(inst.defenders()).append('\n');
+        sb.append("steps=").append(inst.steps()).append('\n');
+        sb.append("starts=");
+        pairs(sb, map, inst.starts(), false);
+        sb.append("goals=");
+        pairs(sb, map, goals, false);
+        sb.append("solution=\n");
+        for (int f = 0; f < tr.frames(); f++) {
+            sb.append(f).append(':');
+            for (int a = 0; a < tr.agents(); a++) {
+                int c = tr.cell(f, a);
+                sb.append('(').append(map.x(c)).append(',').append(map.y(c)).append("),");
+            }
+            sb.append('\n');
+        }
+        return sb.toString();
+    }
+
+    private static void pairs(StringBuilder sb, GridMap map, int[] cells, boolean trailingComma) {
+        for (int i = 0; i < cells.length; i++) {
+            if (i > 0) {
+                sb.append(',');
+            }
+            sb.append('(').append(map.x(cells[i])).append(',').append(map.y(cells[i])).append(')');
+        }
+        if (trailingComma) {
+            sb.append(',');
+        }
+        sb.append('\n');
+    }
+
+    /** Writes the plan of a recorded run to {@code file} atomically (temporary file, then rename). */
+    public static void write(RunResult result, Path file) {
+        writeAtomically(file, format(result));
+    }
+
+    /** Writes text to a file through a temporary sibling and a rename. */
+    public static void writeAtomically(Path file, String text) {
+        Objects.requireNonNull(file, "file");
+        Path abs = file.toAbsolutePath();
+        Path dir = abs.getParent();
+        try {
+            if (dir != null) {
+                Files.createDirectories(dir);
+            }
+            Path tmp = Files.createTempFile(dir, abs.getFileName().toString(), ".tmp");
+            try (Writer w = Files.newBufferedWriter(tmp, StandardCharsets.UTF_8)) {
+                w.write(text);
+            } catch (IOException | RuntimeException e) {
+                Files.deleteIfExists(tmp);
+                throw e;
+            }
+            Files.move(tmp, abs, StandardCopyOption.REPLACE_EXISTING, StandardCopyOption.ATOMIC_MOVE);
+        } catch (IOException e) {
+            throw new InputException(file + ": cannot write (" + e.getMessage() + ")");
+        }
+    }
+
+    /**
+     * Reads a plan file for the given map.
+     *
+     * @throws InputException naming the file and line of the first problem
+     */
+    public static Plan read(Path file, GridMap map) {
+        List<String> lines;
+        try {
+            lines = Files.readAllLines(file, StandardCharsets.UTF_8);
+        } catch (NoSuchFileException e) {
+            throw new InputException(file + ": no such file");
+        } catch (IOException | UncheckedIOException e) {
+            throw new InputException(file + ": cannot read (" + e.getMessage() + ")");
+        }
+        return parse(file.toString(), lines, map);
+    }
+
+    /** Parses plan lines; {@code name} appears in messages. */
+    public static Plan parse(String name, List<String> rawLines, GridMap map) {
+        List<String> lines = new ArrayList<>(rawLines.size());
+        for (String l : rawLines) {
+            lines.add(l.endsWith("\r") ? l.substring(0, l.length() - 1) : l);
+        }
+        while (!lines.isEmpty() && lines.get(lines.size() - 1).isBlank()) {
+            lines.remove(lines.size() - 1);
+        }
+        String mapFile = value(name, lines, 0, "map_file");
+        int agents = intValue(name, lines, 1, "agents");
+        int attackers = intValue(name, lines, 2, "attackers");
+        int defenders = intValue(name, lines, 3, "defenders");
+        int steps = intValue(name, lines, 4, "steps");
+        if (attackers + defenders != agents) {
+            throw InputException.at(name, 2, 0, "agents=" + agents + " but attackers + defenders = " + (attackers + defenders));
+        }
+        int[] starts = cells(name, 6, value(name, lines, 5, "starts"), agents, map, false);
+        int[] goals = cells(name, 7, value(name, lines, 6, "goals"), agents, map, false);
+        if (lines.size() < 8 || !lines.get(7).trim().equals("solution=")) {
+            throw InputException.at(name, 8, 0, "expected 'solution='");
+        }
+        int frames = 2 * steps + 1;
+        if (lines.size() - 8 < frames) {
+            throw InputException.at(name, lines.size() + 1, 0, "plan ends after " + (lines.size() - 8)
+                    + " configuration lines, steps=" + steps + " needs " + frames);
+        }
+        if (lines.size() - 8 > frames) {
+            throw InputException.at(name, 8 + frames + 1, 0, "more configuration lines than steps=" + steps + " allows (" + frames + ")");
+        }
+        Trajectory tr = new Trajectory(attackers, agents, frames);
+        for (int f = 0; f < frames; f++) {
+            int lineNo = 9 + f;
+            String line = lines.get(8 + f);
+            int colon = line.indexOf(':');
+            if (colon < 0) {
+                throw InputException.at(name, lineNo, 1, "expected '" + f + ":' and the agents' cells");
+            }
+            String index = line.substring(0, colon).trim();
+            if (!index.equals(Integer.toString(f))) {
+                throw InputException.at(name, lineNo, 1, "configuration numbered '" + index + "', expected " + f + " (lines must be in order)");
+            }
+            tr.add(cells(name, lineNo, line.substring(colon + 1), agents, map, true));
+        }
+        return new Plan(mapFile, attackers, defenders, steps, starts, goals, tr);
+    }
+
+    private static String value(String name, List<String> lines, int index, String key) {
+        if (index >= lines.size()) {
+            throw InputException.at(name, index + 1, 0, "missing '" + key + "=' line");
+        }
+        String line = lines.get(index);
+        if (!line.startsWith(key + "=")) {
+            throw InputException.at(name, index + 1, 1, "expected '" + key + "=...', found '" + abbreviate(line) + "'");
+        }
+        return line.substring(key.length() + 1).trim();
+    }
+
+    private static int intValue(String name, List<String> lines, int index, String key) {
+        String v = value(name, lines, index, key);
+        try {
+            int n = Integer.parseInt(v);
+            if (n < 0) {
+                throw InputException.at(name, index + 1, key.length() + 2, key + " must not be negative");
+            }
+            return n;
+        } catch (NumberFormatException e) {
+            throw InputException.at(name, index + 1, key.length() + 2, key + " '" + v + "' is not a number");
+        }
+    }
+
+    /** Parses {@code (x,y),(x,y),...} with an optional trailing comma; exactly {@code count} pairs. */
+    private static int[] cells(String name, int lineNo, String text, int count, GridMap map, boolean trailingComma) {
+        int[] out = new int[count];
+        int n = 0;
+        int i = 0;
+        int len = text.length();
+        while (i < len) {
+            char c = text.charAt(i);
+            if (c == ' ' || c == ',') {
+                i++;
+                continue;
+            }
+            if (c != '(') {
+                throw InputException.at(name, lineNo, i + 1, "expected '(' of a pair (x,y), found '" + c + "'");
+            }
+            int close = text.indexOf(')', i);
+            if (close < 0) {
+                throw InputException.at(name, lineNo, i + 1, "unclosed pair");
+            }
+            String[] xy = text.substring(i + 1, close).split(",", -1);
+            if (xy.length != 2) {
+                throw InputException.at(name, lineNo, i + 1, "bad pair '" + text.substring(i, close + 1) + "': expected (x,y)");
+            }
+            int x;
+            int y;
+            try {
+                x = Integer.parseInt(xy[0].trim());
+                y = Integer.parseInt(xy[1].trim());
+            } catch (NumberFormatException e) {
+                throw InputException.at(name, lineNo, i + 1, "bad pair '" + text.substring(i, close + 1) + "': not two integers");
+            }
+            if (!map.inside(x, y)) {
+                throw InputException.at(name, lineNo, i + 1, "pair (" + x + "," + y + ") is off the " + map.width() + " x " + map.height() + " map");
+            }
+            if (n == count) {
+                throw InputException.at(name, lineNo, i + 1, "more than " + count + " pairs (agents=" + count + ")");
+            }
+            out[n++] = map.cell(x, y);
+            i = close + 1;
+        }
+        if (n != count) {
+            throw InputException.at(name, lineNo, 0, n + " pairs, expected " + count + " (agents=" + count + ")");
+        }
+        return out;
+    }
+
+    private static String abbreviate(String s) {
+        return s.length() > 40 ? s.substring(0, 40) + "..." : s;
+    }
+}

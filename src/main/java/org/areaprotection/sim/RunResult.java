@@ -1,0 +1,47 @@
+package org.areaprotection.sim;
+
+import java.util.Optional;
+import org.areaprotection.strategy.Allocation;
+
+/**
+ * The outcome of one run. {@code arrivalStep[a]} is the step at which attacker a arrived, or 0 if it
+ * never did. The score is {@link #arrived()} (SPEC §3, lower is better for the defenders).
+ *
+ * @param strategy           the strategy's registry name
+ * @param allocation         the defenders' goals chosen at t = 0, with the strategy's explanation
+ * @param arrivalStep        per attacker, 1..T, or 0
+ * @param finalCells         every agent's cell after step T, attackers first
+ * @param finalDistanceSum   objective 3: the sum over attackers of the static-map distance from the final
+ *                           cell to the target (0 for arrived attackers; unreachable counts as the map's
+ *                           cell count)
+ * @param capturedSteps      objective 4: the steps attackers spent on captured targets, the sum over
+ *                           arrived attackers of T - arrivalStep + 1
+ * @param trajectory         every frame, when the run was recorded
+ * @param allocationNanos    wall time of the allocation at t = 0
+ * @param simulationNanos    wall time of the T steps, reallocations included
+ */
+public record RunResult(Instance instance, String strategy, long seed, Allocation allocation, int arrived,
+        int[] arrivalStep, int[] finalCells, long finalDistanceSum, long capturedSteps, Trajectory trajectory,
+        long allocationNanos, long simulationNanos) {
+
+    /** The number of attackers that had arrived by the end of step {@code t}. */
+    public int arrivedBy(int t) {
+        int n = 0;
+        for (int s : arrivalStep) {
+            if (s > 0 && s <= t) {
+                n++;
+            }
+        }
+        return n;
+    }
+
+    public Optional<Trajectory> recorded() {
+        return Optional.ofNullable(trajectory);
+    }
+
+    /** The {@code result ...} line printed by {@code run}. */
+    public String summaryLine() {
+        return "result arrived=" + arrived + " attackers=" + instance.attackers() + " defenders=" + instance.defenders()
+                + " steps=" + instance.steps();
+    }
+}

@@ -1,0 +1,183 @@
+package org.areaprotection.sim;
+
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Objects;
+import java.util.Set;
+import java.util.SplittableRandom;
+import org.areaprotection.Params;
+import org.areaprotection.grid.DistanceFields;
+import org.areaprotection.grid.GridMap;
+import org.areaprotection.move.LraStarMover;
+import org.areaprotection.move.Team;
+import org.areaprotection.strategy.Allocation;
+import org.areaprotection.strategy.DefenderView;
+import org.areaprotection.strategy.Observation;
+import org.areaprotection.strategy.Strategy;
+
+/**
+ * Plays one run (SPEC §3): the strategy allocates at t = 0 from a {@link DefenderView}, then T steps of
+ * the attackers' phase followed by the defenders' phase, both teams moved by LRA*. Attackers standing on
+ * their targets after their phase have arrived and stay.
+ *
+ * <p>A run is a pure function of (instance, strategy, parameters, seed): the seed's generator is split
+ * into one stream for the strategy and one for movement, so a strategy that draws more numbers does not
+ * shift the movers' tie-breaks. Every phase is checked with {@link RunValidator} as it is played, and
+ * every allocation for injectivity, so an invalid run is a bug that surfaces as
+ * {@link IllegalStateException}, never as a result.
+ *
+ * <pre>{@code
+ * RunResult r = new Simulation(instance, Strategies.create("greedy", Params.empty()), 7).recording(true).run();
+ * }</pre>
+ */
+public final class Simulation {
+    /** Parameter: phases an agent waits before a local repair. */
+    public static final String REPAIR_AFTER = "move.repairAfter";
+    public static final int DEFAULT_REPAIR_AFTER = 3;
+
+    private final Instance instance;
+    private final Strategy strategy;
+    private final long seed;
+    private Params params = Params.empty();
+    private boolean recording;
+
+    public Simulation(Instance instance, Strategy strategy, long seed) {
+        this.instance = Objects.requireNonNull(instance, "instance");
+        this.strategy = Objects.requireNonNull(strategy, "strategy");
+        this.seed = seed;
+    }
+
+    /** The parameter keys the simulation itself reads. */
+    public static Set<String> parameters() {
+        return Set.of(REPAIR_AFTER);
+    }
+
+    public Simulation params(Params p) {
+        this.params = Objects.requireNonNull(p, "params");
+        return this;
+    }
+
+    /** Whether to keep every frame in the result (for plan files and pictures). */
+    public Simulation recording(boolean on) {
+        this.recording = on;
+        return this;
+    }
+
+    public RunResult run() {
+        GridMap map = instance.map();
+        int m = instance.attackers();
+        int n = instance.defenders();
+        int agents = m + n;
+        int steps = instance.steps();
+        int repairAfter = params.getInt(REPAIR_AFTER, DEFAULT_REPAIR_AFTER, 1, 1_000_000);
+
+        SplittableRandom root = new SplittableRandom(seed);
+        SplittableRandom strategyRng = root.split();
+        SplittableRandom moveRng = root.split();
+
+        DefenderView view = new DefenderView(map, instance.defenderStarts(), instance.attackerStarts(), instance.attackerTargets());
+        long t0 = System.nanoTime();
+        Allocation allocation = strategy.allocate(view, strategyRng);
+        long allocationNanos = System.nanoTime() - t0;
+        Objects.requireNonNull(allocation, () -> strategy.name() + " returned no allocation");
+        checkGoals(allocation.goals(), n, map, "allocation");
+
+        long t1 = System.nanoTime();
+        int[] goals = new int[agents];
+        for (int a = 0; a < m; a++) {
+            goals[a] = instance.attackerTarget(a);
+        }
+        for (int d = 0; d < n; d++) {
+            goals[m + d] = allocation.goal(d);
+        }
+        LraStarMover mover = new LraStarMover(map, m, instance.starts(), goals, repairAfter, moveRng);
+        Trajectory trajectory = recording ? new Trajectory(m, agents, 2 * steps + 1) : null;
+        RunValidator validator = new RunValidator(instance);
+        List<String> problems = new ArrayList<>();
+        int[] prev = instance.starts();
+        int[] next = new int[agents];
+        if (trajectory != null) {
+            trajectory.add(prev);
+        }
+        int[] arrivalStep = new int[m];
+        int arrived = 0;
+        int[] currentGoals = allocation.goals();
+        for (int t = 1; t <= steps; t++) {
+            mover.movePhase(Team.ATTACKERS);
+            for (int a = 0; a < m; a++) {
+                if (arrivalStep[a] == 0 && mover.cellOf(a) == instance.attackerTarget(a)) {
+                    arrivalStep[a] = t;
+                    arrived++;
+                    mover.freeze(a);
+                }
+            }
+            record(mover, validator, 2 * t - 1, prev, next, trajectory, problems);
+            int[] swap = prev;
+            prev = next;
+            next = swap;
+
+            int[] newGoals = strategy.reallocates()
+                    ? strategy.reallocate(new Observation(view, t, slice(prev, 0, m), slice(prev, m, agents), currentGoals.clone()))
+                    : null;
+            if (newGoals != null) {
+                checkGoals(newGoals, n, map, "reallocation at step " + t);
+                currentGoals = newGoals.clone();
+                for (int d = 0; d < n; d++) {
+                    mover.setGoal(m + d, currentGoals[d]);
+                }
+            }
+            mover.movePhase(Team.DEFENDERS);
+            record(mover, validator, 2 * t, prev, next, trajectory, problems);
+            swap = prev;
+            prev = next;
+            next = swap;
+        }
+        long simulationNanos = System.nanoTime() - t1;
+
+        long distanceSum = 0;
+        long captured = 0;
+        for (int a = 0; a < m; a++) {
+            if (arrivalStep[a] > 0) {
+                captured += steps - arrivalStep[a] + 1;
+            } else {
+                int d = map.distances().to(instance.attackerTarget(a))[prev[a]];
+                distanceSum += d == DistanceFields.UNREACHABLE ? map.cells() : d;
+            }
+        }
+        return new RunResult(instance, strategy.name(), seed, allocation, arrived, arrivalStep, prev.clone(), distanceSum,
+                captured, trajectory, allocationNanos, simulationNanos);
+    }
+
+    private static void record(LraStarMover mover, RunValidator validator, int frame, int[] prev, int[] next,
+            Trajectory trajectory, List<String> problems) {
+        mover.copyCells(next);
+        validator.checkPhase(frame, prev, next, problems);
+        if (!problems.isEmpty()) {
+            throw new IllegalStateException("the mover broke a rule: " + problems.get(0));
+        }
+        if (trajectory != null) {
+            trajectory.add(next);
+        }
+    }
+
+    private static int[] slice(int[] a, int from, int to) {
+        return java.util.Arrays.copyOfRange(a, from, to);
+    }
+
+    private void checkGoals(int[] goals, int n, GridMap map, String what) {
+        if (goals.length != n) {
+            throw new IllegalStateException(strategy.name() + " " + what + ": " + goals.length + " goals for " + n + " defenders");
+        }
+        boolean[] used = new boolean[map.cells()];
+        for (int d = 0; d < n; d++) {
+            int g = goals[d];
+            if (g < 0 || g >= map.cells() || !map.isPassable(g)) {
+                throw new IllegalStateException(strategy.name() + " " + what + ": defender " + d + " sent to a blocked or off-map cell " + g);
+            }
+            if (used[g]) {
+                throw new IllegalStateException(strategy.name() + " " + what + ": two defenders sent to " + map.format(g));
+            }
+            used[g] = true;
+        }
+    }
+}

@@ -1,0 +1,77 @@
+package org.areaprotection.strategy;
+
+import java.util.Collections;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.Objects;
+import java.util.Set;
+import java.util.TreeSet;
+import java.util.function.Function;
+import org.areaprotection.InputException;
+import org.areaprotection.Params;
+
+/**
+ * The registry of strategies by name, used by {@code run}, the experiment runner and library users.
+ * {@link #create} makes a fresh instance per run from the parameters; each strategy declares the
+ * parameter keys it reads so that a misspelt key is an error.
+ */
+public final class Strategies {
+    /** A registered strategy: its name, the parameter keys it reads, and a factory. */
+    public record Entry(String name, String summary, Set<String> parameters, Function<Params, Strategy> factory) {
+    }
+
+    private static final Map<String, Entry> ENTRIES = new LinkedHashMap<>();
+
+    static {
+        register(new Entry(GreedyStrategy.NAME, "each defender in turn takes the nearest free target",
+                Set.of(), p -> new GreedyStrategy()));
+    }
+
+    private Strategies() {
+    }
+
+    private static void register(Entry e) {
+        ENTRIES.put(e.name(), e);
+    }
+
+    /** The name used when none is given. */
+    public static String defaultName() {
+        return GreedyStrategy.NAME;
+    }
+
+    /** Registered names in registration order. */
+    public static List<String> names() {
+        return List.copyOf(ENTRIES.keySet());
+    }
+
+    public static Map<String, Entry> entries() {
+        return Collections.unmodifiableMap(ENTRIES);
+    }
+
+    /**
+     * A new strategy for one run.
+     *
+     * @param params all run parameters; keys starting with {@code name + "."} belong to this strategy
+     *               and must be among those it declares
+     * @throws InputException for an unknown name or parameter
+     */
+    public static Strategy create(String name, Params params) {
+        Objects.requireNonNull(name, "name");
+        Objects.requireNonNull(params, "params");
+        Entry e = ENTRIES.get(name);
+        if (e == null) {
+            throw new InputException("unknown strategy '" + name + "' (known: " + String.join(", ", names()) + ")");
+        }
+        return e.factory().apply(params);
+    }
+
+    /** Every parameter key any registered strategy reads. */
+    public static Set<String> allParameters() {
+        Set<String> keys = new TreeSet<>();
+        for (Entry e : ENTRIES.values()) {
+            keys.addAll(e.parameters());
+        }
+        return keys;
+    }
+}
