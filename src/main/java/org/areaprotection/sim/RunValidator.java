@@ -106,7 +106,7 @@ public final class RunValidator {
             }
             if (prevStamp[to] == stamp) {
                 int j = prevOcc[to];
-                if (next[j] == from) {
+                if (next[j] == from && i < j) {
                     problems.add("frame " + f + ": agents " + i + " and " + j + " swapped across " + map.format(from) + "-" + map.format(to));
                 }
             }
