@@ -101,6 +101,7 @@ final class RunCommand implements Command {
         if (args.has("--verbose")) {
             out.printf("time allocation=%.3f ms simulation=%.3f ms%n", result.allocationNanos() / 1e6, result.simulationNanos() / 1e6);
             out.println("objectives distance-sum=" + result.finalDistanceSum() + " captured-steps=" + result.capturedSteps());
+            out.println("search a*-searches=" + result.searches() + " expansions=" + result.expansions());
         }
         out.println(result.summaryLine());
         return 0;

@@ -18,6 +18,9 @@ public final class DistanceFields {
     /** Distance of a cell from which the goal cannot be reached (or that is blocked). */
     public static final int UNREACHABLE = Integer.MAX_VALUE;
 
+    /** Per-thread BFS queue, reused so that computing a field allocates only the field itself. */
+    private static final ThreadLocal<int[]> SCRATCH = ThreadLocal.withInitial(() -> new int[0]);
+
     private final GridMap map;
     private final AtomicReferenceArray<int[]> byGoal;
 
@@ -37,7 +40,12 @@ public final class DistanceFields {
         }
         int[] field = byGoal.get(goal);
         if (field == null) {
-            field = bfs(map, goal, new int[map.cells()], new int[map.cells()]);
+            int[] queue = SCRATCH.get();
+            if (queue.length < map.cells()) {
+                queue = new int[map.cells()];
+                SCRATCH.set(queue);
+            }
+            field = bfs(map, goal, new int[map.cells()], queue);
             if (!byGoal.compareAndSet(goal, null, field)) {
                 field = byGoal.get(goal);
             }

@@ -18,15 +18,22 @@ import org.areaprotection.grid.GridMap;
  * rotations of three or more agents move; contested cells go to the first claimant in an order drawn
  * from the run's generator.
  *
- * <p>Cost: per phase O(agents) plus the searches, whose buffers are allocated once; a failed search
- * marks the team so that later searches in the same blocked situation first compare component labels
- * (one O(cells) labelling, redone only after the opponents moved) and fail in O(1) when start and goal
- * are apart. Nothing is allocated per step except when a path outgrows its buffer.
+ * <p>Cost: per phase O(agents) plus the searches, whose buffers are allocated once. A search that fails
+ * is not repeated until some opponent has moved (nothing else can open a way, since team-mates are
+ * ignored in planning). When failed searches pile up in a team's phases (agents sealed off), later
+ * searches first compare component labels of the map with the opponents blocked (one O(cells)
+ * labelling, redone only after the opponents moved) and fail in O(1) when start and goal are apart.
+ * Nothing is allocated per step except when a path outgrows its buffer.
  *
  * <p>Not thread-safe: one mover per run.
  */
 public final class LraStarMover {
     private static final int NO_CELL = -1;
+    /**
+     * Failed whole-component searches (this phase and the team's last) after which start and goal are
+     * first compared by component labels: one O(cells) labelling then pays for itself.
+     */
+    private static final int LABEL_AFTER_FAILURES = 3;
 
     private final GridMap map;
     private final DistanceFields fields;
@@ -64,7 +71,9 @@ public final class LraStarMover {
     private Team labelledTeam;
     private long labelledVersion = -1;
     private final long[] movedVersion = new long[2];
-    private final boolean[] failureSeen = new boolean[2];
+    private final int[] failuresThisPhase = new int[2];
+    private final int[] failuresLastPhase = new int[2];
+    private final long[] failedAtVersion; // agent -> opponents' version + 1 when its last search failed, else 0
 
     private long searches;
 
@@ -122,6 +131,7 @@ public final class LraStarMover {
         this.chain = new int[agents + 1];
         this.repairMark = new int[map.cells()];
         this.component = new int[map.cells()];
+        this.failedAtVersion = new long[agents];
         this.bfsQueue = new int[map.cells()];
     }
 
@@ -173,6 +183,8 @@ public final class LraStarMover {
      */
     public int movePhase(Team team) {
         phaseId++;
+        failuresLastPhase[team.ordinal()] = failuresThisPhase[team.ordinal()];
+        failuresThisPhase[team.ordinal()] = 0;
         int lo = team == Team.ATTACKERS ? 0 : attackers;
         int hi = team == Team.ATTACKERS ? attackers : agents;
         int opLo = team == Team.ATTACKERS ? attackers : 0;
@@ -185,6 +197,10 @@ public final class LraStarMover {
             if (cell[a] == goal[a]) {
                 pathLen[a] = 0;
                 stuck[a] = 0;
+                continue;
+            }
+            if (pathLen[a] == 0 && failedAtVersion[a] == movedVersion[team.opponent().ordinal()] + 1) {
+                stuck[a]++; // still no way: nothing that blocked it has moved
                 continue;
             }
             if (stuck[a] >= repairAfter) {
@@ -215,7 +231,13 @@ public final class LraStarMover {
         int start = cell[a];
         int g = goal[a];
         pathLen[a] = 0;
-        if (failureSeen[team.ordinal()] && apart(start, g, team, opLo, opHi)) {
+        long opponentsVersion = movedVersion[team.opponent().ordinal()];
+        if (!repair && failedAtVersion[a] == opponentsVersion + 1) {
+            return; // nothing that blocked it has moved since its last failed search
+        }
+        int t = team.ordinal();
+        if (failuresThisPhase[t] + failuresLastPhase[t] >= LABEL_AFTER_FAILURES && apart(start, g, team, opLo, opHi)) {
+            failedAtVersion[a] = opponentsVersion + 1;
             return;
         }
         int[] h = fields.to(g);
@@ -228,11 +250,15 @@ public final class LraStarMover {
             len = astar.search(start, g, h, occupant, opLo, opHi, extra, stamp, path[a]);
         }
         if (len < 0) {
-            if (!repair && h[start] != DistanceFields.UNREACHABLE && !isOpponent(occupant[g], opLo, opHi)) {
-                failureSeen[team.ordinal()] = true;
+            if (!repair) {
+                failedAtVersion[a] = opponentsVersion + 1;
+                if (h[start] != DistanceFields.UNREACHABLE && !isOpponent(occupant[g], opLo, opHi)) {
+                    failuresThisPhase[t]++; // a search that explored the whole component in vain
+                }
             }
             return;
         }
+        failedAtVersion[a] = 0;
         pathLen[a] = len;
     }
 

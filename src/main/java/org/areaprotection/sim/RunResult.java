@@ -19,10 +19,12 @@ import org.areaprotection.strategy.Allocation;
  * @param trajectory         every frame, when the run was recorded
  * @param allocationNanos    wall time of the allocation at t = 0
  * @param simulationNanos    wall time of the T steps, reallocations included
+ * @param searches           A* searches the movers ran
+ * @param expansions         A* node expansions in those searches
  */
 public record RunResult(Instance instance, String strategy, long seed, Allocation allocation, int arrived,
         int[] arrivalStep, int[] finalCells, long finalDistanceSum, long capturedSteps, Trajectory trajectory,
-        long allocationNanos, long simulationNanos) {
+        long allocationNanos, long simulationNanos, long searches, long expansions) {
 
     /** The number of attackers that had arrived by the end of step {@code t}. */
     public int arrivedBy(int t) {

@@ -145,7 +145,7 @@ public final class Simulation {
             }
         }
         return new RunResult(instance, strategy.name(), seed, allocation, arrived, arrivalStep, prev.clone(), distanceSum,
-                captured, trajectory, allocationNanos, simulationNanos);
+                captured, trajectory, allocationNanos, simulationNanos, mover.searches(), mover.expansions());
     }
 
     private static void record(LraStarMover mover, RunValidator validator, int frame, int[] prev, int[] next,
