@@ -34,6 +34,7 @@ final class RunCommand implements Command {
     public String help() {
         return """
                 usage: run --map FILE [--attackers N] [--defenders N] [areas] [--strategy NAME] [--seed S] ...
+                       run --instance FILE | --scen FILE [--defender-scen FILE] ... (see below)
 
                 Draws an instance (starts and targets uniformly from the given rectangles, from the seed),
                 lets the strategy allocate the defenders' goals, plays T steps of LRA* for both teams and
@@ -53,7 +54,8 @@ final class RunCommand implements Command {
                   --param KEY=VALUE      a parameter, repeatable; %s
                   --plan-out FILE        write the whole run as a plan file (SPEC section 8)
                   --verbose              also print timings: allocation and the simulation itself
-                """.formatted(String.join(", ", Strategies.names()), Strategies.defaultName(), paramHelp());
+                """.formatted(String.join(", ", Strategies.names()), Strategies.defaultName(), paramHelp())
+                + InstanceFlags.HELP;
     }
 
     private static String paramHelp() {
@@ -69,7 +71,7 @@ final class RunCommand implements Command {
 
     @Override
     public int run(List<String> argList, PrintStream out, PrintStream err) {
-        Args args = new Args("run")
+        Args args = InstanceFlags.declare(new Args("run"))
                 .option("--map").option("--attackers").option("--defenders")
                 .option("--attacker-area").option("--defender-area").option("--target-area")
                 .option("--steps").option("--seed").option("--strategy").option("--param")
@@ -78,7 +80,8 @@ final class RunCommand implements Command {
         if (!args.positional().isEmpty()) {
             throw new InputException("unexpected argument '" + args.positional().get(0) + "' (see: run --help)");
         }
-        GridMap map = GridMap.load(Path.of(args.require("--map")));
+        InstanceFlags files = InstanceFlags.read(args, args.getLong("--seed", 1)); // --instance, --scen
+        GridMap map = files.map(args);
         int attackers = args.getInt("--attackers", 100, 0);
         int defenders = args.getInt("--defenders", 100, 0);
         int steps = args.getInt("--steps", 150, 0);
@@ -90,8 +93,10 @@ final class RunCommand implements Command {
         Params params = params(args);
         Strategy strategy = Strategies.create(args.get("--strategy", Strategies.defaultName()), params);
 
-        Instance instance = InstanceGenerator.generate(map, new Placement(attackerArea, defenderArea, targetArea),
-                attackers, defenders, steps, seed);
+        Instance instance = files.instance() != null ? files.instance()
+                : InstanceGenerator.generate(map, new Placement(attackerArea, defenderArea, targetArea),
+                        attackers, defenders, steps, seed);
+        files.save(args, instance);
         boolean record = args.has("--plan-out");
         RunResult result = new Simulation(instance, strategy, seed).params(params).recording(record).run();
         if (record) {

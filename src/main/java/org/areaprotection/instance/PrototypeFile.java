@@ -1,0 +1,254 @@
+package org.areaprotection.instance;
+
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Path;
+import java.util.HashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.Objects;
+import org.areaprotection.InputException;
+import org.areaprotection.grid.GridMap;
+import org.areaprotection.sim.Instance;
+
+/**
+ * The instance files of the paper authors' 2017 prototype (github.com/czmarikaivanova/MALD): a map's
+ * grid, then a line {@code Agents:}, a line with the number of agents, then one line per agent,
+ * {@code id,row,col,targetRow,targetCol} for an attacker or {@code id,row,col} for a defender, rows and
+ * columns 0-based, <em>row first</em> (the prototype indexes its grid {@code [row][col]}). On reading,
+ * row becomes y and column x, as everywhere else in this project.
+ *
+ * <p>The grid part is read either way:
+ * <ul>
+ * <li>with a MovingAI header ({@code type ...}, {@code height H}, {@code width W}, {@code map}, then H
+ *     rows), which is what the prototype's own generator wrote: it copied a {@code .map} file and appended
+ *     the block; or</li>
+ * <li>without a header: every line before {@code Agents:} is a row (blank lines just before
+ *     {@code Agents:} are skipped), all rows of one length.</li>
+ * </ul>
+ * As in the prototype, only {@code .} is passable: the MovingAI characters {@code G S @ O T W} are all
+ * read as obstacles (so a map with {@code G} or {@code S} cells reads differently here than as a
+ * {@code .map}); any other character is an error. Agents may come in any order; attackers are numbered in
+ * file order, and so are defenders. Ids must be distinct integers and are otherwise not used. The
+ * prototype has no number of steps: the caller gives it ({@value InstanceBuilder#DEFAULT_STEPS} by default).
+ */
+public final class PrototypeFile {
+    private static final String BLOCKED = "GS@OTW";
+
+    private PrototypeFile() {
+    }
+
+    /** Reads a prototype file with its own grid and {@value InstanceBuilder#DEFAULT_STEPS} steps. */
+    public static Instance load(Path file) {
+        return load(file, null, InstanceBuilder.DEFAULT_STEPS);
+    }
+
+    /**
+     * Reads a prototype file.
+     *
+     * @param map   the map to use instead of the file's grid (its size must be the grid's), or null
+     * @param steps the number of steps T
+     * @throws InputException naming file, line and column of the first problem
+     */
+    public static Instance load(Path file, GridMap map, int steps) {
+        Objects.requireNonNull(file, "file");
+        return parse(file.toString(), fileName(file), Text.lines(file, StandardCharsets.ISO_8859_1), map, steps);
+    }
+
+    /** The grid of a prototype file, named after the file, read by the prototype's rule (only {@code .} passable). */
+    public static GridMap loadMap(Path file) {
+        Objects.requireNonNull(file, "file");
+        List<String> lines = Text.lines(file, StandardCharsets.ISO_8859_1);
+        String name = file.toString();
+        return grid(name, fileName(file), lines, agentsLine(name, lines));
+    }
+
+    /**
+     * Parses prototype lines.
+     *
+     * @param name    the file name in messages
+     * @param mapName the name of the map read from the grid (plan files record it)
+     * @param map     the map to use instead of the grid, or null
+     */
+    public static Instance parse(String name, String mapName, List<String> lines, GridMap map, int steps) {
+        Objects.requireNonNull(name, "name");
+        Objects.requireNonNull(mapName, "mapName");
+        Objects.requireNonNull(lines, "lines");
+        int agentsAt = agentsLine(name, lines);
+        GridMap grid = grid(name, mapName, lines, agentsAt);
+        if (map != null && (map.width() != grid.width() || map.height() != grid.height())) {
+            throw InputException.at(name, 1, 0, "the grid is " + grid.width() + " x " + grid.height() + " (width x height), but map "
+                    + map.name() + " is " + map.width() + " x " + map.height());
+        }
+        InstanceBuilder b = new InstanceBuilder(map != null ? map : grid).steps(steps);
+        int countLine = agentsAt + 1;
+        if (countLine >= lines.size() || lines.get(countLine).isBlank()) {
+            throw InputException.at(name, countLine + 1, 0, "expected the number of agents after 'Agents:'");
+        }
+        int count = Text.parseInt(name, countLine + 1, new Text.Field(lines.get(countLine), 1), "number of agents");
+        if (count < 0) {
+            throw InputException.at(name, countLine + 1, 1, "number of agents must not be negative, got " + count);
+        }
+        Map<Integer, Integer> ids = new HashMap<>();
+        for (int k = 0; k < count; k++) {
+            int i = countLine + 1 + k;
+            if (i >= lines.size() || lines.get(i).isBlank()) {
+                throw InputException.at(name, i + 1, 0, "expected agent line " + (k + 1) + " of " + count
+                        + " (the count on line " + (countLine + 1) + ")");
+            }
+            int lineNo = i + 1;
+            List<Text.Field> f = Text.splitOn(lines.get(i), ',');
+            if (f.size() != 3 && f.size() != 5) {
+                throw InputException.at(name, lineNo, 0, f.size() + " fields; expected id,row,col (a defender) or "
+                        + "id,row,col,targetRow,targetCol (an attacker)");
+            }
+            int id = Text.parseInt(name, lineNo, f.get(0), "id");
+            Integer before = ids.put(id, lineNo);
+            if (before != null) {
+                throw InputException.at(name, lineNo, f.get(0).column(), "id " + id + " is used on line " + before + " too");
+            }
+            int row = Text.parseInt(name, lineNo, f.get(1), "row");
+            int col = Text.parseInt(name, lineNo, f.get(2), "col");
+            int at = f.get(1).column() + Text.leading(f.get(1).text());
+            if (f.size() == 5) {
+                int targetRow = Text.parseInt(name, lineNo, f.get(3), "targetRow");
+                int targetCol = Text.parseInt(name, lineNo, f.get(4), "targetCol");
+                int targetAt = f.get(3).column() + Text.leading(f.get(3).text());
+                b.attacker(col, row, targetCol, targetRow, name, lineNo, at, targetAt);
+            } else {
+                b.defender(col, row, name, lineNo, at);
+            }
+        }
+        for (int i = countLine + 1 + count; i < lines.size(); i++) {
+            if (!lines.get(i).isBlank()) {
+                throw InputException.at(name, i + 1, 0, "more agent lines than the count " + count + " on line " + (countLine + 1));
+            }
+        }
+        return b.build();
+    }
+
+    /** True for the prototype's form: some line is {@code Agents:}. */
+    static boolean isPrototype(List<String> lines) {
+        for (String l : lines) {
+            if (isAgentsLine(l)) {
+                return true;
+            }
+        }
+        return false;
+    }
+
+    private static boolean isAgentsLine(String l) {
+        String t = l.trim();
+        return t.equals("Agents:") || t.equals("Agents");
+    }
+
+    private static int agentsLine(String name, List<String> lines) {
+        for (int i = 0; i < lines.size(); i++) {
+            if (isAgentsLine(lines.get(i))) {
+                return i;
+            }
+        }
+        throw InputException.at(name, lines.size() + 1, 0, "no 'Agents:' line after the grid");
+    }
+
+    private static GridMap grid(String name, String mapName, List<String> lines, int agentsAt) {
+        int first;
+        int width;
+        int height;
+        if (agentsAt > 0 && lines.get(0).trim().startsWith("type")) {
+            int h = -1;
+            int w = -1;
+            int i = 1;
+            while (true) {
+                if (i >= agentsAt) {
+                    throw InputException.at(name, i + 1, 0, "expected the header line 'map' before the grid");
+                }
+                String t = lines.get(i).trim();
+                if (t.equals("map")) {
+                    break;
+                } else if (t.startsWith("height")) {
+                    h = size(name, i + 1, t, "height");
+                } else if (t.startsWith("width")) {
+                    w = size(name, i + 1, t, "width");
+                } else {
+                    throw InputException.at(name, i + 1, 1, "expected header line 'height H', 'width W' or 'map', found '"
+                            + Text.abbreviate(t) + "'");
+                }
+                i++;
+            }
+            if (h < 0 || w < 0) {
+                throw InputException.at(name, i + 1, 0, "header without " + (h < 0 ? "'height H'" : "'width W'") + " before 'map'");
+            }
+            first = i + 1;
+            width = w;
+            height = h;
+            if (first + height > agentsAt) {
+                throw InputException.at(name, agentsAt + 1, 0, "too few rows before 'Agents:': header says height " + height
+                        + ", found " + (agentsAt - first));
+            }
+            for (int j = first + height; j < agentsAt; j++) {
+                if (!lines.get(j).isBlank()) {
+                    throw InputException.at(name, j + 1, 0, "too many rows: header says height " + height);
+                }
+            }
+        } else {
+            first = 0;
+            int end = agentsAt;
+            while (end > 0 && lines.get(end - 1).isBlank()) {
+                end--;
+            }
+            if (end == 0) {
+                throw InputException.at(name, agentsAt + 1, 0, "no grid rows before 'Agents:'");
+            }
+            width = lines.get(0).length();
+            height = end;
+            if (width == 0) {
+                throw InputException.at(name, 1, 0, "empty grid row (the grid comes first, then 'Agents:')");
+            }
+        }
+        if ((long) width * height > Integer.MAX_VALUE / 4) {
+            throw InputException.at(name, first, 0, "map too large: " + width + " x " + height);
+        }
+        boolean[] passable = new boolean[width * height];
+        for (int y = 0; y < height; y++) {
+            String row = lines.get(first + y);
+            int lineNo = first + y + 1;
+            if (row.length() != width) {
+                throw InputException.at(name, lineNo, Math.min(row.length(), width) + 1, "row has " + row.length()
+                        + " characters, expected " + width);
+            }
+            for (int x = 0; x < width; x++) {
+                char c = row.charAt(x);
+                if (c == '.') {
+                    passable[y * width + x] = true;
+                } else if (BLOCKED.indexOf(c) < 0) {
+                    throw InputException.at(name, lineNo, x + 1, "unknown map character '" + printable(c)
+                            + "' (the prototype reads '.' as passable; G S @ O T W as obstacles)");
+                }
+            }
+        }
+        return new GridMap(mapName, width, height, passable);
+    }
+
+    private static int size(String name, int lineNo, String t, String key) {
+        String v = t.substring(key.length()).trim();
+        int n;
+        try {
+            n = Integer.parseInt(v);
+        } catch (NumberFormatException e) {
+            throw InputException.at(name, lineNo, key.length() + 2, key + " '" + Text.abbreviate(v) + "' is not a number");
+        }
+        if (n <= 0) {
+            throw InputException.at(name, lineNo, key.length() + 2, key + " must be positive, got " + n);
+        }
+        return n;
+    }
+
+    private static String printable(char c) {
+        return c < 32 || c > 126 ? String.format("\\u%04x", (int) c) : String.valueOf(c);
+    }
+
+    static String fileName(Path file) {
+        Path f = file.getFileName();
+        return f == null ? file.toString() : f.toString();
+    }
+}
