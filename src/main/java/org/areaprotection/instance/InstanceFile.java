@@ -257,7 +257,8 @@ public final class InstanceFile {
         }
         for (String k : KEYS) {
             if (!values.containsKey(k)) {
-                throw InputException.at(name, Math.min(i, lines.size()) + 1, 0, "missing '" + k + "=' before the agent lines");
+                throw InputException.at(name, (i < lines.size() ? i : endOfText(lines)) + 1, 0, "missing '" + k
+                        + "=' before the agent lines");
             }
         }
         int width = headerInt(name, values, keyLine, "width", 1);
@@ -306,11 +307,22 @@ public final class InstanceFile {
         }
         if (b.attackers() < attackers || b.defenders() < defenders) {
             boolean a = b.attackers() < attackers;
-            throw InputException.at(name, lines.size() + 1, 0, "the file ends after " + (a ? b.attackers() : b.defenders())
-                    + (a ? " attacker" : " defender") + " lines, but " + (a ? "attackers=" + attackers : "defenders=" + defenders)
+            int end = endOfText(lines);
+            int have = a ? b.attackers() : b.defenders();
+            throw InputException.at(name, end + 1, 0, "the file ends after " + have + (a ? " attacker" : " defender")
+                    + (have == 1 ? " line" : " lines") + ", but " + (a ? "attackers=" + attackers : "defenders=" + defenders)
                     + " (line " + keyLine.get(a ? "attackers" : "defenders") + ")");
         }
         return b.build();
+    }
+
+    /** The number of lines up to the last non-blank one. */
+    private static int endOfText(List<String> lines) {
+        int end = lines.size();
+        while (end > 0 && lines.get(end - 1).isBlank()) {
+            end--;
+        }
+        return end;
     }
 
     private static int skip(List<String> lines, int i) {
