@@ -81,7 +81,7 @@ public final class ScenFile {
         List<Entry> entries = new ArrayList<>();
         List<int[]> cols = new ArrayList<>();
         for (int i = 1; i < lines.size(); i++) {
-            String line = lines.get(i);
+            String line = lines.get(i).stripTrailing(); // a trailing separator is no extra column
             if (line.isBlank()) {
                 continue;
             }
