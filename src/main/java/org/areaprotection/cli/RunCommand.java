@@ -9,6 +9,7 @@ import org.areaprotection.InputException;
 import org.areaprotection.Params;
 import org.areaprotection.grid.GridMap;
 import org.areaprotection.grid.Rect;
+import org.areaprotection.render.RunScene;
 import org.areaprotection.sim.Instance;
 import org.areaprotection.sim.InstanceGenerator;
 import org.areaprotection.sim.PlanFile;
@@ -53,7 +54,7 @@ final class RunCommand implements Command {
                   --param KEY=VALUE      a parameter, repeatable; %s
                   --plan-out FILE        write the whole run as a plan file (SPEC section 8)
                   --verbose              also print timings: allocation and the simulation itself
-                """.formatted(String.join(", ", Strategies.names()), Strategies.defaultName(), paramHelp());
+                """.formatted(String.join(", ", Strategies.names()), Strategies.defaultName(), paramHelp()) + Watching.HELP;
     }
 
     private static String paramHelp() {
@@ -69,11 +70,11 @@ final class RunCommand implements Command {
 
     @Override
     public int run(List<String> argList, PrintStream out, PrintStream err) {
-        Args args = new Args("run")
+        Args args = Watching.declare(new Args("run")
                 .option("--map").option("--attackers").option("--defenders")
                 .option("--attacker-area").option("--defender-area").option("--target-area")
                 .option("--steps").option("--seed").option("--strategy").option("--param")
-                .option("--plan-out").flag("--verbose")
+                .option("--plan-out").flag("--verbose"))
                 .parse(argList);
         if (!args.positional().isEmpty()) {
             throw new InputException("unexpected argument '" + args.positional().get(0) + "' (see: run --help)");
@@ -92,15 +93,19 @@ final class RunCommand implements Command {
 
         Instance instance = InstanceGenerator.generate(map, new Placement(attackerArea, defenderArea, targetArea),
                 attackers, defenders, steps, seed);
-        boolean record = args.has("--plan-out");
+        boolean watch = Watching.check(args, map, steps);
+        boolean record = args.has("--plan-out") || watch;
         RunResult result = new Simulation(instance, strategy, seed).params(params).recording(record).run();
-        if (record) {
+        if (args.has("--plan-out")) {
             PlanFile.write(result, Path.of(args.get("--plan-out", null)));
         }
         out.println("map " + map + ", strategy " + result.strategy() + ", seed " + seed);
         if (args.has("--verbose")) {
             out.printf("time allocation=%.3f ms simulation=%.3f ms%n", result.allocationNanos() / 1e6, result.simulationNanos() / 1e6);
             out.println("objectives distance-sum=" + result.finalDistanceSum() + " captured-steps=" + result.capturedSteps());
+        }
+        if (watch) {
+            Watching.write(args, RunScene.of(result), out);
         }
         out.println(result.summaryLine());
         return 0;

@@ -1,0 +1,70 @@
+package org.areaprotection.cli;
+
+import java.io.PrintStream;
+import java.nio.file.Path;
+import java.util.List;
+import org.areaprotection.InputException;
+import org.areaprotection.grid.GridMap;
+import org.areaprotection.render.RunScene;
+import org.areaprotection.sim.PlanFile;
+
+/**
+ * {@code replay}: draws a saved plan file (SPEC §8) as {@code run} would have drawn the run: animated GIF,
+ * PNG snapshot or terminal view. The plan is checked first (format, then the rules of SPEC §2 and §3);
+ * the first problem is one line naming the plan's line, exit code 2.
+ */
+final class ReplayCommand implements Command {
+    @Override
+    public String name() {
+        return "replay";
+    }
+
+    @Override
+    public String summary() {
+        return "draw a saved plan file as an animated GIF, a PNG or text";
+    }
+
+    @Override
+    public String help() {
+        return """
+                usage: replay --map FILE --plan FILE (--gif OUT | --png OUT | --ascii) [--at STEP] ...
+
+                Reads a plan file (SPEC section 8, as written by run --plan-out) for the given map, checks
+                that it is a valid run (starts and targets, one pair per agent in every line, lines in
+                order, every phase within the rules) and draws it. For a plan written by run, the GIF is
+                byte for byte the one run --gif draws with the same flags, except that a plan does not
+                record the strategy's bottlenecks, so replay does not outline them. The attackers'
+                targets are the first 'attackers' entries of the goals line, the defenders' goals the rest.
+                The last line on stdout is
+                  replay arrived=K attackers=M defenders=N steps=T
+
+                  --map FILE             the MovingAI .map file the plan was made on (required)
+                  --plan FILE            the plan file (required)
+                """ + Watching.HELP;
+    }
+
+    @Override
+    public int run(List<String> argList, PrintStream out, PrintStream err) {
+        Args args = Watching.declare(new Args("replay").option("--map").option("--plan")).parse(argList);
+        if (!args.positional().isEmpty()) {
+            throw new InputException("unexpected argument '" + args.positional().get(0) + "' (see: replay --help)");
+        }
+        GridMap map = GridMap.load(Path.of(args.require("--map")));
+        Path planFile = Path.of(args.require("--plan"));
+        if (!Watching.wanted(args)) {
+            throw new InputException("nothing to draw: give --gif FILE, --png FILE or --ascii (see: replay --help)");
+        }
+        PlanFile.Plan plan = PlanFile.read(planFile, map);
+        Watching.check(args, map, plan.steps());
+        RunScene scene = RunScene.of(map, plan, planFile.toString());
+        if (!plan.mapFile().equals(map.name())) {
+            err.println("note: the plan names map_file=" + plan.mapFile() + ", drawing it on " + map.name());
+        }
+        out.println("plan " + planFile + ": map " + map + ", " + plan.attackers() + " attackers, " + plan.defenders()
+                + " defenders, " + plan.steps() + " steps");
+        Watching.write(args, scene, out);
+        out.println("replay arrived=" + scene.arrivedBy(scene.steps()) + " attackers=" + plan.attackers() + " defenders="
+                + plan.defenders() + " steps=" + plan.steps());
+        return 0;
+    }
+}
