@@ -2,6 +2,7 @@ package org.areaprotection.render;
 
 import java.awt.image.BufferedImage;
 import java.awt.image.DataBufferByte;
+import java.awt.image.IndexColorModel;
 import java.io.IOException;
 import java.io.OutputStream;
 import java.nio.file.Path;
@@ -36,6 +37,22 @@ public final class GifWriter {
     private static final int FIRST_HOLD_CS = 100;
     private static final int LAST_HOLD_CS = 200;
     private static final String FORMAT = "javax_imageio_gif_image_1.0";
+    private static final String STREAM_FORMAT = "javax_imageio_gif_stream_1.0";
+
+    /** The palette with {@link RunPainter.Ink#TRANSPARENT} transparent, for the frames after the first. */
+    private static final IndexColorModel DELTA_PALETTE = deltaPalette();
+
+    private static IndexColorModel deltaPalette() {
+        IndexColorModel p = RunPainter.palette();
+        int n = p.getMapSize();
+        byte[] r = new byte[n];
+        byte[] g = new byte[n];
+        byte[] b = new byte[n];
+        p.getReds(r);
+        p.getGreens(g);
+        p.getBlues(b);
+        return new IndexColorModel(4, n, r, g, b, RunPainter.Ink.TRANSPARENT.ordinal());
+    }
 
     private GifWriter() {
     }
@@ -76,7 +93,7 @@ public final class GifWriter {
         try (ImageOutputStream ios = new MemoryCacheImageOutputStream(out)) {
             writer.setOutput(ios);
             ImageWriteParam param = writer.getDefaultWriteParam();
-            writer.prepareWriteSequence(null);
+            writer.prepareWriteSequence(streamMetadata(writer, param, w, h));
             for (int k = 0; k < steps.length; k++) {
                 painter.paint(steps[k], cur);
                 int delay = delayCs;
@@ -102,7 +119,7 @@ public final class GifWriter {
                     top = box[1];
                     int bw = box[2] - box[0] + 1;
                     int bh = box[3] - box[1] + 1;
-                    frame = new BufferedImage(bw, bh, BufferedImage.TYPE_BYTE_INDEXED, RunPainter.palette());
+                    frame = new BufferedImage(bw, bh, BufferedImage.TYPE_BYTE_INDEXED, DELTA_PALETTE);
                     byte[] sub = ((DataBufferByte) frame.getRaster().getDataBuffer()).getData();
                     for (int y = 0; y < bh; y++) {
                         int src = (top + y) * w + left;
@@ -113,7 +130,7 @@ public final class GifWriter {
                         }
                     }
                 }
-                IIOMetadata meta = writer.getDefaultImageMetadata(ImageTypeSpecifier.createFromRenderedImage(frame), param);
+                IIOMetadata meta = writer.getDefaultImageMetadata(new ImageTypeSpecifier(frame), param);
                 configure(meta, left, top, frame.getWidth(), frame.getHeight(), delay, useTransparency, k == 0);
                 writer.writeToSequence(new IIOImage(frame, null, meta), param);
                 byte[] t = prev;
@@ -185,6 +202,12 @@ public final class GifWriter {
         desc.setAttribute("imageWidth", Integer.toString(w));
         desc.setAttribute("imageHeight", Integer.toString(h));
         desc.setAttribute("interlaceFlag", "FALSE");
+        // every frame uses the global colour table (the palette), so no frame carries its own
+        for (int i = root.getLength() - 1; i >= 0; i--) {
+            if (root.item(i).getNodeName().equals("LocalColorTable")) {
+                root.removeChild(root.item(i));
+            }
+        }
         IIOMetadataNode gce = child(root, "GraphicControlExtension");
         gce.setAttribute("disposalMethod", "doNotDispose");
         gce.setAttribute("userInputFlag", "FALSE");
@@ -200,6 +223,36 @@ public final class GifWriter {
             apps.appendChild(app);
         }
         meta.setFromTree(FORMAT, root);
+    }
+
+    /** The logical screen (the whole picture) and the palette as the global colour table. */
+    private static IIOMetadata streamMetadata(ImageWriter writer, ImageWriteParam param, int w, int h)
+            throws IIOInvalidTreeException {
+        IIOMetadata meta = writer.getDefaultStreamMetadata(param);
+        IIOMetadataNode root = (IIOMetadataNode) meta.getAsTree(STREAM_FORMAT);
+        IIOMetadataNode screen = child(root, "LogicalScreenDescriptor");
+        screen.setAttribute("logicalScreenWidth", Integer.toString(w));
+        screen.setAttribute("logicalScreenHeight", Integer.toString(h));
+        screen.setAttribute("colorResolution", "8");
+        screen.setAttribute("pixelAspectRatio", "0");
+        IIOMetadataNode old = child(root, "GlobalColorTable");
+        root.removeChild(old);
+        IIOMetadataNode table = new IIOMetadataNode("GlobalColorTable");
+        RunPainter.Ink[] inks = RunPainter.Ink.values();
+        table.setAttribute("sizeOfGlobalColorTable", Integer.toString(inks.length));
+        table.setAttribute("backgroundColorIndex", Integer.toString(RunPainter.Ink.FREE.ordinal()));
+        table.setAttribute("sortFlag", "FALSE");
+        for (RunPainter.Ink ink : inks) {
+            IIOMetadataNode e = new IIOMetadataNode("ColorTableEntry");
+            e.setAttribute("index", Integer.toString(ink.ordinal()));
+            e.setAttribute("red", Integer.toString((ink.rgb() >> 16) & 0xFF));
+            e.setAttribute("green", Integer.toString((ink.rgb() >> 8) & 0xFF));
+            e.setAttribute("blue", Integer.toString(ink.rgb() & 0xFF));
+            table.appendChild(e);
+        }
+        root.appendChild(table);
+        meta.setFromTree(STREAM_FORMAT, root);
+        return meta;
     }
 
     private static IIOMetadataNode child(IIOMetadataNode root, String name) {

@@ -25,7 +25,7 @@ import javax.imageio.ImageIO;
  * <p>Pictures use the 16-colour palette {@link #palette()} ({@link Ink} lists the entries), contain no
  * system font (captions use a built-in bitmap font) and are a pure function of the scene, the step and
  * the cell size: the same inputs give the same pixels on every machine. Below 3 pixels per cell, targets
- * and agents get a one-pixel halo over their neighbours so that they stay visible on large maps.
+ * and agents get a one-pixel halo over the free cells around them so that they stay visible on large maps.
  *
  * <p>A painter reuses scratch arrays between pictures: use one painter per thread.
  */
@@ -283,7 +283,7 @@ public final class RunPainter {
 
     /**
      * Below 3 pixels per cell a lone pixel is hard to see, so targets and agents get a one-pixel halo
-     * in their colour over the neighbouring cells; the halo never covers a target or (with
+     * in their colour over the neighbouring free cells; the halo never covers a wall, a target or (with
      * {@code dynamic}) a cell holding an agent, so every cell still shows its own state.
      */
     private void halo(byte[] pix, int c, Ink ink, boolean dynamic) {
@@ -295,7 +295,7 @@ public final class RunPainter {
             int row = (py - hudH) / cs * map.width();
             for (int px = Math.max(0, x0); px <= Math.min(mapW - 1, x0 + cs + 1); px++) {
                 int q = row + px / cs;
-                if (q == c || isTarget[q] || (dynamic && occupied[q] == stamp)) {
+                if (q == c || isTarget[q] || !map.isPassable(q) || (dynamic && occupied[q] == stamp)) {
                     continue;
                 }
                 pix[py * width + px] = v;
@@ -471,8 +471,8 @@ public final class RunPainter {
     }
 
     /**
-     * An arrived attacker on its captured target: a dark crimson square with an amber rim and an amber
-     * cross, distinct from both a moving attacker and a free target; a flat dark crimson cell below
+     * An arrived attacker on its captured target: a dark crimson square with an amber rim, distinct
+     * from both a moving attacker (red disc) and a free target (amber); a flat dark crimson cell below
      * {@link #DETAIL} pixels.
      */
     private void drawArrived(byte[] pix, int x, int y, int size) {
@@ -482,20 +482,7 @@ public final class RunPainter {
         }
         fill(pix, x, y, size, size, Ink.TARGET);
         int in = Math.max(1, size / 8);
-        int q = size - 2 * in;
-        fill(pix, x + in, y + in, q, q, Ink.CAPTURED);
-        if (q < 7) {
-            return;
-        }
-        int k = Math.max(1, q / 7);
-        int x0 = x + in;
-        int y0 = y + in;
-        for (int i = k; i < q - k; i++) {
-            for (int t = 0; t < k && i + t < q - k; t++) {
-                set(pix, x0 + i + t, y0 + i, Ink.TARGET);
-                set(pix, x0 + q - 1 - i - t, y0 + i, Ink.TARGET);
-            }
-        }
+        fill(pix, x + in, y + in, size - 2 * in, size - 2 * in, Ink.CAPTURED);
     }
 
     /** A defender: a blue square inset in its cell (a flat blue cell below {@link #DETAIL} pixels). */
@@ -508,10 +495,6 @@ public final class RunPainter {
     }
 
     // --- primitives on this picture's raster ----------------------------------------------------------
-
-    private void set(byte[] pix, int x, int y, Ink ink) {
-        pix[y * width + x] = ink.index();
-    }
 
     private void fill(byte[] pix, int x, int y, int w, int h, Ink ink) {
         byte v = ink.index();

@@ -144,21 +144,16 @@ public final class PlanFile {
         if (attackers + defenders != agents) {
             throw InputException.at(name, 2, 0, "agents=" + agents + " but attackers + defenders = " + (attackers + defenders));
         }
-        int[] starts = cells(name, 6, value(name, lines, 5, "starts"), agents, map, false);
-        int[] goals = cells(name, 7, value(name, lines, 6, "goals"), agents, map, false);
+        int[] starts = cells(name, 6, value(name, lines, 5, "starts"), "starts=".length(), agents, map, false);
+        int[] goals = cells(name, 7, value(name, lines, 6, "goals"), "goals=".length(), agents, map, false);
         if (lines.size() < 8 || !lines.get(7).trim().equals("solution=")) {
             throw InputException.at(name, 8, 0, "expected 'solution='");
         }
         int frames = 2 * steps + 1;
-        if (lines.size() - 8 < frames) {
-            throw InputException.at(name, lines.size() + 1, 0, "plan ends after " + (lines.size() - 8)
-                    + " configuration lines, steps=" + steps + " needs " + frames);
-        }
-        if (lines.size() - 8 > frames) {
-            throw InputException.at(name, 8 + frames + 1, 0, "more configuration lines than steps=" + steps + " allows (" + frames + ")");
-        }
+        int present = lines.size() - 8;
         Trajectory tr = new Trajectory(attackers, agents, frames);
-        for (int f = 0; f < frames; f++) {
+        // Numbering first, so that a missing or repeated line is named where it happens, not at the end.
+        for (int f = 0; f < Math.min(frames, present); f++) {
             int lineNo = 9 + f;
             String line = lines.get(8 + f);
             int colon = line.indexOf(':');
@@ -169,7 +164,14 @@ public final class PlanFile {
             if (!index.equals(Integer.toString(f))) {
                 throw InputException.at(name, lineNo, 1, "configuration numbered '" + index + "', expected " + f + " (lines must be in order)");
             }
-            tr.add(cells(name, lineNo, line.substring(colon + 1), agents, map, true));
+            tr.add(cells(name, lineNo, line.substring(colon + 1), colon + 1, agents, map, true));
+        }
+        if (present < frames) {
+            throw InputException.at(name, lines.size() + 1, 0, "plan ends after " + present
+                    + " configuration lines, steps=" + steps + " needs " + frames);
+        }
+        if (present > frames) {
+            throw InputException.at(name, 8 + frames + 1, 0, "more configuration lines than steps=" + steps + " allows (" + frames + ")");
         }
         return new Plan(mapFile, attackers, defenders, steps, starts, goals, tr);
     }
@@ -198,8 +200,11 @@ public final class PlanFile {
         }
     }
 
-    /** Parses {@code (x,y),(x,y),...} with an optional trailing comma; exactly {@code count} pairs. */
-    private static int[] cells(String name, int lineNo, String text, int count, GridMap map, boolean trailingComma) {
+    /**
+     * Parses {@code (x,y),(x,y),...} with an optional trailing comma; exactly {@code count} pairs.
+     * {@code column0} is where {@code text} starts in its line, so that messages name the line's column.
+     */
+    private static int[] cells(String name, int lineNo, String text, int column0, int count, GridMap map, boolean trailingComma) {
         int[] out = new int[count];
         int n = 0;
         int i = 0;
@@ -211,15 +216,15 @@ public final class PlanFile {
                 continue;
             }
             if (c != '(') {
-                throw InputException.at(name, lineNo, i + 1, "expected '(' of a pair (x,y), found '" + c + "'");
+                throw InputException.at(name, lineNo, column0 + i + 1, "expected '(' of a pair (x,y), found '" + c + "'");
             }
             int close = text.indexOf(')', i);
             if (close < 0) {
-                throw InputException.at(name, lineNo, i + 1, "unclosed pair");
+                throw InputException.at(name, lineNo, column0 + i + 1, "unclosed pair");
             }
             String[] xy = text.substring(i + 1, close).split(",", -1);
             if (xy.length != 2) {
-                throw InputException.at(name, lineNo, i + 1, "bad pair '" + text.substring(i, close + 1) + "': expected (x,y)");
+                throw InputException.at(name, lineNo, column0 + i + 1, "bad pair '" + text.substring(i, close + 1) + "': expected (x,y)");
             }
             int x;
             int y;
@@ -227,13 +232,13 @@ public final class PlanFile {
                 x = Integer.parseInt(xy[0].trim());
                 y = Integer.parseInt(xy[1].trim());
             } catch (NumberFormatException e) {
-                throw InputException.at(name, lineNo, i + 1, "bad pair '" + text.substring(i, close + 1) + "': not two integers");
+                throw InputException.at(name, lineNo, column0 + i + 1, "bad pair '" + text.substring(i, close + 1) + "': not two integers");
             }
             if (!map.inside(x, y)) {
-                throw InputException.at(name, lineNo, i + 1, "pair (" + x + "," + y + ") is off the " + map.width() + " x " + map.height() + " map");
+                throw InputException.at(name, lineNo, column0 + i + 1, "pair (" + x + "," + y + ") is off the " + map.width() + " x " + map.height() + " map");
             }
             if (n == count) {
-                throw InputException.at(name, lineNo, i + 1, "more than " + count + " pairs (agents=" + count + ")");
+                throw InputException.at(name, lineNo, column0 + i + 1, "more than " + count + " pairs (agents=" + count + ")");
             }
             out[n++] = map.cell(x, y);
             i = close + 1;
