@@ -22,7 +22,8 @@ public final class Main {
         Map<String, Command> m = new LinkedHashMap<>();
         for (Command c : List.<Command>of(
                 new RunCommand(),
-                new MergeCommand())) {
+                new MergeCommand(),
+                new ReplayCommand())) {
             m.put(c.name(), c);
         }
         return m;
