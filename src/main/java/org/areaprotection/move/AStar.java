@@ -13,8 +13,9 @@ import org.areaprotection.grid.GridMap;
  * range of agent ids that count as obstacles, and an optional stamp array of extra blocked cells
  * (local repair).
  *
- * <p>The heuristic is the exact static-map distance field of the goal, which is consistent, so a node
- * is final when popped. Ties on f go to the smaller h (the deeper node), then to the earlier push: a
+ * <p>The heuristic is the exact static-map distance field of the goal or, for runs with too many goals
+ * to keep one field each, the larger of the Manhattan distance and the distance to the nearest of the
+ * team's goals. Both are consistent, so a node is final when popped. Ties on f go to the smaller h (the deeper node), then to the earlier push: a
  * fixed rule, so searches are deterministic.
  */
 final class AStar {
@@ -52,13 +53,16 @@ final class AStar {
      * never blocked. The path is written reversed into {@code out}: {@code out[0]} is the goal and
      * {@code out[len - 1]} the first step, so following it pops from the end.
      *
-     * @param h heuristic: the goal's distance field
+     * @param h heuristic: the goal's distance field, or a field of distances to a set of cells that
+     *     contains the goal (a lower bound on the distance to the goal)
+     * @param withManhattan whether to take the larger of {@code h} and the Manhattan distance: needed
+     *     when {@code h} is a set's field, pointless (but harmless) when it is the goal's own
      * @return the path length in moves (0 when start == goal), or -1 when no path exists; when the
      *     returned length exceeds {@code out.length} nothing is written and the caller must grow the
      *     buffer to at least that size and search again
      */
-    int search(int start, int goal, int[] h, int[] occupant, int blockLo, int blockHi, int[] extra, int extraStamp,
-            int[] out) {
+    int search(int start, int goal, int[] h, boolean withManhattan, int[] occupant, int blockLo, int blockHi, int[] extra,
+            int extraStamp, int[] out) {
         if (start == goal) {
             return 0;
         }
@@ -70,7 +74,11 @@ final class AStar {
         g[start] = 0;
         parent[start] = -1;
         seen[start] = id;
-        push(h[start], h[start], start);
+        int w = map.width();
+        int gx = goal % w;
+        int gy = goal / w;
+        int h0 = withManhattan ? Math.max(h[start], Math.abs(start % w - gx) + Math.abs(start / w - gy)) : h[start];
+        push(h0, h0, start);
         while (heapSize > 0) {
             int c = popCell();
             if (closed[c] == id) {
@@ -91,6 +99,9 @@ final class AStar {
                 int hv = h[v];
                 if (hv == DistanceFields.UNREACHABLE || isBlocked(v, occupant, blockLo, blockHi, extra, extraStamp)) {
                     continue;
+                }
+                if (withManhattan) {
+                    hv = Math.max(hv, Math.abs(v % w - gx) + Math.abs(v / w - gy));
                 }
                 seen[v] = id;
                 g[v] = gc;

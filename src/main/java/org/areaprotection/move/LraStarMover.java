@@ -78,6 +78,18 @@ public final class LraStarMover {
     private long searches;
 
     /**
+     * Whether A* uses each goal's exact distance field. Decided once per run from the instance alone
+     * (goals times cells against {@link #EXACT_FIELD_BUDGET}), never from what happens to be cached, so
+     * a run's result does not depend on the cache. Otherwise the heuristic is the larger of Manhattan and
+     * the distance to the nearest goal of the team, one field per team.
+     */
+    private final boolean exact;
+    private final int[][] teamFields = new int[2][];
+
+    /** Distinct goals times map cells up to which exact per-goal fields are used (256 MB of ints). */
+    public static final long EXACT_FIELD_BUDGET = 1L << 26;
+
+    /**
      * @param starts       start cell per agent, attackers first; distinct passable cells
      * @param goals        initial goal per agent
      * @param repairAfter  phases without advancing before a local repair (at least 1)
@@ -132,7 +144,36 @@ public final class LraStarMover {
         this.repairMark = new int[map.cells()];
         this.component = new int[map.cells()];
         this.failedAtVersion = new long[agents];
+        this.exact = (long) distinct(goals) * map.cells() <= EXACT_FIELD_BUDGET;
         this.bfsQueue = new int[map.cells()];
+    }
+
+    private static int distinct(int[] cells) {
+        int[] sorted = cells.clone();
+        Arrays.sort(sorted);
+        int n = 0;
+        for (int i = 0; i < sorted.length; i++) {
+            if (i == 0 || sorted[i] != sorted[i - 1]) {
+                n++;
+            }
+        }
+        return n;
+    }
+
+    /** True when A* uses exact per-goal distance fields (see {@link #EXACT_FIELD_BUDGET}). */
+    public boolean exactHeuristic() {
+        return exact;
+    }
+
+    /** Distances to the nearest goal of the team's agents, recomputed when a goal changes. */
+    private int[] teamField(Team team) {
+        int t = team.ordinal();
+        if (teamFields[t] == null) {
+            int lo = team == Team.ATTACKERS ? 0 : attackers;
+            int hi = team == Team.ATTACKERS ? attackers : agents;
+            teamFields[t] = DistanceFields.bfs(map, Arrays.copyOfRange(goal, lo, hi), new int[map.cells()], bfsQueue);
+        }
+        return teamFields[t];
     }
 
     public int cellOf(int agent) {
@@ -155,6 +196,7 @@ public final class LraStarMover {
         }
         if (goal[agent] != newGoal) {
             goal[agent] = newGoal;
+            teamFields[agent < attackers ? 0 : 1] = null;
             pathLen[agent] = 0;
             stuck[agent] = 0;
         }
@@ -240,14 +282,14 @@ public final class LraStarMover {
             failedAtVersion[a] = opponentsVersion + 1;
             return;
         }
-        int[] h = fields.to(g);
+        int[] h = exact ? fields.to(g) : teamField(team);
         int stamp = repair ? repairStamp : 0;
         int[] extra = repair ? repairMark : null;
         searches++;
-        int len = astar.search(start, g, h, occupant, opLo, opHi, extra, stamp, path[a]);
+        int len = astar.search(start, g, h, !exact, occupant, opLo, opHi, extra, stamp, path[a]);
         if (len > path[a].length) {
             path[a] = new int[Math.max(len, path[a].length * 2)];
-            len = astar.search(start, g, h, occupant, opLo, opHi, extra, stamp, path[a]);
+            len = astar.search(start, g, h, !exact, occupant, opLo, opHi, extra, stamp, path[a]);
         }
         if (len < 0) {
             if (!repair) {
