@@ -23,6 +23,7 @@ public final class Main {
         for (Command c : List.<Command>of(
                 new RunCommand(),
                 new MergeCommand(),
+                new BenchCommand(),
                 new ReplayCommand())) {
             m.put(c.name(), c);
         }
