@@ -53,6 +53,7 @@ final class RunCommand implements Command {
                   --param KEY=VALUE      a parameter, repeatable; %s
                   --plan-out FILE        write the whole run as a plan file (SPEC section 8)
                   --verbose              also print timings: allocation and the simulation itself
+                  --explain              print how the strategy chose the defenders' goals
                 """.formatted(String.join(", ", Strategies.names()), Strategies.defaultName(), paramHelp());
     }
 
@@ -73,7 +74,7 @@ final class RunCommand implements Command {
                 .option("--map").option("--attackers").option("--defenders")
                 .option("--attacker-area").option("--defender-area").option("--target-area")
                 .option("--steps").option("--seed").option("--strategy").option("--param")
-                .option("--plan-out").flag("--verbose")
+                .option("--plan-out").flag("--verbose").flag("--explain")
                 .parse(argList);
         if (!args.positional().isEmpty()) {
             throw new InputException("unexpected argument '" + args.positional().get(0) + "' (see: run --help)");
@@ -98,6 +99,12 @@ final class RunCommand implements Command {
             PlanFile.write(result, Path.of(args.get("--plan-out", null)));
         }
         out.println("map " + map + ", strategy " + result.strategy() + ", seed " + seed);
+        if (args.has("--explain")) {
+            out.println("allocation:");
+            for (String line : result.allocation().explanation()) {
+                out.println("  " + line);
+            }
+        }
         if (args.has("--verbose")) {
             out.printf("time allocation=%.3f ms simulation=%.3f ms%n", result.allocationNanos() / 1e6, result.simulationNanos() / 1e6);
             out.println("objectives distance-sum=" + result.finalDistanceSum() + " captured-steps=" + result.capturedSteps());

@@ -1,38 +1,126 @@
 package org.areaprotection.strategy;
 
-import java.util.Arrays;
+import java.util.List;
+import java.util.SplittableRandom;
 import org.areaprotection.grid.DistanceFields;
 import org.areaprotection.grid.GridMap;
 
-/** Shared pieces of allocation: placing defenders beyond the number of targets. */
+/** Shared pieces of allocation: random draws and placing defenders beyond the number of targets. */
 final class Goals {
     private Goals() {
     }
 
+    /** {@code 0..n-1} in a uniformly random order drawn from {@code rng} (Fisher-Yates). */
+    static int[] permutation(int n, SplittableRandom rng) {
+        int[] p = new int[n];
+        for (int i = 0; i < n; i++) {
+            p[i] = i;
+        }
+        shuffle(p, n, rng);
+        return p;
+    }
+
+    /** Shuffles the first {@code n} entries of {@code a} in place. */
+    static void shuffle(int[] a, int n, SplittableRandom rng) {
+        for (int i = n - 1; i > 0; i--) {
+            int j = rng.nextInt(i + 1);
+            int t = a[i];
+            a[i] = a[j];
+            a[j] = t;
+        }
+    }
+
     /**
      * The {@code count} passable cells nearest to the target set (multi-source BFS distance, ties to the
-     * lower cell index) that are not already {@code used}. Used for defenders beyond the number of
-     * targets. Fewer are returned if the map has no more reachable cells.
+     * lower cell index) that are not already {@code used}; marks them used. Used for defenders beyond the
+     * number of targets. Fewer are returned if the map has no more reachable cells. O(cells): a counting
+     * sort of the BFS distances, no per-distance rescans.
      */
     static int[] nearestFreeCells(GridMap map, int[] targets, boolean[] used, int count) {
-        int[] dist = DistanceFields.bfs(map, targets, new int[map.cells()], new int[map.cells()]);
-        // order cells by (distance, index) without boxing: bucket by distance
-        int max = 0;
+        int cells = map.cells();
+        int[] dist = DistanceFields.bfs(map, targets, new int[cells], new int[cells]);
+        int max = -1;
         for (int d : dist) {
             if (d != DistanceFields.UNREACHABLE && d > max) {
                 max = d;
             }
         }
-        int[] out = new int[count];
-        int n = 0;
-        for (int d = 0; d <= max && n < count; d++) {
-            for (int c = 0; c < dist.length && n < count; c++) {
-                if (dist[c] == d && !used[c]) {
-                    out[n++] = c;
-                    used[c] = true;
-                }
+        // counting sort by distance; scanning cells in index order keeps the lower index first on ties
+        int[] start = new int[max + 2];
+        for (int c = 0; c < cells; c++) {
+            if (dist[c] != DistanceFields.UNREACHABLE && !used[c]) {
+                start[dist[c] + 1]++;
             }
         }
-        return Arrays.copyOf(out, n);
+        for (int d = 0; d <= max; d++) {
+            start[d + 1] += start[d];
+        }
+        int[] order = new int[start[max + 1]];
+        for (int c = 0; c < cells; c++) {
+            if (dist[c] != DistanceFields.UNREACHABLE && !used[c]) {
+                order[start[dist[c]]++] = c;
+            }
+        }
+        int k = Math.min(count, order.length);
+        int[] out = new int[k];
+        for (int i = 0; i < k; i++) {
+            out[i] = order[i];
+            used[order[i]] = true;
+        }
+        return out;
+    }
+
+    /**
+     * Gives every defender whose goal is still -1 a free cell near the targets (in defender index order),
+     * marking cells in {@code used}, and adds one explanation line per defender. On a map too small for
+     * that, a defender keeps its own start if free, else takes the first unused passable cell, so the
+     * goals stay injective whenever the map has enough passable cells.
+     */
+    static void placeBeyondTargets(DefenderView view, int[] goals, boolean[] used, List<String> notes) {
+        GridMap map = view.map();
+        int missing = 0;
+        for (int g : goals) {
+            if (g < 0) {
+                missing++;
+            }
+        }
+        if (missing == 0) {
+            return;
+        }
+        int[] extra = nearestFreeCells(map, view.targets(), used, missing);
+        int next = 0;
+        int scan = 0;
+        for (int d = 0; d < goals.length; d++) {
+            if (goals[d] >= 0) {
+                continue;
+            }
+            int g;
+            String how;
+            if (next < extra.length) {
+                g = extra[next++];
+                how = "a free cell near the targets";
+            } else if (!used[view.defenderStart(d)]) {
+                g = view.defenderStart(d);
+                how = "its own start (no free cell near the targets left)";
+            } else {
+                while (scan < map.cells() && (used[scan] || !map.isPassable(scan))) {
+                    scan++;
+                }
+                if (scan == map.cells()) {
+                    throw new IllegalArgumentException("the map has fewer passable cells than there are defenders");
+                }
+                g = scan;
+                how = "the first unused passable cell";
+            }
+            used[g] = true;
+            goals[d] = g;
+            notes.add("defender " + d + " at " + map.format(view.defenderStart(d)) + " -> " + map.format(g)
+                    + ": " + how + " (more defenders than targets)");
+        }
+    }
+
+    /** "(distance 5)" or "(unreachable)". */
+    static String distanceNote(int dist) {
+        return dist == DistanceFields.UNREACHABLE ? "(unreachable)" : "(distance " + dist + ")";
     }
 }

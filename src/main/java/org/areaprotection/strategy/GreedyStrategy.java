@@ -3,7 +3,6 @@ package org.areaprotection.strategy;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.SplittableRandom;
-import org.areaprotection.grid.DistanceFields;
 import org.areaprotection.grid.GridMap;
 
 /**
@@ -46,18 +45,15 @@ final class GreedyStrategy implements Strategy {
             taken[best] = true;
             goals[d] = view.target(best);
             notes.add("defender " + d + " at " + map.format(start) + " -> target " + map.format(goals[d])
-                    + (bestDist == DistanceFields.UNREACHABLE ? " (unreachable)" : " (distance " + bestDist + ")"));
+                    + " " + Goals.distanceNote(bestDist));
         }
         if (n > m) {
             boolean[] used = new boolean[map.cells()];
             for (int t = 0; t < m; t++) {
                 used[view.target(t)] = true;
             }
-            int[] extra = Goals.nearestFreeCells(map, view.targets(), used, n - m);
-            for (int d = m; d < n; d++) {
-                goals[d] = d - m < extra.length ? extra[d - m] : view.defenderStart(d);
-                notes.add("defender " + d + " (beyond the " + m + " targets) -> " + map.format(goals[d]) + " near the targets");
-            }
+            java.util.Arrays.fill(goals, m, n, -1);
+            Goals.placeBeyondTargets(view, goals, used, notes);
         }
         return new Allocation(goals, notes);
     }

@@ -24,8 +24,14 @@ public final class Strategies {
     private static final Map<String, Entry> ENTRIES = new LinkedHashMap<>();
 
     static {
+        register(new Entry(RandomStrategy.NAME, "each defender takes a distinct random target",
+                Set.of(), p -> new RandomStrategy()));
         register(new Entry(GreedyStrategy.NAME, "each defender in turn takes the nearest free target",
                 Set.of(), p -> new GreedyStrategy()));
+        register(new Entry(StrictGreedyStrategy.NAME, "the closest (defender, target) pair first, repeatedly",
+                Set.of(), p -> new StrictGreedyStrategy()));
+        register(new Entry(BottleneckStrategy.NAME, "close the gaps the attackers' estimated paths crowd through (SIM)",
+                BottleneckStrategy.parameters(), BottleneckStrategy::fromParams));
     }
 
     private Strategies() {
@@ -54,7 +60,8 @@ public final class Strategies {
      *
      * @param params all run parameters; keys starting with {@code name + "."} belong to this strategy
      *               and must be among those it declares
-     * @throws InputException for an unknown name or parameter
+     * @throws InputException for an unknown name, an undeclared key with this strategy's prefix, or a
+     *                        parameter value of the wrong type or range
      */
     public static Strategy create(String name, Params params) {
         Objects.requireNonNull(name, "name");
@@ -62,6 +69,12 @@ public final class Strategies {
         Entry e = ENTRIES.get(name);
         if (e == null) {
             throw new InputException("unknown strategy '" + name + "' (known: " + String.join(", ", names()) + ")");
+        }
+        for (String key : params.asMap().keySet()) {
+            if (key.startsWith(name + ".") && !e.parameters().contains(key)) {
+                throw new InputException("unknown parameter " + key + " for strategy " + name
+                        + (e.parameters().isEmpty() ? " (it takes none)" : " (known: " + String.join(", ", new TreeSet<>(e.parameters())) + ")"));
+            }
         }
         return e.factory().apply(params);
     }

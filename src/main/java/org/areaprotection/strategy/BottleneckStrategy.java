@@ -1,0 +1,453 @@
+package org.areaprotection.strategy;
+
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.List;
+import java.util.Set;
+import java.util.SplittableRandom;
+import org.areaprotection.Params;
+import org.areaprotection.grid.DistanceFields;
+import org.areaprotection.grid.GridMap;
+
+/**
+ * Bottleneck simulation (SPEC §5, the paper's Alg. 1 and its SIM column): find the cells where the
+ * attackers' likely paths crowd through a narrow gap between obstacles and send defenders to close them.
+ *
+ * <ol>
+ * <li>Guess every attacker's target: a random permutation of the targets (the run's generator).</li>
+ * <li>Estimate each attacker's path: a shortest path to its guessed target avoiding the forbidden set F
+ *     ({@link PathEstimator}; F is empty at first).</li>
+ * <li>f(v) = number of estimated paths through v. Candidates are taken by largest f, then nearest to the
+ *     centroid of the defenders' starts (squared Euclidean distance, exact in integers), then lower cell.</li>
+ * <li>Search the vicinity of the candidate w ({@link Vicinity}); cells in F and rejected cells count as
+ *     blocked there. No bottleneck within radius R: w is not tried again and the next candidate follows
+ *     (or, with {@code bottleneck.stopAtFirstMiss}, the loop ends as in the authors' prototype).</li>
+ * <li>False bottleneck test ({@code bottleneck.rejectFalse}): the estimated paths through B are
+ *     re-estimated with B added to F. If none got longer or was cut, B is rejected: w and B's cells are
+ *     not tried as candidates again and B's cells count as blocked in later vicinity searches (closing
+ *     them changes nothing for the attackers, so they may as well be wall).</li>
+ * <li>If B needs more defenders than are free, the loop ends. Otherwise B's cells go to the nearest free
+ *     defenders (repeatedly the pair of smallest static distance; ties to the lower defender, then the
+ *     lower cell), B joins F, the re-estimated paths replace the old ones, and the loop repeats.</li>
+ * <li>Defenders still free get distinct random targets among those no defender holds yet; any beyond
+ *     those go to the free cells nearest the targets.</li>
+ * </ol>
+ *
+ * <p>Paths that do not cross a newly forbidden cell are kept from one iteration to the next: they are
+ * still shortest paths avoiding the larger F, so re-estimating them could only change which of several
+ * equally short paths is taken. This keeps an iteration's cost proportional to the paths through B.
+ *
+ * <p>The allocation's groups are the accepted bottlenecks (cells in path order); its explanation lists
+ * every bottleneck accepted and rejected, the vertices skipped, why the loop ended and where the leftover
+ * defenders went. A pure function of (view, parameters, generator).
+ */
+final class BottleneckStrategy implements Strategy {
+    static final String NAME = "bottleneck";
+    static final String RADIUS = "bottleneck.radius";
+    static final String BORDER_BLOCKED = "bottleneck.borderBlocked";
+    static final String STOP_AT_FIRST_MISS = "bottleneck.stopAtFirstMiss";
+    static final String REJECT_FALSE = "bottleneck.rejectFalse";
+    static final int DEFAULT_RADIUS = 15;
+    static final int MAX_RADIUS = 100;
+
+    private final int radius;
+    private final boolean borderBlocked;
+    private final boolean stopAtFirstMiss;
+    private final boolean rejectFalse;
+
+    BottleneckStrategy(int radius, boolean borderBlocked, boolean stopAtFirstMiss, boolean rejectFalse) {
+        if (radius < 1 || radius > MAX_RADIUS) {
+            throw new IllegalArgumentException("radius must be in 1.." + MAX_RADIUS + ", got " + radius);
+        }
+        this.radius = radius;
+        this.borderBlocked = borderBlocked;
+        this.stopAtFirstMiss = stopAtFirstMiss;
+        this.rejectFalse = rejectFalse;
+    }
+
+    /** The parameter keys read by {@link #fromParams}. */
+    static Set<String> parameters() {
+        return Set.of(RADIUS, BORDER_BLOCKED, STOP_AT_FIRST_MISS, REJECT_FALSE);
+    }
+
+    /** @throws org.areaprotection.InputException for a value of the wrong type or range */
+    static BottleneckStrategy fromParams(Params p) {
+        return new BottleneckStrategy(p.getInt(RADIUS, DEFAULT_RADIUS, 1, MAX_RADIUS), p.getBoolean(BORDER_BLOCKED, true),
+                p.getBoolean(STOP_AT_FIRST_MISS, false), p.getBoolean(REJECT_FALSE, true));
+    }
+
+    @Override
+    public String name() {
+        return NAME;
+    }
+
+    @Override
+    public Allocation allocate(DefenderView view, SplittableRandom rng) {
+        return new Run(view, rng).allocate();
+    }
+
+    /** The state of one allocation. */
+    private final class Run {
+        private final DefenderView view;
+        private final SplittableRandom rng;
+        private final GridMap map;
+        private final int m;
+        private final int n;
+        private final int[] attackerStarts;
+        private final int[] guess;
+        private final int[][] paths;
+        private final int[] f;
+        private final PathEstimator estimator;
+        private final Vicinity vicinity;
+        private final boolean[] tried;
+        private final boolean[] vicinityBlocked; // F plus rejected cells
+        private final int[] goals;
+        private int free;
+        private final List<String> notes = new ArrayList<>();
+        private final List<int[]> groups = new ArrayList<>();
+        private final long sumX;
+        private final long sumY;
+        private int[] candidates = new int[0];
+        private int candidateCount;
+        private int next;
+        private final int[] mark;
+        private final int[] field;
+        private final int[] fieldQueue;
+        private int markStamp;
+        // vertices without a bottleneck since the last event, for one summary line
+        private int misses;
+        private int firstMiss = -1;
+
+        Run(DefenderView view, SplittableRandom rng) {
+            this.view = view;
+            this.rng = rng;
+            this.map = view.map();
+            this.m = view.attackers();
+            this.n = view.defenders();
+            this.attackerStarts = view.attackerStarts();
+            this.guess = new int[m];
+            this.paths = new int[m][];
+            this.f = new int[map.cells()];
+            this.estimator = new PathEstimator(map);
+            this.vicinity = new Vicinity(map, radius, borderBlocked);
+            this.tried = new boolean[map.cells()];
+            this.vicinityBlocked = new boolean[map.cells()];
+            this.mark = new int[map.cells()];
+            this.field = new int[map.cells()];
+            this.fieldQueue = new int[map.cells()];
+            this.goals = new int[n];
+            Arrays.fill(goals, -1);
+            this.free = n;
+            long sx = 0;
+            long sy = 0;
+            for (int d = 0; d < n; d++) {
+                sx += map.x(view.defenderStart(d));
+                sy += map.y(view.defenderStart(d));
+            }
+            this.sumX = sx;
+            this.sumY = sy;
+        }
+
+        Allocation allocate() {
+            notes.add("parameters: " + RADIUS + "=" + radius + " " + BORDER_BLOCKED + "=" + borderBlocked + " "
+                    + STOP_AT_FIRST_MISS + "=" + stopAtFirstMiss + " " + REJECT_FALSE + "=" + rejectFalse);
+            if (m != view.targetCount()) {
+                throw new IllegalArgumentException(m + " attackers but " + view.targetCount() + " targets");
+            }
+            int[] perm = Goals.permutation(m, rng);
+            int reachable = 0;
+            for (int a = 0; a < m; a++) {
+                guess[a] = view.target(perm[a]);
+                paths[a] = estimator.path(attackerStarts[a], guess[a]);
+                if (paths[a] != null) {
+                    reachable++;
+                    count(paths[a], +1);
+                }
+            }
+            notes.add("guessed a random target for each of the " + m + " attackers; " + reachable
+                    + " estimated paths reach their guessed target");
+            if (n > 0) {
+                loop();
+            }
+            leftovers();
+            return new Allocation(goals, notes, groups);
+        }
+
+        private void loop() {
+            rebuildCandidates();
+            int found = 0;
+            while (true) {
+                if (free == 0) {
+                    flushMisses();
+                    notes.add("stop: every defender holds a bottleneck cell");
+                    return;
+                }
+                int w = nextCandidate();
+                if (w < 0) {
+                    flushMisses();
+                    notes.add(livePaths() == 0 ? "stop: every estimated path is cut"
+                            : "stop: no vertex on the estimated paths is left to try");
+                    return;
+                }
+                tried[w] = true;
+                Vicinity.Found b = vicinity.search(w, vicinityBlocked, f, m);
+                if (b == null) {
+                    if (stopAtFirstMiss) {
+                        flushMisses();
+                        notes.add("stop: no bottleneck within radius " + radius + " of vertex " + map.format(w) + " on "
+                                + f[w] + " estimated paths (" + STOP_AT_FIRST_MISS + "=true)");
+                        return;
+                    }
+                    if (misses++ == 0) {
+                        firstMiss = w;
+                    }
+                    continue;
+                }
+                flushMisses();
+                int[] cells = b.cells();
+                String what = cellList(cells) + " [" + cells.length + (cells.length == 1 ? " cell" : " cells")
+                        + "] grown from vertex " + map.format(w) + " on " + f[w] + " of " + m + " estimated paths (radius "
+                        + b.radius() + ", " + b.components() + " obstacle components)";
+                // re-estimate the paths through B with B forbidden
+                int[] through = pathsThrough(cells);
+                estimator.setForbidden(cells, true);
+                int[][] replanned = new int[through.length][];
+                int longer = 0;
+                int cut = 0;
+                for (int i = 0; i < through.length; i++) {
+                    int a = through[i];
+                    replanned[i] = estimator.path(attackerStarts[a], guess[a]);
+                    if (replanned[i] == null) {
+                        cut++;
+                    } else if (replanned[i].length > paths[a].length) {
+                        longer++;
+                    }
+                }
+                String effect = "blocking it lengthens " + longer + " and cuts " + cut + " of the " + through.length
+                        + " estimated paths through it";
+                if (rejectFalse && longer + cut == 0) {
+                    estimator.setForbidden(cells, false);
+                    for (int c : cells) {
+                        tried[c] = true;
+                        vicinityBlocked[c] = true;
+                    }
+                    notes.add("rejected " + what + ": " + effect + " (false bottleneck)");
+                    continue;
+                }
+                if (cells.length > free) {
+                    estimator.setForbidden(cells, false);
+                    notes.add("stop: " + what + " needs " + cells.length + " defenders but only " + free + " are free");
+                    return;
+                }
+                found++;
+                notes.add("bottleneck " + found + ": " + what + "; " + effect);
+                assign(cells);
+                for (int c : cells) {
+                    vicinityBlocked[c] = true;
+                }
+                groups.add(cells.clone());
+                for (int i = 0; i < through.length; i++) {
+                    int a = through[i];
+                    count(paths[a], -1);
+                    paths[a] = replanned[i];
+                    if (paths[a] != null) {
+                        count(paths[a], +1);
+                    }
+                }
+                rebuildCandidates();
+            }
+        }
+
+        /**
+         * Gives B's cells to the nearest free defenders, the pair of smallest static distance first. One
+         * BFS per cell into reused buffers (not the map's cache: the mover caches what it needs itself).
+         */
+        private void assign(int[] cells) {
+            int[] freeDefenders = new int[free];
+            int nf = 0;
+            for (int d = 0; d < n; d++) {
+                if (goals[d] < 0) {
+                    freeDefenders[nf++] = d;
+                }
+            }
+            int[][] dist = new int[cells.length][nf];
+            for (int i = 0; i < cells.length; i++) {
+                DistanceFields.bfs(map, cells[i], field, fieldQueue);
+                for (int j = 0; j < nf; j++) {
+                    dist[i][j] = field[view.defenderStart(freeDefenders[j])];
+                }
+            }
+            boolean[] cellDone = new boolean[cells.length];
+            boolean[] defenderDone = new boolean[nf];
+            for (int k = 0; k < cells.length; k++) {
+                int bestJ = -1;
+                int bestI = -1;
+                for (int j = 0; j < nf; j++) {
+                    if (defenderDone[j]) {
+                        continue;
+                    }
+                    for (int i = 0; i < cells.length; i++) {
+                        // defenders in index order, so on equal distance the lower defender wins, then the lower cell
+                        if (!cellDone[i] && (bestJ < 0 || dist[i][j] < dist[bestI][bestJ]
+                                || (dist[i][j] == dist[bestI][bestJ] && j == bestJ && cells[i] < cells[bestI]))) {
+                            bestJ = j;
+                            bestI = i;
+                        }
+                    }
+                }
+                cellDone[bestI] = true;
+                defenderDone[bestJ] = true;
+                int d = freeDefenders[bestJ];
+                goals[d] = cells[bestI];
+                free--;
+                notes.add("  defender " + d + " at " + map.format(view.defenderStart(d)) + " -> " + map.format(cells[bestI])
+                        + " " + Goals.distanceNote(dist[bestI][bestJ]));
+            }
+        }
+
+        private void leftovers() {
+            boolean[] used = new boolean[map.cells()];
+            for (int g : goals) {
+                if (g >= 0) {
+                    used[g] = true;
+                }
+            }
+            int left = 0;
+            for (int g : goals) {
+                if (g < 0) {
+                    left++;
+                }
+            }
+            if (left == 0) {
+                return;
+            }
+            int[] open = new int[m];
+            int k = 0;
+            for (int t = 0; t < m; t++) {
+                if (!used[view.target(t)]) {
+                    open[k++] = view.target(t);
+                }
+            }
+            notes.add(left + (left == 1 ? " defender is" : " defenders are") + " left over: random targets among the " + k
+                    + " that no defender holds");
+            Goals.shuffle(open, k, rng);
+            int i = 0;
+            for (int d = 0; d < n && i < k; d++) {
+                if (goals[d] < 0) {
+                    goals[d] = open[i++];
+                    used[goals[d]] = true;
+                    notes.add("  defender " + d + " at " + map.format(view.defenderStart(d)) + " -> random target "
+                            + map.format(goals[d]));
+                }
+            }
+            Goals.placeBeyondTargets(view, goals, used, notes);
+        }
+
+        private void flushMisses() {
+            if (misses > 0) {
+                notes.add(misses + (misses == 1 ? " vertex" : " vertices") + " without a bottleneck within radius " + radius
+                        + " skipped, the first " + map.format(firstMiss) + " on " + f[firstMiss] + " estimated paths");
+                misses = 0;
+                firstMiss = -1;
+            }
+        }
+
+        private void count(int[] path, int delta) {
+            for (int c : path) {
+                f[c] += delta;
+            }
+        }
+
+        private int livePaths() {
+            int k = 0;
+            for (int[] p : paths) {
+                if (p != null) {
+                    k++;
+                }
+            }
+            return k;
+        }
+
+        /** Attackers whose estimated path enters a cell of {@code cells}, in index order. */
+        private int[] pathsThrough(int[] cells) {
+            markStamp++;
+            for (int c : cells) {
+                mark[c] = markStamp;
+            }
+            int[] out = new int[m];
+            int k = 0;
+            for (int a = 0; a < m; a++) {
+                int[] p = paths[a];
+                if (p == null) {
+                    continue;
+                }
+                for (int c : p) {
+                    if (mark[c] == markStamp) {
+                        out[k++] = a;
+                        break;
+                    }
+                }
+            }
+            return Arrays.copyOf(out, k);
+        }
+
+        /** Every cell on an estimated path, not yet tried and not forbidden, in candidate order. */
+        private void rebuildCandidates() {
+            markStamp++;
+            int k = 0;
+            for (int[] p : paths) {
+                if (p == null) {
+                    continue;
+                }
+                for (int c : p) {
+                    if (mark[c] != markStamp) {
+                        mark[c] = markStamp;
+                        if (!tried[c] && !estimator.isForbidden(c)) {
+                            if (k == candidates.length) {
+                                candidates = Arrays.copyOf(candidates, Math.max(64, 2 * k));
+                            }
+                            candidates[k++] = c;
+                        }
+                    }
+                }
+            }
+            candidateCount = k;
+            next = 0;
+            IntSort.sort(candidates, k, (a, b) -> {
+                if (f[a] != f[b]) {
+                    return f[a] > f[b] ? -1 : 1;
+                }
+                int byDistance = Long.compare(centroidDistance(a), centroidDistance(b));
+                return byDistance != 0 ? byDistance : Integer.compare(a, b);
+            });
+        }
+
+        /** Squared distance to the defenders' centroid, times n^2 so that it is an exact integer. */
+        private long centroidDistance(int c) {
+            long dx = (long) n * map.x(c) - sumX;
+            long dy = (long) n * map.y(c) - sumY;
+            return dx * dx + dy * dy;
+        }
+
+        private int nextCandidate() {
+            while (next < candidateCount) {
+                int c = candidates[next++];
+                if (!tried[c] && f[c] > 0 && !estimator.isForbidden(c)) {
+                    return c;
+                }
+            }
+            return -1;
+        }
+
+        private String cellList(int[] cells) {
+            StringBuilder sb = new StringBuilder();
+            for (int i = 0; i < cells.length; i++) {
+                if (i > 0) {
+                    sb.append(' ');
+                }
+                sb.append(map.format(cells[i]));
+            }
+            return sb.toString();
+        }
+    }
+}
