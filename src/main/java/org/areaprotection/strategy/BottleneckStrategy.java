@@ -185,13 +185,13 @@ final class BottleneckStrategy implements Strategy {
                 int w = nextCandidate();
                 if (w < 0) {
                     flushMisses();
-                    notes.add(livePaths() == 0 ? "stop: every estimated path is cut"
+                    notes.add(m == 0 ? "stop: there are no attackers" : livePaths() == 0 ? "stop: every estimated path is cut"
                             : "stop: no vertex on the estimated paths is left to try");
                     return;
                 }
-                tried[w] = true;
                 Vicinity.Found b = vicinity.search(w, vicinityBlocked, f, m);
                 if (b == null) {
+                    tried[w] = true;
                     if (stopAtFirstMiss) {
                         flushMisses();
                         notes.add("stop: no bottleneck within radius " + radius + " of vertex " + map.format(w) + " on "
@@ -223,10 +223,12 @@ final class BottleneckStrategy implements Strategy {
                         longer++;
                     }
                 }
-                String effect = "blocking it lengthens " + longer + " and cuts " + cut + " of the " + through.length
-                        + " estimated paths through it";
+                String effect = through.length == 0 ? "no estimated path goes through it"
+                        : "blocking it lengthens " + longer + " and cuts " + cut + " of the " + through.length
+                                + " estimated paths through it";
                 if (rejectFalse && longer + cut == 0) {
                     estimator.setForbidden(cells, false);
+                    tried[w] = true;
                     for (int c : cells) {
                         tried[c] = true;
                         vicinityBlocked[c] = true;
@@ -239,6 +241,7 @@ final class BottleneckStrategy implements Strategy {
                     notes.add("stop: " + what + " needs " + cells.length + " defenders but only " + free + " are free");
                     return;
                 }
+                // w stays a candidate: with B now wall, its vicinity may show the next gap
                 found++;
                 notes.add("bottleneck " + found + ": " + what + "; " + effect);
                 assign(cells);
