@@ -28,7 +28,10 @@ import org.areaprotection.grid.GridMap;
  *     them changes nothing for the attackers, so they may as well be wall).</li>
  * <li>If B needs more defenders than are free, the loop ends. Otherwise B's cells go to the nearest free
  *     defenders (repeatedly the pair of smallest static distance; ties to the lower defender, then the
- *     lower cell), B joins F, the re-estimated paths replace the old ones, and the loop repeats.</li>
+ *     lower cell), B joins F (and counts as wall in later vicinity searches), the re-estimated paths
+ *     replace the old ones, and the loop repeats; w stays a candidate, since with B closed its vicinity
+ *     may show the next gap. The loop also ends when every defender has a goal or no candidate is
+ *     left.</li>
  * <li>Defenders still free get distinct random targets among those no defender holds yet; any beyond
  *     those go to the free cells nearest the targets.</li>
  * </ol>
@@ -40,6 +43,9 @@ import org.areaprotection.grid.GridMap;
  * <p>The allocation's groups are the accepted bottlenecks (cells in path order); its explanation lists
  * every bottleneck accepted and rejected, the vertices skipped, why the loop ended and where the leftover
  * defenders went. A pure function of (view, parameters, generator).
+ *
+ * <p>Cost: one bidirectional BFS per attacker at the start, then one per path through each tested B;
+ * O(R^2) per vicinity search; no distance field of the map's cache is read or filled.
  */
 final class BottleneckStrategy implements Strategy {
     static final String NAME = "bottleneck";
