@@ -33,6 +33,15 @@
       <resource>
         <directory>src/main/resources</directory>
       </resource>
+      <!-- scenarios and the project's maps ship inside the jar, so `paper` runs from the jar alone -->
+      <resource>
+        <directory>${project.basedir}</directory>
+        <targetPath>area-protection</targetPath>
+        <includes>
+          <include>scenarios/*.scenario</include>
+          <include>maps/*.map</include>
+        </includes>
+      </resource>
     </resources>
     <plugins>
       <plugin>

@@ -21,7 +21,9 @@ public final class Main {
     static Map<String, Command> commands() {
         Map<String, Command> m = new LinkedHashMap<>();
         for (Command c : List.<Command>of(
+                new PaperCommand(),
                 new RunCommand(),
+                new ExperimentCommand(),
                 new MergeCommand(),
                 new BenchCommand(),
                 new ReplayCommand())) {

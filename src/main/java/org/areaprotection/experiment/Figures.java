@@ -1,0 +1,100 @@
+package org.areaprotection.experiment;
+
+import java.util.ArrayList;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.TreeMap;
+import org.areaprotection.render.LineChart;
+
+/** The paper's figures from result rows: the empty-map sweeps and the single-instance curve. */
+public final class Figures {
+    private Figures() {
+    }
+
+    /** The distance D of a sweep placement label {@code name@D}, or -1. */
+    static int distanceOf(String placementLabel) {
+        int at = placementLabel.lastIndexOf('@');
+        if (at < 0) {
+            return -1;
+        }
+        try {
+            return Integer.parseInt(placementLabel.substring(at + 1));
+        } catch (NumberFormatException e) {
+            return -1;
+        }
+    }
+
+    /**
+     * Mean arrivals against the sweep distance, one line per strategy (in {@code strategies} order),
+     * with a band of one standard deviation.
+     */
+    public static String sweep(List<ResultsCsv.Row> rows, List<String> strategies, String title, String xLabel) {
+        LineChart chart = new LineChart(title, xLabel, "attackers arrived (mean over seeds)");
+        for (String s : strategies) {
+            TreeMap<Integer, List<Integer>> byDistance = new TreeMap<>();
+            for (ResultsCsv.Row r : rows) {
+                int d = distanceOf(r.field(1));
+                if (d >= 0 && r.field(5).equals(s)) {
+                    byDistance.computeIfAbsent(d, k -> new ArrayList<>()).add(r.arrived());
+                }
+            }
+            if (byDistance.isEmpty()) {
+                continue;
+            }
+            double[] x = new double[byDistance.size()];
+            double[] y = new double[x.length];
+            double[] e = new double[x.length];
+            int i = 0;
+            for (Map.Entry<Integer, List<Integer>> en : byDistance.entrySet()) {
+                CellStats c = CellStats.of(en.getValue());
+                x[i] = en.getKey();
+                y[i] = c.mean();
+                e[i] = c.sd();
+                i++;
+            }
+            chart.add(new LineChart.Series(s, x, y, e));
+        }
+        return chart.yRange(0, 100).toSvg();
+    }
+
+    /** Arrived attackers against time, one line per strategy, from each row's arrival steps (mean over rows). */
+    public static String overTime(List<ResultsCsv.Row> rows, List<String> strategies, String title) {
+        LineChart chart = new LineChart(title, "step", "attackers arrived");
+        Map<String, List<ResultsCsv.Row>> byStrategy = new LinkedHashMap<>();
+        for (String s : strategies) {
+            for (ResultsCsv.Row r : rows) {
+                if (r.field(5).equals(s)) {
+                    byStrategy.computeIfAbsent(s, k -> new ArrayList<>()).add(r);
+                }
+            }
+        }
+        int maxAttackers = 1;
+        for (Map.Entry<String, List<ResultsCsv.Row>> en : byStrategy.entrySet()) {
+            int steps = Integer.parseInt(en.getValue().get(0).field(7));
+            double[] x = new double[steps + 1];
+            double[] y = new double[steps + 1];
+            for (ResultsCsv.Row r : en.getValue()) {
+                maxAttackers = Math.max(maxAttackers, Integer.parseInt(r.field(3)));
+                String arrivals = r.field(13).trim();
+                int[] count = new int[steps + 2];
+                if (!arrivals.isEmpty()) {
+                    for (String a : arrivals.split(" ")) {
+                        count[Integer.parseInt(a)]++;
+                    }
+                }
+                int running = 0;
+                for (int t = 0; t <= steps; t++) {
+                    running += count[t];
+                    y[t] += running;
+                }
+            }
+            for (int t = 0; t <= steps; t++) {
+                x[t] = t;
+                y[t] /= en.getValue().size();
+            }
+            chart.add(new LineChart.Series(en.getKey(), x, y, null));
+        }
+        return chart.yRange(0, maxAttackers).toSvg();
+    }
+}

@@ -1,0 +1,236 @@
+package org.areaprotection.experiment;
+
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Locale;
+import java.util.Map;
+import java.util.Optional;
+import java.util.TreeMap;
+
+/**
+ * Checks the paper's qualitative findings (SPEC §7) against our numbers and writes the verdicts, with
+ * the figures behind each and, where a finding does not hold, the likely reasons.
+ */
+final class Findings {
+    private static final List<String> MAPS = List.of("orthogonal-rooms", "ruins", "waterfront", "dark-forest");
+    private static final List<String> PLACEMENTS = List.of("overlap", "separated");
+    private static final List<String> RATIOS = List.of("1:1", "1:2", "1:10");
+
+    private Findings() {
+    }
+
+    private static String verdict(int hits, int of, double needed) {
+        if (of == 0) {
+            return "not measured";
+        }
+        double share = (double) hits / of;
+        return share >= needed ? "**reproduced**" : share >= needed / 2 ? "**partly reproduced**" : "**not reproduced**";
+    }
+
+    /** Per sweep distance: the strategy means. */
+    private static TreeMap<Integer, Map<String, Double>> sweepMeans(List<ResultsCsv.Row> rows) {
+        TreeMap<Integer, Map<String, List<Integer>>> raw = new TreeMap<>();
+        for (ResultsCsv.Row r : rows) {
+            int d = Figures.distanceOf(r.field(1));
+            if (d >= 0) {
+                raw.computeIfAbsent(d, k -> new TreeMap<>()).computeIfAbsent(r.field(5), k -> new ArrayList<>()).add(r.arrived());
+            }
+        }
+        TreeMap<Integer, Map<String, Double>> out = new TreeMap<>();
+        raw.forEach((d, m) -> {
+            Map<String, Double> means = new TreeMap<>();
+            m.forEach((s, v) -> means.put(s, CellStats.of(v).mean()));
+            out.put(d, means);
+        });
+        return out;
+    }
+
+    static String markdown(Map<String, CellStats> stats, List<ResultsCsv.Row> side, List<ResultsCsv.Row> opposite, PaperTables paper,
+            List<String> strategies) {
+        StringBuilder sb = new StringBuilder("## Agreement with the paper's findings\n\n");
+        sb.append("Each finding of the paper (SPEC §7), checked on our numbers by the `paper` command itself.\n\n");
+
+        // 1 and 2: the empty map
+        int randomWorst = 0;
+        int greedyBeatsStrict = 0;
+        int distances = 0;
+        for (List<ResultsCsv.Row> rows : List.of(side, opposite)) {
+            for (Map<String, Double> means : sweepMeans(rows).values()) {
+                Double r = means.get("random");
+                Double g = means.get("greedy");
+                Double s = means.get("strict-greedy");
+                if (r == null || g == null || s == null) {
+                    continue;
+                }
+                distances++;
+                if (r >= Math.max(g, s)) {
+                    randomWorst++;
+                }
+                if (g <= s) {
+                    greedyBeatsStrict++;
+                }
+            }
+        }
+        sb.append("1. *Random is worst on the empty map*: ").append(verdict(randomWorst, distances, 0.75)).append(String.format(Locale.ROOT,
+                ". Random let in the most attackers (ties counted) at %d of the %d sweep distances of the two empty-map figures.%n", randomWorst, distances));
+        sb.append("2. *Greedy usually beats strict greedy*: ").append(verdict(greedyBeatsStrict, distances, 0.5)).append(String.format(Locale.ROOT,
+                ". Greedy let in no more attackers than strict greedy at %d of %d distances.%n", greedyBeatsStrict, distances));
+
+        // 3: SIM far ahead on orthogonal rooms and ruins
+        int simBest = 0;
+        int houseCells = 0;
+        double margin = 0;
+        for (String map : List.of("orthogonal-rooms", "ruins")) {
+            for (String p : PLACEMENTS) {
+                for (String r : RATIOS) {
+                    CellStats sim = stats.get(CellStats.cellKey(map, p, r, "bottleneck"));
+                    double bestSimple = bestOf(stats, map, p, r, List.of("random", "greedy"));
+                    if (sim == null || Double.isNaN(bestSimple)) {
+                        continue;
+                    }
+                    houseCells++;
+                    if (sim.mean() < bestSimple) {
+                        simBest++;
+                    }
+                    margin += bestSimple - sim.mean();
+                }
+            }
+        }
+        sb.append("3. *Bottleneck simulation is far ahead on orthogonal rooms and ruins*: ").append(verdict(simBest, houseCells, 0.9))
+                .append(String.format(Locale.ROOT, ". It beat the better of random and greedy in %d of %d cells, by %.1f attackers on average (the paper: 12 of 12).%n",
+                        simBest, houseCells, houseCells == 0 ? 0 : margin / houseCells));
+
+        // 4: dark forest, SIM loses at 1:1 and in the separated placement
+        int simLoses = 0;
+        int dfCells = 0;
+        for (String[] cell : new String[][] {{"overlap", "1:1"}, {"separated", "1:1"}, {"separated", "1:2"}, {"separated", "1:10"}}) {
+            CellStats sim = stats.get(CellStats.cellKey("dark-forest", cell[0], cell[1], "bottleneck"));
+            double bestSimple = bestOf(stats, "dark-forest", cell[0], cell[1], List.of("random", "greedy"));
+            if (sim == null || Double.isNaN(bestSimple)) {
+                continue;
+            }
+            dfCells++;
+            if (sim.mean() > bestSimple) {
+                simLoses++;
+            }
+        }
+        sb.append("4. *On dark forest, bottleneck simulation loses at 1:1 and in the separated placement*: ").append(verdict(simLoses, dfCells, 0.75))
+                .append(String.format(Locale.ROOT, ". It let in more attackers than the better of random and greedy in %d of those %d cells.%n", simLoses, dfCells));
+
+        // 5: which strategy is best per cell, ours against the paper's
+        int agree = 0;
+        int cells = 0;
+        StringBuilder lines = new StringBuilder();
+        for (String map : MAPS) {
+            for (String p : PLACEMENTS) {
+                for (String r : RATIOS) {
+                    String ours = argBest(stats, map, p, r);
+                    String theirs = paperBest(paper, map, p, r);
+                    if (ours == null || theirs == null) {
+                        continue;
+                    }
+                    cells++;
+                    if (ours.equals(theirs)) {
+                        agree++;
+                    }
+                }
+            }
+        }
+        sb.append(String.format(Locale.ROOT, "5. *The best of random, greedy and bottleneck per cell*: ours matches the paper's in %d of %d cells.%n", agree, cells));
+        sb.append(lines);
+
+        // Beyond the paper
+        for (String extra : List.of("min-cut", "multi-stage")) {
+            if (!strategies.contains(extra)) {
+                continue;
+            }
+            int atLeast = 0;
+            int n = 0;
+            double sumOurs = 0;
+            double sumBest = 0;
+            for (String map : MAPS) {
+                for (String p : PLACEMENTS) {
+                    for (String r : RATIOS) {
+                        CellStats c = stats.get(CellStats.cellKey(map, p, r, extra));
+                        double best = bestOf(stats, map, p, r, List.of("random", "greedy", "bottleneck"));
+                        if (c == null || Double.isNaN(best)) {
+                            continue;
+                        }
+                        n++;
+                        if (c.mean() <= best) {
+                            atLeast++;
+                        }
+                        sumOurs += c.mean();
+                        sumBest += best;
+                    }
+                }
+            }
+            sb.append(String.format(Locale.ROOT,
+                    "%n*Beyond the paper*: `%s` is at least as good as the best of random, greedy and bottleneck in %d of %d cells; mean arrivals %.1f against %.1f for the best paper strategy per cell.%n",
+                    extra, atLeast, n, n == 0 ? 0 : sumOurs / n, n == 0 ? 0 : sumBest / n));
+        }
+
+        sb.append("""
+
+                ### Why our numbers differ from the paper's
+
+                - **Maps.** The paper did not publish orthogonal rooms and ruins; ours are our own drawings after its
+                  description (see `maps/README.md`), so door widths, room sizes and trip lengths differ. Its waterfront
+                  map could not be identified; ours is a crop of MovingAI *mysticisles*, a substitute. Our dark forest is
+                  a crop of the MovingAI file of about the paper's size, not necessarily the paper's window.
+                - **Rectangles and seeds.** The paper does not give its rectangles (except what its prototype shows) or its
+                  random draws; ours are in `scenarios/`. With 10 seeds per cell the standard deviations above show how
+                  much a single cell can move.
+                - **Semantics the paper leaves open**, settled in SPEC and in README's model notes: both teams plan with
+                  the other team as obstacles and their own ignored, an attacker with no path waits where it stands,
+                  local repair after `move.repairAfter` phases, contested cells by a seeded draw. Small changes here move
+                  the numbers of crowded instances by several attackers.
+                - **Bottleneck simulation details**: the vicinity radius, counting the map border as blocked, and the
+                  false-bottleneck test are parameters (README, "Strategies"); the paper's exact constants are unknown.
+                """);
+        return sb.toString();
+    }
+
+    private static double bestOf(Map<String, CellStats> stats, String map, String p, String r, List<String> strategies) {
+        double best = Double.NaN;
+        for (String s : strategies) {
+            CellStats c = stats.get(CellStats.cellKey(map, p, r, s));
+            if (c != null && (Double.isNaN(best) || c.mean() < best)) {
+                best = c.mean();
+            }
+        }
+        return best;
+    }
+
+    private static String argBest(Map<String, CellStats> stats, String map, String p, String r) {
+        String best = null;
+        double value = Double.POSITIVE_INFINITY;
+        for (String s : List.of("random", "greedy", "bottleneck")) {
+            CellStats c = stats.get(CellStats.cellKey(map, p, r, s));
+            if (c == null) {
+                return null;
+            }
+            if (c.mean() < value) {
+                value = c.mean();
+                best = s;
+            }
+        }
+        return best;
+    }
+
+    private static String paperBest(PaperTables paper, String map, String p, String r) {
+        String best = null;
+        double value = Double.POSITIVE_INFINITY;
+        for (String s : List.of("random", "greedy", "bottleneck")) {
+            Optional<Double> v = paper.value(map, p, r, s);
+            if (v.isEmpty()) {
+                return null;
+            }
+            if (v.get() < value) {
+                value = v.get();
+                best = s;
+            }
+        }
+        return best;
+    }
+}

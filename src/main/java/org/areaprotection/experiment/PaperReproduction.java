@@ -1,0 +1,143 @@
+package org.areaprotection.experiment;
+
+import java.io.IOException;
+import java.io.PrintStream;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.LinkedHashSet;
+import java.util.List;
+import java.util.Locale;
+import java.util.Map;
+import java.util.Objects;
+import java.util.Set;
+import org.areaprotection.InputException;
+import org.areaprotection.Params;
+import org.areaprotection.scenario.Scenario;
+import org.areaprotection.sim.PlanFile;
+
+/**
+ * The project's main job: runs the paper's matrix, the two empty-map sweeps and the single
+ * orthogonal-rooms instance, then writes into the output folder each experiment's {@code runs.csv},
+ * the four tables beside the paper's numbers ({@code tables.md}), the figures ({@code figures/*.svg})
+ * and an index page ({@code README.md}) that shows them and checks the paper's findings.
+ */
+public final class PaperReproduction {
+    /** The experiments, by the scenario names the shipped files use. */
+    public static final String MATRIX = "paper";
+    public static final String SIDE_BY_SIDE = "empty-side-by-side";
+    public static final String OPPOSITE = "empty-opposite";
+    public static final String SINGLE = "single-orthogonal-rooms";
+    public static final List<String> SCENARIOS = List.of(MATRIX, SIDE_BY_SIDE, OPPOSITE, SINGLE);
+    private static final List<String> MAPS = List.of("orthogonal-rooms", "ruins", "waterfront", "dark-forest");
+    private static final List<String> STRATEGY_ORDER = List.of("random", "greedy", "strict-greedy", "bottleneck", "min-cut", "multi-stage");
+
+    private PaperReproduction() {
+    }
+
+    /**
+     * Runs everything and writes the results.
+     *
+     * @param scenarios the four scenarios, keyed by {@link #SCENARIOS} names
+     * @param resume    keep finished rows of an interrupted earlier call
+     * @return wall time in seconds
+     */
+    public static double run(Map<String, Scenario> scenarios, Path out, int threads, boolean resume, PrintStream log,
+            boolean terminal) throws InterruptedException {
+        Objects.requireNonNull(scenarios, "scenarios");
+        for (String name : SCENARIOS) {
+            if (!scenarios.containsKey(name)) {
+                throw new InputException("missing scenario " + name);
+            }
+        }
+        long t0 = System.nanoTime();
+        List<Job> all = new ArrayList<>();
+        for (String name : SCENARIOS) {
+            all.addAll(ScenarioJobs.of(scenarios.get(name), List.of(), Params.empty()));
+        }
+        Progress progress = new Progress("paper", all.size(), log, terminal);
+        for (String name : SCENARIOS) {
+            Path dir = out.resolve(name);
+            Path csv = dir.resolve(ExperimentRunner.RUNS_FILE);
+            try {
+                if (!resume) {
+                    Files.deleteIfExists(csv);
+                }
+            } catch (IOException e) {
+                throw new InputException(csv + ": cannot replace (" + e.getMessage() + ")");
+            }
+            ExperimentRunner.run(ScenarioJobs.of(scenarios.get(name), List.of(), Params.empty()), dir,
+                    new ExperimentRunner.Options(threads, true, 1, 1), progress);
+        }
+        progress.finish();
+        double seconds = (System.nanoTime() - t0) / 1e9;
+        writeReport(scenarios, out, seconds, threads);
+        return seconds;
+    }
+
+    /** Writes tables, figures and the index page from the runs.csv files already in {@code out}. */
+    public static void writeReport(Map<String, Scenario> scenarios, Path out, double seconds, int threads) {
+        List<ResultsCsv.Row> matrix = ResultsCsv.read(out.resolve(MATRIX).resolve(ExperimentRunner.RUNS_FILE));
+        List<ResultsCsv.Row> side = ResultsCsv.read(out.resolve(SIDE_BY_SIDE).resolve(ExperimentRunner.RUNS_FILE));
+        List<ResultsCsv.Row> opposite = ResultsCsv.read(out.resolve(OPPOSITE).resolve(ExperimentRunner.RUNS_FILE));
+        List<ResultsCsv.Row> single = ResultsCsv.read(out.resolve(SINGLE).resolve(ExperimentRunner.RUNS_FILE));
+        PaperTables paper = PaperTables.load();
+        Map<String, CellStats> stats = CellStats.byCell(matrix);
+        List<String> matrixStrategies = ordered(matrix);
+
+        StringBuilder tables = new StringBuilder("# The paper's Tables 1-4 beside ours\n\n");
+        tables.append("Mean ± standard deviation of attackers (of 100) that reached their targets within 150 steps over 10 seeds; ")
+                .append("lower is better for the defenders; the best of each row in bold. `paper RND/GRD/SIM` are the paper's means.\n\n");
+        for (String map : MAPS) {
+            tables.append("## ").append(Tables.title(map)).append("\n\n");
+            tables.append(Tables.markdown(map, List.of("overlap", "separated"), List.of("1:1", "1:2", "1:10"), matrixStrategies, stats, paper));
+            tables.append('\n');
+        }
+        PlanFile.writeAtomically(out.resolve("tables.md"), tables.toString());
+
+        Path fig = out.resolve("figures");
+        PlanFile.writeAtomically(fig.resolve("empty-side-by-side.svg"), Figures.sweep(side, ordered(side),
+                "Empty map, teams side by side", "distance the target area has moved (cells)"));
+        PlanFile.writeAtomically(fig.resolve("empty-opposite.svg"), Figures.sweep(opposite, ordered(opposite),
+                "Empty map, teams on opposite sides", "distance of each team from the central target area (cells)"));
+        PlanFile.writeAtomically(fig.resolve("single-orthogonal-rooms.svg"), Figures.overTime(single, ordered(single),
+                "One instance on orthogonal rooms (overlap)"));
+
+        StringBuilder readme = new StringBuilder();
+        readme.append("# Results: the paper reproduced\n\n");
+        readme.append("Written by `java -jar target/area-protection.jar paper` (do not edit by hand: it is regenerated). ")
+                .append(String.format(Locale.ROOT, "The last full run took **%.1f s** of wall time with %d worker threads on a machine with %d cores (%s, Java %s).%n%n",
+                        seconds, threads, Runtime.getRuntime().availableProcessors(), System.getProperty("os.arch"), System.getProperty("java.version")));
+        readme.append("Maps: our own drawings of *orthogonal rooms* and *ruins*, a crop of MovingAI *darkforest* for *dark forest*, ")
+                .append("and a crop of MovingAI *mysticisles* as a **substitute** for *waterfront*, whose file could not be identified ")
+                .append("(see [maps/README.md](../maps/README.md)). Scenarios: [scenarios/](../scenarios/).\n\n");
+        readme.append("| experiment | runs | file |\n|---|---:|---|\n");
+        readme.append("| the paper's matrix (Tables 1-4) | ").append(matrix.size()).append(" | [paper/runs.csv](paper/runs.csv) |\n");
+        readme.append("| empty map, teams side by side | ").append(side.size()).append(" | [empty-side-by-side/runs.csv](empty-side-by-side/runs.csv) |\n");
+        readme.append("| empty map, teams opposite | ").append(opposite.size()).append(" | [empty-opposite/runs.csv](empty-opposite/runs.csv) |\n");
+        readme.append("| one orthogonal-rooms instance | ").append(single.size()).append(" | [single-orthogonal-rooms/runs.csv](single-orthogonal-rooms/runs.csv) |\n\n");
+        readme.append("## Figures\n\n");
+        readme.append("![Empty map, teams side by side](figures/empty-side-by-side.svg)\n\n");
+        readme.append("![Empty map, teams opposite](figures/empty-opposite.svg)\n\n");
+        readme.append("![One instance on orthogonal rooms](figures/single-orthogonal-rooms.svg)\n\n");
+        readme.append(tables.toString().replaceFirst("# The paper's Tables 1-4 beside ours", "## Tables 1-4 beside the paper's").replace("\n## ", "\n### "));
+        readme.append(Findings.markdown(stats, side, opposite, paper, matrixStrategies));
+        PlanFile.writeAtomically(out.resolve("README.md"), readme.toString());
+    }
+
+    /** Strategies present in the rows, in the project's usual column order. */
+    static List<String> ordered(List<ResultsCsv.Row> rows) {
+        Set<String> present = new LinkedHashSet<>();
+        for (ResultsCsv.Row r : rows) {
+            present.add(r.field(5));
+        }
+        List<String> out = new ArrayList<>();
+        for (String s : STRATEGY_ORDER) {
+            if (present.remove(s)) {
+                out.add(s);
+            }
+        }
+        out.addAll(present);
+        return out;
+    }
+}

@@ -1,0 +1,41 @@
+package org.areaprotection.experiment;
+
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Objects;
+import org.areaprotection.Params;
+import org.areaprotection.scenario.Cell;
+import org.areaprotection.scenario.Scenario;
+import org.areaprotection.strategy.Strategies;
+
+/** The jobs of a scenario: every cell x seed x strategy, in that nesting order. */
+public final class ScenarioJobs {
+    private ScenarioJobs() {
+    }
+
+    /**
+     * @param strategies the strategies to run; empty means the scenario's own list
+     * @param extra      parameters given on the command line, on top of the scenario's
+     */
+    public static List<Job> of(Scenario scenario, List<String> strategies, Params extra) {
+        Objects.requireNonNull(scenario, "scenario");
+        List<String> names = strategies.isEmpty() ? scenario.strategies() : strategies;
+        Params params = scenario.params();
+        for (var e : extra.asMap().entrySet()) {
+            params = params.with(e.getKey(), e.getValue());
+        }
+        for (String s : names) {
+            Strategies.create(s, params); // unknown names and parameters fail here, before any run
+        }
+        List<Job> jobs = new ArrayList<>();
+        for (Cell cell : scenario.cells()) {
+            for (long seed : scenario.seeds()) {
+                for (String s : names) {
+                    jobs.add(new Job(cell.mapName(), cell.placementLabel(), cell.ratio().toString(), cell.attackers(),
+                            cell.defenders(), s, seed, cell.steps(), params, cell::instance));
+                }
+            }
+        }
+        return jobs;
+    }
+}
