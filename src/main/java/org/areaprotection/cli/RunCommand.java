@@ -9,6 +9,8 @@ import org.areaprotection.InputException;
 import org.areaprotection.Params;
 import org.areaprotection.grid.GridMap;
 import org.areaprotection.grid.Rect;
+import org.areaprotection.scenario.Cell;
+import org.areaprotection.scenario.Scenario;
 import org.areaprotection.sim.Instance;
 import org.areaprotection.sim.InstanceGenerator;
 import org.areaprotection.sim.PlanFile;
@@ -53,7 +55,13 @@ final class RunCommand implements Command {
                   --param KEY=VALUE      a parameter, repeatable; %s
                   --plan-out FILE        write the whole run as a plan file (SPEC section 8)
                   --verbose              also print timings: allocation and the simulation itself
-                """.formatted(String.join(", ", Strategies.names()), Strategies.defaultName(), paramHelp());
+
+                or one cell of a scenario file (README, "Maps and scenarios") instead of --map, the counts,
+                the areas and --steps; --seed defaults to the scenario's first seed, and its param lines
+                apply under any --param:
+                  run --scenario FILE [--map-name NAME] [--placement P] [--ratio D:A] [--seed S] ...
+                """.formatted(String.join(", ", Strategies.names()), Strategies.defaultName(), paramHelp())
+                + ScenarioFlags.HELP;
     }
 
     private static String paramHelp() {
@@ -73,25 +81,39 @@ final class RunCommand implements Command {
                 .option("--map").option("--attackers").option("--defenders")
                 .option("--attacker-area").option("--defender-area").option("--target-area")
                 .option("--steps").option("--seed").option("--strategy").option("--param")
-                .option("--plan-out").flag("--verbose")
-                .parse(argList);
+                .option("--plan-out").flag("--verbose");
+        ScenarioFlags.declare(args).parse(argList);
         if (!args.positional().isEmpty()) {
             throw new InputException("unexpected argument '" + args.positional().get(0) + "' (see: run --help)");
         }
-        GridMap map = GridMap.load(Path.of(args.require("--map")));
-        int attackers = args.getInt("--attackers", 100, 0);
-        int defenders = args.getInt("--defenders", 100, 0);
-        int steps = args.getInt("--steps", 150, 0);
-        long seed = args.getLong("--seed", 1);
-        Rect whole = new Rect(0, 0, map.width() - 1, map.height() - 1);
-        Rect attackerArea = area(args, "--attacker-area", whole, map);
-        Rect defenderArea = area(args, "--defender-area", attackerArea, map);
-        Rect targetArea = area(args, "--target-area", whole, map);
+        ScenarioFlags.checkCombination(args, List.of("--map", "--attackers", "--defenders", "--attacker-area",
+                "--defender-area", "--target-area", "--steps"));
+        GridMap map;
+        long seed;
         Params params = params(args);
+        Instance instance;
+        if (args.has(ScenarioFlags.SCENARIO)) {
+            Scenario scenario = ScenarioFlags.scenario(args);
+            Cell cell = ScenarioFlags.cell(args, scenario);
+            map = cell.map();
+            seed = args.getLong("--seed", scenario.seeds()[0]);
+            params = ScenarioFlags.params(scenario, params);
+            out.println("cell " + cell);
+            instance = cell.instance(seed);
+        } else {
+            map = GridMap.load(Path.of(args.require("--map")));
+            int attackers = args.getInt("--attackers", 100, 0);
+            int defenders = args.getInt("--defenders", 100, 0);
+            int steps = args.getInt("--steps", 150, 0);
+            seed = args.getLong("--seed", 1);
+            Rect whole = new Rect(0, 0, map.width() - 1, map.height() - 1);
+            Rect attackerArea = area(args, "--attacker-area", whole, map);
+            Rect defenderArea = area(args, "--defender-area", attackerArea, map);
+            Rect targetArea = area(args, "--target-area", whole, map);
+            instance = InstanceGenerator.generate(map, new Placement(attackerArea, defenderArea, targetArea),
+                    attackers, defenders, steps, seed);
+        }
         Strategy strategy = Strategies.create(args.get("--strategy", Strategies.defaultName()), params);
-
-        Instance instance = InstanceGenerator.generate(map, new Placement(attackerArea, defenderArea, targetArea),
-                attackers, defenders, steps, seed);
         boolean record = args.has("--plan-out");
         RunResult result = new Simulation(instance, strategy, seed).params(params).recording(record).run();
         if (record) {
