@@ -21,7 +21,8 @@ public final class Main {
     static Map<String, Command> commands() {
         Map<String, Command> m = new LinkedHashMap<>();
         for (Command c : List.<Command>of(
-                new RunCommand())) {
+                new RunCommand(),
+                new RenderCommand())) {
             m.put(c.name(), c);
         }
         return m;

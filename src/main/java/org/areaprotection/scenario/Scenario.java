@@ -63,12 +63,13 @@ public final class Scenario {
     private final Params params;
     private final List<String> mapNames;
     private final Map<String, GridMap> maps;
+    private final Map<String, String> mapFiles;
     private final List<String> placements;
     private final List<Cell> cells;
 
     Scenario(String source, String name, String description, int attackers, int steps, long[] seeds, List<Ratio> ratios,
             List<String> strategies, String strategiesWhere, Params params, List<String> mapNames, Map<String, GridMap> maps,
-            List<String> placements, List<Cell> cells) {
+            Map<String, String> mapFiles, List<String> placements, List<Cell> cells) {
         this.source = source;
         this.name = name;
         this.description = description;
@@ -81,6 +82,7 @@ public final class Scenario {
         this.params = params;
         this.mapNames = List.copyOf(mapNames);
         this.maps = Map.copyOf(maps);
+        this.mapFiles = Map.copyOf(mapFiles);
         this.placements = List.copyOf(placements);
         this.cells = List.copyOf(cells);
     }
@@ -186,6 +188,17 @@ public final class Scenario {
             throw new InputException(source + ": no map '" + mapName + "' (maps: " + String.join(", ", mapNames) + ")");
         }
         return m;
+    }
+
+    /**
+     * The path on the {@code map.NAME.file} line, as written (relative to the scenario file's folder for
+     * {@link #load}).
+     *
+     * @throws InputException for a name not in {@link #mapNames()}
+     */
+    public String mapFile(String mapName) {
+        map(mapName);
+        return mapFiles.get(mapName);
     }
 
     /** Placement names in the order of the {@code placements} line (sweeps without distance). */

@@ -91,6 +91,7 @@ final class ScenarioParser {
         }
 
         Map<String, GridMap> maps = new HashMap<>();
+        Map<String, String> mapFiles = new HashMap<>();
         List<Cell> cells = new ArrayList<>();
         for (String m : mapNames) {
             Line fileLine = lines.get("map." + m + ".file");
@@ -99,6 +100,7 @@ final class ScenarioParser {
             }
             GridMap map = mapSource.load(fileLine.value(), where(fileLine));
             maps.put(m, map);
+            mapFiles.put(m, fileLine.value());
             for (String p : placements) {
                 Line[] rectLines = new Line[3];
                 Rect[] rects = new Rect[3];
@@ -132,7 +134,7 @@ final class ScenarioParser {
         String name = nameLine != null ? nameLine.value() : defaultName();
         Line descLine = lines.get("description");
         return new Scenario(source, name, descLine == null ? "" : descLine.value(), attackers, steps, seeds, ratios,
-                strategies, where(strategyLine), params, mapNames, maps, placements, cells);
+                strategies, where(strategyLine), params, mapNames, maps, mapFiles, placements, cells);
     }
 
     private void readLines() {
