@@ -26,7 +26,8 @@ public final class Main {
                 new ExperimentCommand(),
                 new MergeCommand(),
                 new BenchCommand(),
-                new ReplayCommand())) {
+                new ReplayCommand(),
+                new RenderCommand())) {
             m.put(c.name(), c);
         }
         return m;

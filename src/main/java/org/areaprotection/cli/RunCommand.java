@@ -10,6 +10,8 @@ import org.areaprotection.Params;
 import org.areaprotection.grid.GridMap;
 import org.areaprotection.grid.Rect;
 import org.areaprotection.render.RunScene;
+import org.areaprotection.scenario.Cell;
+import org.areaprotection.scenario.Scenario;
 import org.areaprotection.sim.Instance;
 import org.areaprotection.sim.InstanceGenerator;
 import org.areaprotection.sim.PlanFile;
@@ -56,8 +58,13 @@ final class RunCommand implements Command {
                   --plan-out FILE        write the whole run as a plan file (SPEC section 8)
                   --verbose              also print timings: allocation and the simulation itself
                   --explain              print how the strategy chose the defenders' goals
+
+                or one cell of a scenario file (README, "Maps and scenarios") instead of --map, the counts,
+                the areas and --steps; --seed defaults to the scenario's first seed, and its param lines
+                apply under any --param:
+                  run --scenario FILE [--map-name NAME] [--placement P] [--ratio D:A] [--seed S] ...
                 """.formatted(String.join(", ", Strategies.names()), Strategies.defaultName(), paramHelp())
-                + InstanceFlags.HELP + Watching.HELP;
+                + ScenarioFlags.HELP + InstanceFlags.HELP + Watching.HELP;
     }
 
     private static String paramHelp() {
@@ -73,32 +80,49 @@ final class RunCommand implements Command {
 
     @Override
     public int run(List<String> argList, PrintStream out, PrintStream err) {
-        Args args = InstanceFlags.declare(Watching.declare(new Args("run"))
+        Args args = ScenarioFlags.declare(InstanceFlags.declare(Watching.declare(new Args("run")
                 .option("--map").option("--attackers").option("--defenders")
                 .option("--attacker-area").option("--defender-area").option("--target-area")
                 .option("--steps").option("--seed").option("--strategy").option("--param")
-                .option("--plan-out").flag("--verbose").flag("--explain"))
+                .option("--plan-out").flag("--verbose").flag("--explain"))))
                 .parse(argList);
         if (!args.positional().isEmpty()) {
             throw new InputException("unexpected argument '" + args.positional().get(0) + "' (see: run --help)");
         }
-        InstanceFlags files = InstanceFlags.read(args, args.getLong("--seed", 1)); // --instance, --scen
-        GridMap map = files.map(args);
-        int attackers = args.getInt("--attackers", 100, 0);
-        int defenders = args.getInt("--defenders", 100, 0);
-        int steps = args.getInt("--steps", 150, 0);
-        long seed = args.getLong("--seed", 1);
-        Rect whole = new Rect(0, 0, map.width() - 1, map.height() - 1);
-        Rect attackerArea = area(args, "--attacker-area", whole, map);
-        Rect defenderArea = area(args, "--defender-area", attackerArea, map);
-        Rect targetArea = area(args, "--target-area", whole, map);
+        ScenarioFlags.checkCombination(args, List.of("--map", "--attackers", "--defenders", "--attacker-area",
+                "--defender-area", "--target-area", "--steps", "--instance", "--scen", "--defender-scen", "--save-instance"));
         Params params = params(args);
-        Strategy strategy = Strategies.create(args.get("--strategy", Strategies.defaultName()), params);
-
-        Instance instance = files.instance() != null ? files.instance()
-                : InstanceGenerator.generate(map, new Placement(attackerArea, defenderArea, targetArea),
+        GridMap map;
+        long seed;
+        Instance instance;
+        if (args.has(ScenarioFlags.SCENARIO)) {
+            Scenario scenario = ScenarioFlags.scenario(args);
+            Cell cell = ScenarioFlags.cell(args, scenario);
+            map = cell.map();
+            seed = args.getLong("--seed", scenario.seeds()[0]);
+            params = ScenarioFlags.params(scenario, params);
+            out.println("cell " + cell);
+            instance = cell.instance(seed);
+        } else {
+            seed = args.getLong("--seed", 1);
+            InstanceFlags files = InstanceFlags.read(args, seed); // --instance, --scen
+            map = files.map(args);
+            if (files.instance() != null) {
+                instance = files.instance();
+            } else {
+                int attackers = args.getInt("--attackers", 100, 0);
+                int defenders = args.getInt("--defenders", 100, 0);
+                int steps = args.getInt("--steps", 150, 0);
+                Rect whole = new Rect(0, 0, map.width() - 1, map.height() - 1);
+                Rect attackerArea = area(args, "--attacker-area", whole, map);
+                Rect defenderArea = area(args, "--defender-area", attackerArea, map);
+                Rect targetArea = area(args, "--target-area", whole, map);
+                instance = InstanceGenerator.generate(map, new Placement(attackerArea, defenderArea, targetArea),
                         attackers, defenders, steps, seed);
-        files.save(args, instance);
+            }
+            files.save(args, instance);
+        }
+        Strategy strategy = Strategies.create(args.get("--strategy", Strategies.defaultName()), params);
         boolean watch = Watching.check(args, map, instance.steps());
         boolean record = args.has("--plan-out") || watch;
         RunResult result = new Simulation(instance, strategy, seed).params(params).recording(record).run();
