@@ -92,6 +92,8 @@ final class RunCommand implements Command {
         ScenarioFlags.checkCombination(args, List.of("--map", "--attackers", "--defenders", "--attacker-area",
                 "--defender-area", "--target-area", "--steps", "--instance", "--scen", "--defender-scen", "--save-instance"));
         Params params = params(args);
+        String strategyName = args.get("--strategy", Strategies.defaultName());
+        Strategies.create(strategyName, params); // an unknown strategy or parameter fails before any work
         GridMap map;
         long seed;
         Instance instance;
@@ -122,7 +124,7 @@ final class RunCommand implements Command {
             }
             files.save(args, instance);
         }
-        Strategy strategy = Strategies.create(args.get("--strategy", Strategies.defaultName()), params);
+        Strategy strategy = Strategies.create(strategyName, params);
         boolean watch = Watching.check(args, map, instance.steps());
         boolean record = args.has("--plan-out") || watch;
         RunResult result = new Simulation(instance, strategy, seed).params(params).recording(record).run();
