@@ -46,7 +46,7 @@ final class RenderCommand implements Command {
                   --title TEXT           the line above the map (default: map and placement; "" for none)
                   --no-legend            leave out the legend under the map
                   --frame x0,y0,x1,y1    also outline this rectangle in black and white (e.g. a crop window)
-                """ + ScenarioFlags.HELP;
+                """ + ScenarioFlags.help(true);
     }
 
     @Override

@@ -61,7 +61,7 @@ final class RunCommand implements Command {
                 apply under any --param:
                   run --scenario FILE [--map-name NAME] [--placement P] [--ratio D:A] [--seed S] ...
                 """.formatted(String.join(", ", Strategies.names()), Strategies.defaultName(), paramHelp())
-                + ScenarioFlags.HELP;
+                + ScenarioFlags.help(false);
     }
 
     private static String paramHelp() {

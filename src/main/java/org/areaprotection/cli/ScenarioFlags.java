@@ -19,13 +19,17 @@ final class ScenarioFlags {
     static final String PLACEMENT = "--placement";
     static final String RATIO = "--ratio";
 
-    static final String HELP = """
-              --scenario FILE        take map, counts, rectangles and steps from one cell of a scenario file
-              --map-name NAME        the map of the cell (may be left out if the scenario has one map)
-              --placement P          overlap, separated, or a sweep's NAME@DISTANCE such as side-by-side@20
-                                     (may be left out if there is only one)
-              --ratio D:A            defenders:attackers, e.g. 1:2 (may be left out if there is only one)
-            """;
+    /** The flags' lines for a command's --help; render takes no ratio and draws a whole sweep. */
+    static String help(boolean forRender) {
+        return """
+                  --scenario FILE        take %s from one cell of a scenario file
+                  --map-name NAME        the map of the cell (may be left out if the scenario has one map)
+                  --placement P          overlap, separated, or %s
+                                         (may be left out if there is only one)
+                """.formatted(forRender ? "the map and rectangles" : "map, counts, rectangles and steps",
+                forRender ? "a sweep's NAME (every position) or NAME@DISTANCE" : "a sweep's NAME@DISTANCE such as side-by-side@20")
+                + (forRender ? "" : "  --ratio D:A            defenders:attackers, e.g. 1:2 (may be left out if there is only one)\n");
+    }
 
     private ScenarioFlags() {
     }

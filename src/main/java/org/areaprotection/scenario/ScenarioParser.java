@@ -476,8 +476,8 @@ final class ScenarioParser {
         int leftD = freeD - Math.min(sharedAD, m);
         if (leftD < n) {
             throw at(rectLines[1], rectLines[1].valueColumn(), "map '" + mapName + "' placement '" + label + "': defenders' rectangle "
-                    + d + " has " + freeD + " free cells" + (sharedAD > 0 ? ", " + Math.min(sharedAD, m) + " of which attackers may take," : "")
-                    + " too few for " + n + " defenders");
+                    + d + " has " + freeD + " free cells" + (sharedAD > 0 ? ", " + Math.min(sharedAD, m) + " of which attackers may take" : "")
+                    + ", too few for " + n + " defenders");
         }
         int freeT = 0;
         int inA = 0;
@@ -494,8 +494,8 @@ final class ScenarioParser {
         int used = Math.min(inEither, Math.min(inA, m) + Math.min(inD, n));
         if (freeT - used < m) {
             throw at(rectLines[2], rectLines[2].valueColumn(), "map '" + mapName + "' placement '" + label + "': targets' rectangle "
-                    + t + " has " + freeT + " free cells" + (used > 0 ? ", " + used + " of which starts may take," : "")
-                    + " too few for " + m + " targets");
+                    + t + " has " + freeT + " free cells" + (used > 0 ? ", " + used + " of which starts may take" : "")
+                    + ", too few for " + m + " targets");
         }
     }
 

@@ -1,0 +1,101 @@
+package org.areaprotection.scenario;
+
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+import static org.junit.jupiter.api.Assumptions.assumeTrue;
+
+import java.io.IOException;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.security.MessageDigest;
+import java.security.NoSuchAlgorithmException;
+import java.util.HexFormat;
+import java.util.List;
+import org.areaprotection.grid.DistanceFields;
+import org.areaprotection.grid.GridMap;
+import org.junit.jupiter.api.Test;
+
+/** The committed maps are what {@link MapMaker} makes, the crops are cut out unchanged, all are connected. */
+class MapsTest {
+    private static final Path MAPS = Path.of("maps");
+
+    @Test
+    void committedMapsAreTheGeneratorsOutput() throws IOException {
+        List<String[]> made = MapMaker.all(MAPS.resolve("movingai"));
+        assertEquals(5, made.size());
+        for (String[] m : made) {
+            assertEquals(m[1], Files.readString(MAPS.resolve(m[0]), StandardCharsets.ISO_8859_1),
+                    m[0] + " differs from MapMaker's output: regenerate with MapMaker.main or commit the drawing change");
+        }
+    }
+
+    @Test
+    void cropsAreWindowsOfTheMovingAiFilesCharacterForCharacter() throws IOException {
+        for (MapMaker.Crop c : MapMaker.CROPS) {
+            List<String> whole = Files.readAllLines(MAPS.resolve("movingai").resolve(c.source()), StandardCharsets.ISO_8859_1);
+            List<String> crop = Files.readAllLines(MAPS.resolve(c.name() + ".map"), StandardCharsets.ISO_8859_1);
+            assertEquals(List.of("type octile", "height " + c.height(), "width " + c.width(), "map"), crop.subList(0, 4));
+            assertEquals(4 + c.height(), crop.size());
+            for (int y = 0; y < c.height(); y++) {
+                assertEquals(whole.get(4 + c.y0() + y).substring(c.x0(), c.x0() + c.width()), crop.get(4 + y), c.name() + " row " + y);
+            }
+        }
+    }
+
+    @Test
+    void wholeMovingAiFilesAreUnmodifiedCopies() throws IOException, NoSuchAlgorithmException {
+        // full SHA-256 of the hog2 files (maps/movingai/PROVENANCE.md)
+        assertEquals("687b8df96b8e63f4854384d697afae906ec2b86c7ada8a73d1d123dc334296dd", sha256(MAPS.resolve("movingai/darkforest.map")));
+        assertEquals("e07dd52189e51853b51791f7e51252ad76494843bc7d83e88046c77371662696", sha256(MAPS.resolve("movingai/mysticisles.map")));
+        Path shared = SharedFolder.find();
+        assumeTrue(shared != null, "no shared/ folder above the working directory");
+        for (String f : List.of("darkforest.map", "mysticisles.map")) {
+            assertArrayEquals(Files.readAllBytes(shared.resolve("maps/movingai").resolve(f)), Files.readAllBytes(MAPS.resolve("movingai").resolve(f)));
+        }
+    }
+
+    @Test
+    void everyMapIsOneConnectedComponent() {
+        for (String name : List.of("empty", "orthogonal-rooms", "ruins", "waterfront", "dark-forest")) {
+            GridMap map = GridMap.load(MAPS.resolve(name + ".map"));
+            int first = -1;
+            for (int c = 0; c < map.cells() && first < 0; c++) {
+                first = map.isPassable(c) ? c : -1;
+            }
+            int[] dist = DistanceFields.bfs(map, first, new int[map.cells()], new int[map.cells()]);
+            int reached = 0;
+            for (int d : dist) {
+                reached += d != DistanceFields.UNREACHABLE ? 1 : 0;
+            }
+            assertEquals(map.freeCells(), reached, name + ": free cells outside the main component");
+        }
+        assertEquals(150 * 50, GridMap.load(MAPS.resolve("empty.map")).freeCells());
+    }
+
+    @Test
+    void houseWallsAreStraightPiecesAndRuinsAreTheSameHouseDamaged() {
+        GridMap rooms = GridMap.parse("rooms", MapMaker.orthogonalRooms());
+        GridMap ruins = GridMap.parse("ruins", MapMaker.ruins());
+        assertEquals(71, rooms.width());
+        assertEquals(61, rooms.height());
+        int changed = 0;
+        for (int c = 0; c < rooms.cells(); c++) {
+            changed += rooms.isPassable(c) != ruins.isPassable(c) ? 1 : 0;
+            // orthogonal rooms: no wall cell is only diagonally attached (every wall piece is straight)
+            if (!rooms.isPassable(c)) {
+                int x = rooms.x(c);
+                int y = rooms.y(c);
+                boolean horizontal = !rooms.isPassable(x - 1, y) && rooms.inside(x - 1, y) || !rooms.isPassable(x + 1, y) && rooms.inside(x + 1, y);
+                boolean vertical = !rooms.isPassable(x, y - 1) && rooms.inside(x, y - 1) || !rooms.isPassable(x, y + 1) && rooms.inside(x, y + 1);
+                assertTrue(horizontal || vertical, "lone wall cell at " + rooms.format(c));
+            }
+        }
+        assertTrue(changed > 100, "ruins differ from the house in " + changed + " cells");
+    }
+
+    private static String sha256(Path p) throws IOException, NoSuchAlgorithmException {
+        return HexFormat.of().formatHex(MessageDigest.getInstance("SHA-256").digest(Files.readAllBytes(p)));
+    }
+}
