@@ -64,7 +64,7 @@ final class RunCommand implements Command {
                 apply under any --param:
                   run --scenario FILE [--map-name NAME] [--placement P] [--ratio D:A] [--seed S] ...
                 """.formatted(String.join(", ", Strategies.names()), Strategies.defaultName(), paramHelp())
-                + ScenarioFlags.HELP + InstanceFlags.HELP + Watching.HELP;
+                + ScenarioFlags.help(false) + InstanceFlags.HELP + Watching.HELP;
     }
 
     private static String paramHelp() {
