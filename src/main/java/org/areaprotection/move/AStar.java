@@ -49,7 +49,8 @@ final class AStar {
      * Finds a shortest path from {@code start} to {@code goal} avoiding blocked cells.
      *
      * <p>A cell is blocked when it is statically blocked, when {@code occupant[c]} lies in
-     * {@code [blockLo, blockHi)}, or when {@code extra != null && extra[c] == extraStamp}. The start is
+     * {@code [blockLo, blockHi)}, when {@code extra != null && extra[c] == extraStamp}, or when
+     * {@code settled != null && settled[c]}. The start is
      * never blocked. The path is written reversed into {@code out}: {@code out[0]} is the goal and
      * {@code out[len - 1]} the first step, so following it pops from the end.
      *
@@ -62,11 +63,11 @@ final class AStar {
      *     buffer to at least that size and search again
      */
     int search(int start, int goal, int[] h, boolean withManhattan, int[] occupant, int blockLo, int blockHi, int[] extra,
-            int extraStamp, int[] out) {
+            int extraStamp, boolean[] settled, int[] out) {
         if (start == goal) {
             return 0;
         }
-        if (h[start] == DistanceFields.UNREACHABLE || isBlocked(goal, occupant, blockLo, blockHi, extra, extraStamp)) {
+        if (h[start] == DistanceFields.UNREACHABLE || isBlocked(goal, occupant, blockLo, blockHi, extra, extraStamp, settled)) {
             return -1;
         }
         int id = nextId();
@@ -97,7 +98,7 @@ final class AStar {
                     continue;
                 }
                 int hv = h[v];
-                if (hv == DistanceFields.UNREACHABLE || isBlocked(v, occupant, blockLo, blockHi, extra, extraStamp)) {
+                if (hv == DistanceFields.UNREACHABLE || isBlocked(v, occupant, blockLo, blockHi, extra, extraStamp, settled)) {
                     continue;
                 }
                 if (withManhattan) {
@@ -112,9 +113,9 @@ final class AStar {
         return -1;
     }
 
-    private static boolean isBlocked(int c, int[] occupant, int lo, int hi, int[] extra, int stamp) {
+    private static boolean isBlocked(int c, int[] occupant, int lo, int hi, int[] extra, int stamp, boolean[] settled) {
         int o = occupant[c];
-        return (o >= lo && o < hi) || (extra != null && extra[c] == stamp);
+        return (o >= lo && o < hi) || (extra != null && extra[c] == stamp) || (settled != null && settled[c]);
     }
 
     private int writePath(int start, int goal, int[] out) {

@@ -78,6 +78,18 @@ public final class LraStarMover {
     private long searches;
 
     /**
+     * Whether agents plan around team-mates that stand on their own goals (settled). SPEC §4 has agents
+     * ignore their own team when planning because team-mates move and make way; a settled team-mate does
+     * not: an arrived attacker never moves again (SPEC §3) and a defender on its goal stays until it is
+     * given a new one. Planning through them leaves agents queueing behind them for good, and local
+     * repair, which blocks only the agents next to it, sends them back and forth (on an open map with no
+     * defenders about a fifth of the attackers never arrive). {@code move.avoidSettled=false} restores
+     * the literal reading.
+     */
+    private final boolean avoidSettled;
+    private final boolean[] settled;
+
+    /**
      * Whether A* uses each goal's exact distance field. Decided once per run from the instance alone
      * (goals times cells against {@link #EXACT_FIELD_BUDGET}), never from what happens to be cached, so
      * a run's result does not depend on the cache. Otherwise the heuristic is the larger of Manhattan and
@@ -96,6 +108,14 @@ public final class LraStarMover {
      * @param rng          the run's movement generator (tie-breaks between claimants)
      */
     public LraStarMover(GridMap map, int attackers, int[] starts, int[] goals, int repairAfter, SplittableRandom rng) {
+        this(map, attackers, starts, goals, repairAfter, true, rng);
+    }
+
+    /**
+     * @param avoidSettled whether agents plan around team-mates standing on their goals (see the field)
+     */
+    public LraStarMover(GridMap map, int attackers, int[] starts, int[] goals, int repairAfter, boolean avoidSettled,
+            SplittableRandom rng) {
         this.map = Objects.requireNonNull(map, "map");
         this.rng = Objects.requireNonNull(rng, "rng");
         Objects.requireNonNull(starts, "starts");
@@ -144,6 +164,12 @@ public final class LraStarMover {
         this.repairMark = new int[map.cells()];
         this.component = new int[map.cells()];
         this.failedAtVersion = new long[agents];
+        this.avoidSettled = avoidSettled;
+        this.settled = new boolean[map.cells()];
+        for (int a = 0; a < agents; a++) {
+            settled[cell[a]] = cell[a] == goal[a];
+        }
+
         this.exact = (long) distinct(goals) * map.cells() <= EXACT_FIELD_BUDGET;
         this.bfsQueue = new int[map.cells()];
     }
@@ -196,6 +222,7 @@ public final class LraStarMover {
         }
         if (goal[agent] != newGoal) {
             goal[agent] = newGoal;
+            settled[cell[agent]] = cell[agent] == newGoal;
             teamFields[agent < attackers ? 0 : 1] = null;
             pathLen[agent] = 0;
             stuck[agent] = 0;
@@ -205,6 +232,7 @@ public final class LraStarMover {
     /** Fixes an agent in place for the rest of the run (an arrived attacker). */
     public void freeze(int agent) {
         frozen[agent] = true;
+        settled[cell[agent]] = true;
         pathLen[agent] = 0;
     }
 
@@ -231,6 +259,7 @@ public final class LraStarMover {
         int hi = team == Team.ATTACKERS ? attackers : agents;
         int opLo = team == Team.ATTACKERS ? attackers : 0;
         int opHi = team == Team.ATTACKERS ? agents : attackers;
+        boolean fixedTeam = avoidSettled;
         int np = 0;
         for (int a = lo; a < hi; a++) {
             if (frozen[a]) {
@@ -250,7 +279,7 @@ public final class LraStarMover {
                 repair(a, team, opLo, opHi);
             }
             int next = pathLen[a] > 0 ? path[a][pathLen[a] - 1] : NO_CELL;
-            if (next == NO_CELL || isOpponent(occupant[next], opLo, opHi)) {
+            if (next == NO_CELL || isOpponent(occupant[next], opLo, opHi) || (fixedTeam && settled[next])) {
                 plan(a, team, opLo, opHi, false);
                 next = pathLen[a] > 0 ? path[a][pathLen[a] - 1] : NO_CELL;
             }
@@ -286,10 +315,11 @@ public final class LraStarMover {
         int stamp = repair ? repairStamp : 0;
         int[] extra = repair ? repairMark : null;
         searches++;
-        int len = astar.search(start, g, h, !exact, occupant, opLo, opHi, extra, stamp, path[a]);
+        boolean[] fixed = avoidSettled ? settled : null;
+        int len = astar.search(start, g, h, !exact, occupant, opLo, opHi, extra, stamp, fixed, path[a]);
         if (len > path[a].length) {
             path[a] = new int[Math.max(len, path[a].length * 2)];
-            len = astar.search(start, g, h, !exact, occupant, opLo, opHi, extra, stamp, path[a]);
+            len = astar.search(start, g, h, !exact, occupant, opLo, opHi, extra, stamp, fixed, path[a]);
         }
         if (len < 0) {
             if (!repair) {
@@ -414,6 +444,7 @@ public final class LraStarMover {
             int a = proposers[i];
             if (moves[a]) {
                 occupant[cell[a]] = NO_CELL;
+                settled[cell[a]] = false;
             }
         }
         for (int i = 0; i < kept; i++) {
@@ -421,6 +452,7 @@ public final class LraStarMover {
             if (moves[a]) {
                 cell[a] = want[a];
                 occupant[cell[a]] = a;
+                settled[cell[a]] = cell[a] == goal[a];
                 pathLen[a]--;
                 stuck[a] = 0;
                 moved++;

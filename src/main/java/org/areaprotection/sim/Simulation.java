@@ -34,6 +34,8 @@ public final class Simulation {
     /** Parameter: phases an agent waits before a local repair. */
     public static final String REPAIR_AFTER = "move.repairAfter";
     public static final int DEFAULT_REPAIR_AFTER = 3;
+    /** Parameter: whether agents plan around team-mates standing on their goals (true), or through them as SPEC §4 literally says. */
+    public static final String AVOID_SETTLED = "move.avoidSettled";
 
     private final Instance instance;
     private final Strategy strategy;
@@ -49,7 +51,7 @@ public final class Simulation {
 
     /** The parameter keys the simulation itself reads. */
     public static Set<String> parameters() {
-        return Set.of(REPAIR_AFTER);
+        return Set.of(REPAIR_AFTER, AVOID_SETTLED);
     }
 
     public Simulation params(Params p) {
@@ -90,7 +92,8 @@ public final class Simulation {
         for (int d = 0; d < n; d++) {
             goals[m + d] = allocation.goal(d);
         }
-        LraStarMover mover = new LraStarMover(map, m, instance.starts(), goals, repairAfter, moveRng);
+        LraStarMover mover = new LraStarMover(map, m, instance.starts(), goals, repairAfter,
+                params.getBoolean(AVOID_SETTLED, true), moveRng);
         Trajectory trajectory = recording ? new Trajectory(m, agents, 2 * steps + 1) : null;
         RunValidator validator = new RunValidator(instance);
         List<String> problems = new ArrayList<>();
