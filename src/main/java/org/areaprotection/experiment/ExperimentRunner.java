@@ -19,6 +19,7 @@ import java.util.concurrent.ExecutorCompletionService;
 import java.util.concurrent.ExecutorService;
 import java.util.concurrent.Executors;
 import java.util.concurrent.Future;
+import org.areaprotection.AtomicFile;
 import org.areaprotection.InputException;
 import org.areaprotection.sim.PlanFile;
 import org.areaprotection.sim.RunResult;
@@ -192,7 +193,7 @@ public final class ExperimentRunner {
         for (ResultsCsv.Row r : unique) {
             sb.append(r.text()).append('\n');
         }
-        PlanFile.writeAtomically(file, sb.toString());
+        AtomicFile.writeText(file, sb.toString());
         return unique.size();
     }
 

@@ -11,6 +11,7 @@ import java.util.Locale;
 import java.util.Map;
 import java.util.Objects;
 import java.util.Set;
+import org.areaprotection.AtomicFile;
 import org.areaprotection.InputException;
 import org.areaprotection.Params;
 import org.areaprotection.scenario.Scenario;
@@ -93,14 +94,14 @@ public final class PaperReproduction {
             tables.append(Tables.markdown(map, List.of("overlap", "separated"), List.of("1:1", "1:2", "1:10"), matrixStrategies, stats, paper));
             tables.append('\n');
         }
-        PlanFile.writeAtomically(out.resolve("tables.md"), tables.toString());
+        AtomicFile.writeText(out.resolve("tables.md"), tables.toString());
 
         Path fig = out.resolve("figures");
-        PlanFile.writeAtomically(fig.resolve("empty-side-by-side.svg"), Figures.sweep(side, ordered(side),
+        AtomicFile.writeText(fig.resolve("empty-side-by-side.svg"), Figures.sweep(side, ordered(side),
                 "Empty map, teams side by side", "distance the target area has moved (cells)"));
-        PlanFile.writeAtomically(fig.resolve("empty-opposite.svg"), Figures.sweep(opposite, ordered(opposite),
+        AtomicFile.writeText(fig.resolve("empty-opposite.svg"), Figures.sweep(opposite, ordered(opposite),
                 "Empty map, teams on opposite sides", "distance of each team from the central target area (cells)"));
-        PlanFile.writeAtomically(fig.resolve("single-orthogonal-rooms.svg"), Figures.overTime(single, ordered(single),
+        AtomicFile.writeText(fig.resolve("single-orthogonal-rooms.svg"), Figures.overTime(single, ordered(single),
                 "One instance on orthogonal rooms (overlap)"));
 
         StringBuilder readme = new StringBuilder();
@@ -122,7 +123,7 @@ public final class PaperReproduction {
         readme.append("![One instance on orthogonal rooms](figures/single-orthogonal-rooms.svg)\n\n");
         readme.append(tables.toString().replaceFirst("# The paper's Tables 1-4 beside ours", "## Tables 1-4 beside the paper's").replace("\n## ", "\n### "));
         readme.append(Findings.markdown(stats, side, opposite, paper, matrixStrategies));
-        PlanFile.writeAtomically(out.resolve("README.md"), readme.toString());
+        AtomicFile.writeText(out.resolve("README.md"), readme.toString());
     }
 
     /** Strategies present in the rows, in the project's usual column order. */

@@ -9,6 +9,7 @@ import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
 import java.util.Objects;
+import org.areaprotection.AtomicFile;
 import org.areaprotection.InputException;
 import org.areaprotection.grid.GridMap;
 import org.areaprotection.sim.Instance;
@@ -95,14 +96,14 @@ public final class InstanceFile {
     public static void save(Instance instance, Path mapFile, Path file) {
         Objects.requireNonNull(mapFile, "mapFile");
         Objects.requireNonNull(file, "file");
-        PlanFile.writeAtomically(file, format(instance, relative(file, mapFile)));
+        AtomicFile.writeText(file, format(instance, relative(file, mapFile)));
     }
 
     /** Writes the instance to {@code file}, recording the map by its name (a map file beside the instance file). */
     public static void save(Instance instance, Path file) {
         Objects.requireNonNull(instance, "instance");
         Objects.requireNonNull(file, "file");
-        PlanFile.writeAtomically(file, format(instance, instance.map().name()));
+        AtomicFile.writeText(file, format(instance, instance.map().name()));
     }
 
     /**

@@ -18,6 +18,7 @@ import javax.imageio.metadata.IIOMetadata;
 import javax.imageio.metadata.IIOMetadataNode;
 import javax.imageio.stream.ImageOutputStream;
 import javax.imageio.stream.MemoryCacheImageOutputStream;
+import org.areaprotection.AtomicFile;
 
 /**
  * Writes an animated, endlessly looping GIF of a run with the JDK's ImageIO GIF writer: one frame per

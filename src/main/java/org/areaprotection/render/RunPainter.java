@@ -10,6 +10,7 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.Objects;
 import javax.imageio.ImageIO;
+import org.areaprotection.AtomicFile;
 
 /**
  * Draws the configuration of a {@link RunScene} after a given step as an indexed-colour picture: the map

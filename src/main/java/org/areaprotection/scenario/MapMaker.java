@@ -7,6 +7,7 @@ import java.nio.file.Path;
 import java.util.Arrays;
 import java.util.List;
 import java.util.Objects;
+import org.areaprotection.AtomicFile;
 import org.areaprotection.InputException;
 import org.areaprotection.sim.PlanFile;
 
@@ -154,7 +155,7 @@ public final class MapMaker {
     public static void main(String[] args) {
         Path dir = Path.of(args.length > 0 ? args[0] : "maps");
         for (String[] m : all(dir.resolve("movingai"))) {
-            PlanFile.writeAtomically(dir.resolve(m[0]), m[1]);
+            AtomicFile.writeText(dir.resolve(m[0]), m[1]);
             System.out.println("wrote " + dir.resolve(m[0]));
         }
     }

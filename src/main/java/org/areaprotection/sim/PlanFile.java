@@ -2,15 +2,14 @@ package org.areaprotection.sim;
 
 import java.io.IOException;
 import java.io.UncheckedIOException;
-import java.io.Writer;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
-import java.nio.file.StandardCopyOption;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Objects;
+import org.areaprotection.AtomicFile;
 import org.areaprotection.InputException;
 import org.areaprotection.grid.GridMap;
 
@@ -85,29 +84,7 @@ public final class PlanFile {
 
     /** Writes the plan of a recorded run to {@code file} atomically (temporary file, then rename). */
     public static void write(RunResult result, Path file) {
-        writeAtomically(file, format(result));
-    }
-
-    /** Writes text to a file through a temporary sibling and a rename. */
-    public static void writeAtomically(Path file, String text) {
-        Objects.requireNonNull(file, "file");
-        Path abs = file.toAbsolutePath();
-        Path dir = abs.getParent();
-        try {
-            if (dir != null) {
-                Files.createDirectories(dir);
-            }
-            Path tmp = Files.createTempFile(dir, abs.getFileName().toString(), ".tmp");
-            try (Writer w = Files.newBufferedWriter(tmp, StandardCharsets.UTF_8)) {
-                w.write(text);
-            } catch (IOException | RuntimeException e) {
-                Files.deleteIfExists(tmp);
-                throw e;
-            }
-            Files.move(tmp, abs, StandardCopyOption.REPLACE_EXISTING, StandardCopyOption.ATOMIC_MOVE);
-        } catch (IOException e) {
-            throw new InputException(file + ": cannot write (" + e.getMessage() + ")");
-        }
+        AtomicFile.writeText(file, format(result));
     }
 
     /**
