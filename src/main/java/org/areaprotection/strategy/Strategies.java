@@ -26,6 +26,11 @@ public final class Strategies {
     static {
         register(new Entry(GreedyStrategy.NAME, "each defender in turn takes the nearest free target",
                 Set.of(), p -> new GreedyStrategy()));
+        register(new Entry(MinCutStrategy.NAME, "defenders hold a minimum vertex cut they can man before the attackers arrive",
+                Set.of(MinCutStrategy.RACE_MARGIN), MinCutStrategy::from));
+        register(new Entry(MultiStageStrategy.NAME, "min-cut, planned again during the run from the attackers' moves",
+                Set.of(MultiStageStrategy.EVERY, MultiStageStrategy.STUCK, MultiStageStrategy.SLACK,
+                        MultiStageStrategy.RACE_MARGIN), MultiStageStrategy::from));
     }
 
     private Strategies() {

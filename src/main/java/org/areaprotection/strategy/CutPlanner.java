@@ -1,0 +1,432 @@
+package org.areaprotection.strategy;
+
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.List;
+import java.util.Objects;
+import org.areaprotection.grid.DistanceFields;
+import org.areaprotection.grid.GridMap;
+
+/**
+ * The planning step shared by {@link MinCutStrategy} and {@link MultiStageStrategy}: from where the
+ * attackers and defenders are, choose the cells to hold and give every defender one goal.
+ *
+ * <ol>
+ * <li><b>Race.</b> Multi-source BFS distances dA (from the attackers) and dD (from the defenders). A cell
+ *     the attackers can reach is <em>holdable</em> when {@code dD - headStart + margin < dA}; target
+ *     cells are always holdable (a defender on a target protects it); every other cell the attackers
+ *     can reach is attackers' ground. With {@code headStart = 0} (t = 0: the attackers move first in
+ *     every step, so a defender at distance dD stands on the cell after the defenders' phase of step dD
+ *     and an attacker at distance dA after the attackers' phase of step dA) and {@code margin = 0} this
+ *     is "some defender gets there strictly before the nearest attacker". During a run, planning just
+ *     before a defenders' phase, the defenders are one phase ahead: {@code headStart = 1}. A positive
+ *     margin demands slack for congestion; a negative one accepts cells reached up to -margin steps
+ *     late (a seal that leaks a few attackers).</li>
+ * <li><b>Cut.</b> A minimum vertex cut ({@link VertexCut}) between the attackers' ground and the
+ *     targets the attackers can reach, through holdable cells only, the narrowest cells among equally
+ *     small cuts and then the cut nearest the targets. If sealing all targets needs more cells than
+ *     there are defenders, the sealed set is grown target by target, nearest the defenders first,
+ *     keeping a target only if the cut still fits; the flow is augmented incrementally, so the cut may
+ *     move outwards to enclose a whole group of targets.</li>
+ * <li><b>Manning.</b> Defenders whose current goal is a cut cell keep it (multi-stage); the other cut
+ *     cells are matched to the other defenders by a bottleneck matching that minimises the latest
+ *     arrival among matchings that man every cell in time (falling back to one ignoring the race if
+ *     there is none).</li>
+ * <li><b>The rest.</b> Remaining defenders go to the open targets, then to the sealed ones as a second
+ *     line, each time the closest (defender, target) pair first; then to free cells near the
+ *     targets; as a last resort a defender keeps its cell.</li>
+ * </ol>
+ * Deterministic: no randomness, ties to lower cell indices and defender numbers.
+ */
+final class CutPlanner {
+    private static final int MAX_BUDGET = 4000;
+
+    /**
+     * What the planner sees.
+     *
+     * @param attackers    cells of the attackers that still threaten (sources)
+     * @param targets      target cells to protect, distinct
+     * @param defenders    every defender's cell
+     * @param currentGoals every defender's current goal, or null at t = 0
+     * @param headStart    phases the defenders are ahead (0 at t = 0, 1 just before a defenders' phase)
+     * @param margin       extra steps a defender must be ahead (negative: may be late)
+     */
+    record Situation(GridMap map, int[] attackers, int[] targets, int[] defenders, int[] currentGoals, int headStart,
+            int margin) {
+        Situation {
+            Objects.requireNonNull(map, "map");
+            Objects.requireNonNull(attackers, "attackers");
+            Objects.requireNonNull(targets, "targets");
+            Objects.requireNonNull(defenders, "defenders");
+            if (currentGoals != null && currentGoals.length != defenders.length) {
+                throw new IllegalArgumentException(currentGoals.length + " goals for " + defenders.length + " defenders");
+            }
+        }
+    }
+
+    /**
+     * The planner's answer.
+     *
+     * @param goals   one distinct goal per defender
+     * @param notes   the explanation, one line per decision
+     * @param groups  the cut cells, split into 8-connected pieces (one per door)
+     * @param cut     the cut cells, sorted
+     * @param sealed  the targets the cut seals off (sorted)
+     * @param open    targets the attackers can reach that the cut does not seal (sorted)
+     */
+    record Plan(int[] goals, List<String> notes, List<int[]> groups, int[] cut, int[] sealed, int[] open) {
+    }
+
+    private CutPlanner() {
+    }
+
+    static Plan plan(Situation s) {
+        GridMap map = s.map();
+        int cells = map.cells();
+        int n = s.defenders().length;
+        int[] queue = new int[cells];
+        int[] dA = DistanceFields.bfs(map, s.attackers(), new int[cells], queue);
+        int[] dD = DistanceFields.bfs(map, s.defenders(), new int[cells], queue);
+        boolean[] isTarget = new boolean[cells];
+        for (int t : s.targets()) {
+            isTarget[t] = true;
+        }
+        boolean[] source = new boolean[cells];
+        int reachable = 0;
+        int holdable = 0;
+        for (int c = 0; c < cells; c++) {
+            if (dA[c] == DistanceFields.UNREACHABLE) {
+                continue;
+            }
+            reachable++;
+            if (isTarget[c] || inTime(dD[c], dA[c], s)) {
+                holdable++;
+            } else {
+                source[c] = true;
+            }
+        }
+        for (int a : s.attackers()) {
+            if (map.isPassable(a) && !isTarget[a] && !source[a]) {
+                source[a] = true;
+                holdable--;
+            }
+        }
+        List<String> notes = new ArrayList<>();
+        notes.add("race: a cell can be held when a defender reaches it strictly before the nearest attacker"
+                + " (defender distance" + (s.headStart() > 0 ? " - " + s.headStart() : "")
+                + (s.margin() != 0 ? (s.margin() > 0 ? " + " : " - ") + Math.abs(s.margin()) : "")
+                + " < attacker distance); targets always can: " + holdable + " of the " + reachable
+                + " cells the attackers can reach qualify");
+
+        // sinks: targets the attackers can reach, nearest the defenders first
+        int[] sinks = Arrays.stream(s.targets()).filter(t -> dA[t] != DistanceFields.UNREACHABLE).toArray();
+        int safe = s.targets().length - sinks.length;
+        long[] keyed = new long[sinks.length];
+        for (int i = 0; i < sinks.length; i++) {
+            keyed[i] = ((long) dD[sinks[i]] << 32) | sinks[i];
+        }
+        Arrays.sort(keyed);
+        for (int i = 0; i < sinks.length; i++) {
+            sinks[i] = (int) keyed[i];
+        }
+        if (safe > 0) {
+            notes.add(safe + " target" + (safe == 1 ? "" : "s") + " no attacker can reach: nothing to seal there");
+        }
+
+        int budget = Math.min(Math.min(n, sinks.length), MAX_BUDGET);
+        int[] cut = new int[0];
+        int[] sealed = new int[0];
+        int[] open = sinks.clone();
+        if (sinks.length > 0 && budget > 0) {
+            VertexCut vc = new VertexCut(map, source, budget);
+            boolean all = vc.maxFlow(sinks, vc.overBudget()) < vc.overBudget();
+            if (!all) {
+                vc.clear();
+                for (int t : sinks) {
+                    vc.tryAddSink(t);
+                }
+            }
+            cut = vc.cutCells();
+            if (cut.length != vc.cutSize()) {
+                throw new IllegalStateException("cut of " + cut.length + " cells for a flow worth " + vc.cutSize());
+            }
+            sealed = Arrays.stream(sinks).filter(vc::isSink).sorted().toArray();
+            open = Arrays.stream(sinks).filter(t -> !vc.isSink(t)).toArray();
+            if (all) {
+                notes.add("sealing all " + sinks.length + " targets the attackers can reach takes a cut of " + cut.length
+                        + " cell" + (cut.length == 1 ? "" : "s") + "; " + n + " defender" + (n == 1 ? "" : "s") + ": holding the cut");
+            } else {
+                notes.add("too few defenders to seal all " + sinks.length + " targets (the cheapest cut needs more than "
+                        + n + " cells): a cut of " + cut.length + " cells seals " + sealed.length
+                        + " of them, grown target by target nearest the defenders first; " + open.length + " stay open");
+            }
+        } else if (sinks.length > 0) {
+            notes.add("no defenders: all " + sinks.length + " targets stay open");
+        }
+        Arrays.sort(open);
+
+        int[] goals = new int[n];
+        Arrays.fill(goals, -1);
+        boolean[] used = new boolean[cells];
+        int[] keepOwner = null;
+        if (s.currentGoals() != null) {
+            keepOwner = new int[cells];
+            Arrays.fill(keepOwner, -1);
+            for (int d = 0; d < n; d++) {
+                int g = s.currentGoals()[d];
+                if (g >= 0 && g < cells) {
+                    keepOwner[g] = d;
+                }
+            }
+        }
+        man(s, cut, dA, isTarget, goals, used, keepOwner, notes);
+        int[] openByDefenders = sortByDistance(open, dD);
+        place(s, openByDefenders, "open target", goals, used, keepOwner, notes);
+        place(s, sortByDistance(sealed, dD), "sealed target (second line)", goals, used, keepOwner, notes);
+        fill(s, goals, used, notes);
+        return new Plan(goals, notes, groups(map, cut), cut, sealed, open);
+    }
+
+    private static boolean inTime(int defender, int attacker, Situation s) {
+        return defender != DistanceFields.UNREACHABLE && (long) defender - s.headStart() + s.margin() < attacker;
+    }
+
+    /** Keeps defenders already bound for a cut cell, then matches the others to the unmanned cells. */
+    private static void man(Situation s, int[] cut, int[] dA, boolean[] isTarget, int[] goals, boolean[] used,
+            int[] keepOwner, List<String> notes) {
+        GridMap map = s.map();
+        int n = goals.length;
+        int[] rows = new int[cut.length];
+        int r = 0;
+        for (int c : cut) {
+            int d = keepOwner == null ? -1 : keepOwner[c];
+            if (d >= 0) {
+                goals[d] = c;
+                used[c] = true;
+                notes.add("defender " + d + " keeps cut cell " + map.format(c));
+            } else {
+                rows[r++] = c;
+            }
+        }
+        rows = Arrays.copyOf(rows, r);
+        int[] free = freeDefenders(goals);
+        if (rows.length == 0 || free.length == 0) {
+            for (int c : rows) {
+                notes.add("cut cell " + map.format(c) + " unmanned: no defender left");
+            }
+            return;
+        }
+        int[][] dist = new int[rows.length][free.length];
+        int[][] timely = new int[rows.length][free.length];
+        for (int i = 0; i < rows.length; i++) {
+            int[] field = map.distances().to(rows[i]);
+            for (int j = 0; j < free.length; j++) {
+                int dd = field[s.defenders()[free[j]]];
+                dist[i][j] = dd;
+                timely[i][j] = isTarget[rows[i]] || inTime(dd, dA[rows[i]], s) ? dd : BottleneckMatching.NONE;
+            }
+        }
+        int[] match = BottleneckMatching.assign(timely, free.length);
+        if (matched(match) < rows.length) {
+            int[] anyTime = BottleneckMatching.assign(dist, free.length);
+            if (matched(anyTime) > matched(match)) {
+                notes.add("the defenders cannot man every cut cell in time: manning them as early as possible instead");
+                match = anyTime;
+            }
+        }
+        for (int i = 0; i < rows.length; i++) {
+            int c = rows[i];
+            if (match[i] < 0) {
+                notes.add("cut cell " + map.format(c) + " unmanned: no free defender can reach it");
+                continue;
+            }
+            int d = free[match[i]];
+            goals[d] = c;
+            used[c] = true;
+            int moves = dist[i][match[i]];
+            notes.add("defender " + d + " at " + map.format(s.defenders()[d]) + " -> cut cell " + map.format(c)
+                    + " (" + moves + " moves; nearest attacker " + dA[c] + " moves away)");
+        }
+    }
+
+    /** Gives {@code cellsToTake} (in priority order) to free defenders: kept goals first, then the closest pair first. */
+    private static void place(Situation s, int[] cellsToTake, String what, int[] goals, boolean[] used, int[] keepOwner,
+            List<String> notes) {
+        GridMap map = s.map();
+        int[] wanted = Arrays.stream(cellsToTake).filter(c -> !used[c]).toArray();
+        if (keepOwner != null) {
+            for (int c : wanted) {
+                int d = keepOwner[c];
+                if (d >= 0 && goals[d] < 0) {
+                    goals[d] = c;
+                    used[c] = true;
+                    notes.add("defender " + d + " keeps " + what + " " + map.format(c));
+                }
+            }
+            wanted = Arrays.stream(wanted).filter(c -> !used[c]).toArray();
+        }
+        int[] free = freeDefenders(goals);
+        if (free.length == 0 || wanted.length == 0) {
+            return;
+        }
+        long pairs = (long) free.length * wanted.length;
+        if (pairs > 50_000_000L) {
+            // too many pairs to sort: defenders in index order take the first cells in priority order
+            for (int i = 0; i < Math.min(free.length, wanted.length); i++) {
+                goals[free[i]] = wanted[i];
+                used[wanted[i]] = true;
+                notes.add("defender " + free[i] + " -> " + what + " " + map.format(wanted[i]));
+            }
+            return;
+        }
+        long[] keyed = new long[(int) pairs];
+        int k = 0;
+        for (int i = 0; i < wanted.length; i++) {
+            int[] field = map.distances().to(wanted[i]);
+            for (int j = 0; j < free.length; j++) {
+                int dd = field[s.defenders()[free[j]]];
+                keyed[k++] = ((long) dd << 32) | ((long) i * free.length + j);
+            }
+        }
+        Arrays.sort(keyed);
+        boolean[] defenderTaken = new boolean[free.length];
+        int left = Math.min(free.length, wanted.length);
+        for (long key : keyed) {
+            if (left == 0) {
+                break;
+            }
+            int pair = (int) key;
+            int i = pair / free.length;
+            int j = pair % free.length;
+            int c = wanted[i];
+            if (used[c] || defenderTaken[j]) {
+                continue;
+            }
+            int dd = (int) (key >>> 32);
+            used[c] = true;
+            defenderTaken[j] = true;
+            goals[free[j]] = c;
+            left--;
+            notes.add("defender " + free[j] + " at " + map.format(s.defenders()[free[j]]) + " -> " + what + " "
+                    + map.format(c) + (dd == DistanceFields.UNREACHABLE ? " (unreachable)" : " (" + dd + " moves)"));
+        }
+    }
+
+    /** Defenders still without a goal: free cells nearest the targets, else their own cell, else any free cell. */
+    private static void fill(Situation s, int[] goals, boolean[] used, List<String> notes) {
+        GridMap map = s.map();
+        int[] free = freeDefenders(goals);
+        if (free.length == 0) {
+            return;
+        }
+        int[] near = s.targets().length > 0 ? Goals.nearestFreeCells(map, s.targets(), used, free.length) : new int[0];
+        for (int i = 0; i < free.length; i++) {
+            int d = free[i];
+            int own = s.defenders()[d];
+            if (i < near.length) {
+                goals[d] = near[i];
+                notes.add("defender " + d + " -> free cell " + map.format(near[i]) + " near the targets");
+            } else if (!used[own]) {
+                goals[d] = own;
+                used[own] = true;
+                notes.add("defender " + d + " stays at " + map.format(own));
+            } else {
+                for (int c = 0; c < map.cells(); c++) {
+                    if (map.isPassable(c) && !used[c]) {
+                        goals[d] = c;
+                        used[c] = true;
+                        break;
+                    }
+                }
+                notes.add("defender " + d + " -> " + map.format(goals[d]) + " (nothing better left)");
+            }
+        }
+    }
+
+    private static int[] freeDefenders(int[] goals) {
+        int n = 0;
+        for (int g : goals) {
+            if (g < 0) {
+                n++;
+            }
+        }
+        int[] free = new int[n];
+        for (int d = 0, i = 0; d < goals.length; d++) {
+            if (goals[d] < 0) {
+                free[i++] = d;
+            }
+        }
+        return free;
+    }
+
+    private static int matched(int[] match) {
+        int n = 0;
+        for (int m : match) {
+            if (m >= 0) {
+                n++;
+            }
+        }
+        return n;
+    }
+
+    private static int[] sortByDistance(int[] cellsIn, int[] dist) {
+        long[] keyed = new long[cellsIn.length];
+        for (int i = 0; i < cellsIn.length; i++) {
+            keyed[i] = ((long) dist[cellsIn[i]] << 32) | cellsIn[i];
+        }
+        Arrays.sort(keyed);
+        int[] out = new int[cellsIn.length];
+        for (int i = 0; i < out.length; i++) {
+            out[i] = (int) keyed[i];
+        }
+        return out;
+    }
+
+    /** The cut split into 8-connected pieces, each sorted, pieces in order of their first cell. */
+    static List<int[]> groups(GridMap map, int[] cut) {
+        List<int[]> groups = new ArrayList<>();
+        if (cut.length == 0) {
+            return groups;
+        }
+        int w = map.width();
+        boolean[] inCut = new boolean[map.cells()];
+        for (int c : cut) {
+            inCut[c] = true;
+        }
+        boolean[] done = new boolean[map.cells()];
+        int[] stack = new int[cut.length];
+        for (int c0 : cut) {
+            if (done[c0]) {
+                continue;
+            }
+            int size = 0;
+            int top = 0;
+            stack[top++] = c0;
+            done[c0] = true;
+            int[] piece = new int[cut.length];
+            while (top > 0) {
+                int c = stack[--top];
+                piece[size++] = c;
+                int x = c % w;
+                int y = c / w;
+                for (int dy = -1; dy <= 1; dy++) {
+                    for (int dx = -1; dx <= 1; dx++) {
+                        int nx = x + dx;
+                        int ny = y + dy;
+                        if ((dx != 0 || dy != 0) && map.inside(nx, ny)) {
+                            int nc = ny * w + nx;
+                            if (inCut[nc] && !done[nc]) {
+                                done[nc] = true;
+                                stack[top++] = nc;
+                            }
+                        }
+                    }
+                }
+            }
+            int[] g = Arrays.copyOf(piece, size);
+            Arrays.sort(g);
+            groups.add(g);
+        }
+        return groups;
+    }
+}

@@ -1,0 +1,253 @@
+package org.areaprotection.strategy;
+
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.List;
+import java.util.SplittableRandom;
+import org.areaprotection.Params;
+import org.areaprotection.grid.GridMap;
+
+/**
+ * Multi-stage allocation (beyond the paper): {@link MinCutStrategy}'s plan at t = 0, then new plans
+ * during the run from what the defenders see.
+ *
+ * <p>Before every defenders' phase it watches the attackers' moves and, for every attacker and target,
+ * counts the moves that did not bring the attacker closer to that target (on a grid every move changes
+ * the distance by exactly one). An attacker's likely targets are those within {@value #SLACK} (default
+ * {@value #DEFAULT_SLACK}) such moves of its most consistent one. It plans again
+ * <ul>
+ * <li>every {@value #EVERY} steps (default {@value #DEFAULT_EVERY}; 0: only on events),</li>
+ * <li>when an attacker is inside the sealed area (the cut was bypassed) or stands on a cut cell,</li>
+ * <li>when a defender has not moved towards its goal for {@value #STUCK} steps (default
+ *     {@value #DEFAULT_STUCK}).</li>
+ * </ul>
+ * A new plan is the min-cut plan from the current cells: the attackers not standing on a target are the
+ * sources (one on a target is taken to have arrived), the sinks are the free targets some attacker
+ * likely aims at, and the race rule gives the defenders their one-phase head start
+ * ({@code dD - 1 + margin < dA}, {@value #RACE_MARGIN}, default {@value #DEFAULT_RACE_MARGIN}). Defenders whose goal
+ * is still a cell of the new plan keep it, so a sealed door stays sealed.
+ *
+ * <p>Deterministic (the generator is not used), so a run stays a pure function of instance, parameters
+ * and seed. One instance per run: it keeps the run's history.
+ */
+final class MultiStageStrategy implements Strategy {
+    static final String NAME = "multi-stage";
+    static final String EVERY = "multi-stage.every";
+    static final int DEFAULT_EVERY = 10;
+    static final String STUCK = "multi-stage.stuck";
+    static final int DEFAULT_STUCK = 3;
+    static final String SLACK = "multi-stage.slack";
+    static final int DEFAULT_SLACK = 2;
+    static final String RACE_MARGIN = "multi-stage.race-margin";
+    static final int DEFAULT_RACE_MARGIN = 0;
+
+    private final int every;
+    private final int stuck;
+    private final int slack;
+    private final int margin;
+
+    private GridMap map;
+    private int[] targets;
+    private boolean[] isTarget;
+    private int[] prevAttackers;
+    private int[] prevDefenders;
+    private int[] misses;
+    private int[] still;
+    private boolean[] inside;
+    private boolean[] onCut;
+    private int plans;
+    private List<String> lastNotes = List.of();
+
+    MultiStageStrategy(int every, int stuck, int slack, int margin) {
+        if (every < 0 || stuck < 1 || slack < 0) {
+            throw new IllegalArgumentException("every >= 0, stuck >= 1, slack >= 0 expected, got " + every + ", " + stuck + ", " + slack);
+        }
+        this.every = every;
+        this.stuck = stuck;
+        this.slack = slack;
+        this.margin = margin;
+    }
+
+    static MultiStageStrategy from(Params p) {
+        return new MultiStageStrategy(p.getInt(EVERY, DEFAULT_EVERY, 0, 1_000_000), p.getInt(STUCK, DEFAULT_STUCK, 1, 1_000_000),
+                p.getInt(SLACK, DEFAULT_SLACK, 0, 1_000_000), p.getInt(RACE_MARGIN, DEFAULT_RACE_MARGIN, -100_000, 100_000));
+    }
+
+    @Override
+    public String name() {
+        return NAME;
+    }
+
+    @Override
+    public boolean reallocates() {
+        return true;
+    }
+
+    @Override
+    public Allocation allocate(DefenderView view, SplittableRandom rng) {
+        map = view.map();
+        targets = view.targets();
+        isTarget = new boolean[map.cells()];
+        for (int t : targets) {
+            isTarget[t] = true;
+        }
+        prevAttackers = view.attackerStarts();
+        prevDefenders = view.defenderStarts();
+        misses = new int[view.attackers() * targets.length];
+        still = new int[view.defenders()];
+        inside = new boolean[map.cells()];
+        onCut = new boolean[map.cells()];
+        plans = 0;
+        CutPlanner.Plan plan = CutPlanner.plan(new CutPlanner.Situation(map, view.attackerStarts(), targets,
+                view.defenderStarts(), null, 0, margin));
+        adopt(plan);
+        List<String> notes = new ArrayList<>();
+        notes.add("stage 1 at t = 0; plans again " + (every > 0 ? "every " + every + " steps, " : "")
+                + "when an attacker gets past the cut, or a defender is stuck for " + stuck + " steps");
+        notes.addAll(plan.notes());
+        lastNotes = List.copyOf(notes);
+        return new Allocation(plan.goals(), notes, plan.groups());
+    }
+
+    @Override
+    public int[] reallocate(Observation now) {
+        if (map == null) {
+            throw new IllegalStateException("reallocate before allocate");
+        }
+        int[] attackers = now.attackerCells();
+        int[] defenders = now.defenderCells();
+        int[] goals = now.defenderGoals();
+        learn(attackers);
+        String why = trigger(now.step(), attackers, defenders, goals);
+        prevAttackers = attackers;
+        prevDefenders = defenders;
+        if (why == null) {
+            return null;
+        }
+        int[] active = Arrays.stream(attackers).filter(c -> !isTarget[c]).toArray();
+        if (active.length == 0) {
+            return null;
+        }
+        CutPlanner.Plan plan = CutPlanner.plan(new CutPlanner.Situation(map, active, likelyTargets(attackers), defenders,
+                goals, 1, margin));
+        adopt(plan);
+        Arrays.fill(still, 0);
+        plans++;
+        List<String> notes = new ArrayList<>();
+        notes.add("stage " + (plans + 1) + " at step " + now.step() + ": " + why);
+        notes.addAll(plan.notes());
+        lastNotes = List.copyOf(notes);
+        return Arrays.equals(plan.goals(), goals) ? null : plan.goals();
+    }
+
+    /** Plans made during the run so far (not counting the one at t = 0). */
+    int replans() {
+        return plans;
+    }
+
+    /** The explanation of the latest plan. */
+    List<String> lastNotes() {
+        return lastNotes;
+    }
+
+    /** Counts, per attacker that moved and target, a move that did not bring it closer. */
+    private void learn(int[] attackers) {
+        int k = targets.length;
+        for (int j = 0; j < k; j++) {
+            int[] field = map.distances().to(targets[j]);
+            for (int a = 0; a < attackers.length; a++) {
+                int from = prevAttackers[a];
+                int to = attackers[a];
+                if (from != to && field[to] >= field[from]) {
+                    misses[a * k + j]++;
+                }
+            }
+        }
+    }
+
+    /** The free targets within {@code slack} misses of some active attacker's most consistent target. */
+    private int[] likelyTargets(int[] attackers) {
+        int k = targets.length;
+        boolean[] occupied = new boolean[map.cells()];
+        for (int c : attackers) {
+            occupied[c] = true;
+        }
+        boolean[] likely = new boolean[k];
+        for (int a = 0; a < attackers.length; a++) {
+            if (isTarget[attackers[a]]) {
+                continue;
+            }
+            int best = Integer.MAX_VALUE;
+            for (int j = 0; j < k; j++) {
+                best = Math.min(best, misses[a * k + j]);
+            }
+            for (int j = 0; j < k; j++) {
+                if (misses[a * k + j] <= (long) best + slack) {
+                    likely[j] = true;
+                }
+            }
+        }
+        int n = 0;
+        int[] out = new int[k];
+        for (int j = 0; j < k; j++) {
+            if (likely[j] && !occupied[targets[j]]) {
+                out[n++] = targets[j];
+            }
+        }
+        return Arrays.copyOf(out, n);
+    }
+
+    /** Why to plan again now, or null. Also updates the stuck counters. */
+    private String trigger(int step, int[] attackers, int[] defenders, int[] goals) {
+        String why = null;
+        for (int d = 0; d < defenders.length; d++) {
+            still[d] = defenders[d] != goals[d] && defenders[d] == prevDefenders[d] ? still[d] + 1 : 0;
+            if (why == null && still[d] >= stuck) {
+                why = "defender " + d + " stuck at " + map.format(defenders[d]) + " for " + still[d] + " steps";
+            }
+        }
+        for (int a = 0; a < attackers.length && why == null; a++) {
+            int c = attackers[a];
+            if (isTarget[c]) {
+                continue; // taken to have arrived: frozen, no longer a threat
+            }
+            if (inside[c]) {
+                why = "attacker " + a + " at " + map.format(c) + " is inside the sealed area";
+            } else if (onCut[c]) {
+                why = "attacker " + a + " stands on cut cell " + map.format(c);
+            }
+        }
+        if (why == null && every > 0 && step % every == 0) {
+            why = "every " + every + " steps";
+        }
+        return why;
+    }
+
+    /** Remembers the cut and the area it seals: cells from which a sealed target is reached without crossing it. */
+    private void adopt(CutPlanner.Plan plan) {
+        Arrays.fill(inside, false);
+        Arrays.fill(onCut, false);
+        for (int c : plan.cut()) {
+            onCut[c] = true;
+        }
+        int[] queue = new int[map.cells()];
+        int tail = 0;
+        for (int t : plan.sealed()) {
+            if (!onCut[t]) {
+                inside[t] = true;
+                queue[tail++] = t;
+            }
+        }
+        int[] nb = new int[4];
+        for (int head = 0; head < tail; head++) {
+            int k = map.neighbours(queue[head], nb);
+            for (int i = 0; i < k; i++) {
+                int v = nb[i];
+                if (!inside[v] && !onCut[v]) {
+                    inside[v] = true;
+                    queue[tail++] = v;
+                }
+            }
+        }
+    }
+}
