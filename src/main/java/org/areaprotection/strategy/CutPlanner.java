@@ -139,13 +139,11 @@ final class CutPlanner {
         int[] open = sinks.clone();
         if (sinks.length > 0 && budget > 0) {
             VertexCut vc = new VertexCut(map, source, budget);
-            boolean all = vc.maxFlow(sinks, vc.overBudget()) < vc.overBudget();
-            if (!all) {
-                vc.clear();
-                for (int t : sinks) {
-                    vc.tryAddSink(t);
-                }
+            boolean all = true;
+            for (int t : sinks) {
+                all &= vc.tryAddSink(t);
             }
+            vc.preferNarrowCells();
             cut = vc.cutCells();
             if (cut.length != vc.cutSize()) {
                 throw new IllegalStateException("cut of " + cut.length + " cells for a flow worth " + vc.cutSize());
@@ -216,22 +214,26 @@ final class CutPlanner {
             }
             return;
         }
-        int[][] dist = new int[rows.length][free.length];
-        int[][] timely = new int[rows.length][free.length];
+        Bfs bfs = new Bfs(map, s.defenders(), free);
+        int[][] timely = new int[rows.length][];
         for (int i = 0; i < rows.length; i++) {
-            int[] field = map.distances().to(rows[i]);
-            for (int j = 0; j < free.length; j++) {
-                int dd = field[s.defenders()[free[j]]];
-                dist[i][j] = dd;
-                timely[i][j] = isTarget[rows[i]] || inTime(dd, dA[rows[i]], s) ? dd : BottleneckMatching.NONE;
-            }
+            int c = rows[i];
+            // in time: moves - headStart + margin < dA, so no need to look further than that
+            long radius = isTarget[c] ? Integer.MAX_VALUE : (long) dA[c] + s.headStart() - s.margin() - 1;
+            timely[i] = bfs.from(c, (int) Math.max(-1, Math.min(Integer.MAX_VALUE, radius)));
         }
+        int[][] dist = timely;
         int[] match = BottleneckMatching.assign(timely, free.length);
         if (matched(match) < rows.length) {
-            int[] anyTime = BottleneckMatching.assign(dist, free.length);
+            int[][] any = new int[rows.length][];
+            for (int i = 0; i < rows.length; i++) {
+                any[i] = bfs.from(rows[i], Integer.MAX_VALUE);
+            }
+            int[] anyTime = BottleneckMatching.assign(any, free.length);
             if (matched(anyTime) > matched(match)) {
                 notes.add("the defenders cannot man every cut cell in time: manning them as early as possible instead");
                 match = anyTime;
+                dist = any;
             }
         }
         for (int i = 0; i < rows.length; i++) {
@@ -281,11 +283,22 @@ final class CutPlanner {
         }
         long[] keyed = new long[(int) pairs];
         int k = 0;
-        for (int i = 0; i < wanted.length; i++) {
-            int[] field = map.distances().to(wanted[i]);
+        // one BFS per cell on the shorter side, each stopping once it has found the whole other side
+        if (wanted.length <= free.length) {
+            Bfs bfs = new Bfs(map, s.defenders(), free);
+            for (int i = 0; i < wanted.length; i++) {
+                int[] row = bfs.from(wanted[i], Integer.MAX_VALUE);
+                for (int j = 0; j < free.length; j++) {
+                    keyed[k++] = ((long) row[j] << 32) | ((long) i * free.length + j);
+                }
+            }
+        } else {
+            Bfs bfs = new Bfs(map, wanted, null);
             for (int j = 0; j < free.length; j++) {
-                int dd = field[s.defenders()[free[j]]];
-                keyed[k++] = ((long) dd << 32) | ((long) i * free.length + j);
+                int[] col = bfs.from(s.defenders()[free[j]], Integer.MAX_VALUE);
+                for (int i = 0; i < wanted.length; i++) {
+                    keyed[k++] = ((long) col[i] << 32) | ((long) i * free.length + j);
+                }
             }
         }
         Arrays.sort(keyed);
@@ -308,7 +321,7 @@ final class CutPlanner {
             goals[free[j]] = c;
             left--;
             notes.add("defender " + free[j] + " at " + map.format(s.defenders()[free[j]]) + " -> " + what + " "
-                    + map.format(c) + (dd == DistanceFields.UNREACHABLE ? " (unreachable)" : " (" + dd + " moves)"));
+                    + map.format(c) + (dd == BottleneckMatching.NONE ? " (unreachable)" : " (" + dd + " moves)"));
         }
     }
 
@@ -380,6 +393,70 @@ final class CutPlanner {
             out[i] = (int) keyed[i];
         }
         return out;
+    }
+
+    /**
+     * Distances from a cell to a fixed set of cells (the defenders, say) by a BFS that stops once it has
+     * found them all or passed a radius; buffers reused across calls, nothing cached on the map.
+     */
+    private static final class Bfs {
+        private final GridMap map;
+        private final int[] indexOf;
+        private final int count;
+        private final int[] mark;
+        private final int[] dist;
+        private final int[] queue;
+        private final int[] nb = new int[4];
+        private int stamp;
+
+        /** The set: {@code cellsOf[pick[j]]} for each j, or {@code cellsOf[j]} when pick is null; distinct cells. */
+        Bfs(GridMap map, int[] cellsOf, int[] pick) {
+            this.map = map;
+            this.count = pick == null ? cellsOf.length : pick.length;
+            this.indexOf = new int[map.cells()];
+            Arrays.fill(indexOf, -1);
+            for (int j = 0; j < count; j++) {
+                indexOf[cellsOf[pick == null ? j : pick[j]]] = j;
+            }
+            this.mark = new int[map.cells()];
+            this.dist = new int[map.cells()];
+            this.queue = new int[map.cells()];
+        }
+
+        /** Distance to each member of the set, {@link BottleneckMatching#NONE} when farther than {@code radius} or unreachable. */
+        int[] from(int start, int radius) {
+            int[] out = new int[count];
+            Arrays.fill(out, BottleneckMatching.NONE);
+            if (radius < 0) {
+                return out;
+            }
+            stamp++;
+            int found = 0;
+            int tail = 0;
+            mark[start] = stamp;
+            dist[start] = 0;
+            queue[tail++] = start;
+            for (int head = 0; head < tail && found < count; head++) {
+                int c = queue[head];
+                if (indexOf[c] >= 0) {
+                    out[indexOf[c]] = dist[c];
+                    found++;
+                }
+                if (dist[c] == radius) {
+                    continue;
+                }
+                int k = map.neighbours(c, nb);
+                for (int i = 0; i < k; i++) {
+                    int v = nb[i];
+                    if (mark[v] != stamp) {
+                        mark[v] = stamp;
+                        dist[v] = dist[c] + 1;
+                        queue[tail++] = v;
+                    }
+                }
+            }
+            return out;
+        }
     }
 
     /** The cut split into 8-connected pieces, each sorted, pieces in order of their first cell. */

@@ -9,24 +9,25 @@ import org.areaprotection.grid.GridMap;
  * <em>sink</em> cells (targets to seal). Used by {@link CutPlanner}.
  *
  * <p>The flow network is implicit in the grid, so a 512 x 512 map needs no object per cell and no arc
- * lists: every passable non-source cell c is split into {@code in(c) -> out(c)} with capacity
- * {@code unit + p(c)}, where p(c), the number of passable neighbours (0..4), is a tie-break that makes
- * the cheapest cut go through the narrowest cells (the door itself rather than the room cell beside
- * it); {@code unit > 4 * (budget + 1)}, so among cuts of at most {@code budget + 1} cells a cut with
- * fewer cells always costs less. Neighbour arcs {@code out(u) -> in(v)} are unbounded; the super-source
- * feeds {@code out(s)} of every source cell, and {@code out(t)} of every active sink feeds the
- * super-sink. Flows live in two int arrays (per cell, per cell and direction).
+ * lists: every passable non-source cell c is split into {@code in(c) -> out(c)} with a finite capacity;
+ * neighbour arcs {@code out(u) -> in(v)} are unbounded; the super-source feeds {@code out(s)} of every
+ * source cell, and {@code out(t)} of every active sink feeds the super-sink. Flows live in two int
+ * arrays (per cell, per cell and direction).
  *
- * <p>Two ways to fill the network, both exact max-flow algorithms:
- * <ul>
- * <li>{@link #maxFlow}: Dinic (BFS levels, iterative blocking-flow DFS with current-arc pointers),
- *     stopping once the flow reaches a limit;</li>
- * <li>{@link #tryAddSink}: adds one sink to a network whose flow is maximum and augments along
- *     shortest residual paths found by a BFS backwards from that sink, which stays local to the sink's
- *     surroundings; undone exactly when the cut would exceed the budget.</li>
- * </ul>
- * {@link #cutCells()} then returns the minimum cut nearest the sinks. Not thread-safe; one instance
- * serves one allocation.
+ * <p>Capacities come in two stages. First every cell costs 1, so the flow counts cut cells and
+ * augmenting paths are few. {@link #preferNarrowCells()} then scales the flow by {@code unit} and makes
+ * a cell cost {@code unit + p(c)}, p(c) its number of passable neighbours (0..4), and augments on: with
+ * {@code unit > 4 * budget} a cut with fewer cells still always costs less, and among the smallest cuts
+ * the cheapest goes through the narrowest cells (the door itself rather than the room cell beside it).
+ *
+ * <p>The network is filled sink by sink ({@link #tryAddSink}): Ford-Fulkerson, augmenting a flow that
+ * is maximum for the sinks added so far along residual paths found by a search backwards from the new
+ * sink, best first by grid distance to the sources, which stays local to the sink's surroundings; a
+ * sink that would push the cut over the budget is undone exactly. Searches that fail mark what they
+ * saw as dead until the flow changes, so targets inside an already sealed area cost nothing. (Dinic
+ * was measured first: on a 512 x 512 map its global BFS phases made it three to five times slower.)
+ * {@link #cutCells()} then returns the minimum cut nearest the sinks (the sink side of every maximum
+ * flow is the same). Not thread-safe; one instance serves one allocation.
  */
 final class VertexCut {
     private static final int INF = Integer.MAX_VALUE / 2;
@@ -40,23 +41,31 @@ final class VertexCut {
     private final boolean[] source;
     private final int[] sourceList;
     private final boolean[] sink;
+    private final int[] narrow;
     private final int[] cellCap;
+    private boolean weighted;
     private final int[] cellFlow;
     private final int[] edgeFlow;
-    private final int nodeS;
-    private final int nodeT;
     private long flow;
 
-    // scratch, per node (2 * cells + 2)
-    private final int[] level;
-    private final int[] iter;
+    /** Grid distance from each cell to the nearest source cell (INF if none): the search's guide. */
+    private final int[] toSource;
+
+    // scratch, per node (in(c) = 2c, out(c) = 2c + 1)
     private final int[] queue;
-    private final int[] pathNode;
-    private final int[] pathArc;
     private final int[] seen;
     private int stamp;
     private final int[] via;
     private final byte[] viaArc;
+    private final int[] bucketHead;
+    private final int[] nextInBucket;
+    /** Nodes known to have no residual path from a source, valid while {@code dead[x] == version}. */
+    private final int[] dead;
+    private int version = 1;
+    private int versions = 1;
+    private final int[] single = new int[1];
+    private final int[] predNode = new int[8];
+    private final byte[] predArc = new byte[8];
     private int[] undo = new int[64];
     private int undoSize;
 
@@ -81,6 +90,7 @@ final class VertexCut {
         this.sink = new boolean[cells];
         this.nbr = new int[4 * cells];
         this.cellCap = new int[cells];
+        this.narrow = new int[cells];
         this.cellFlow = new int[cells];
         this.edgeFlow = new int[4 * cells];
         int[] out = new int[4];
@@ -97,7 +107,8 @@ final class VertexCut {
             nbr[4 * c + 1] = x > 0 && map.isPassable(c - 1) ? c - 1 : -1;
             nbr[4 * c + 2] = x < w - 1 && map.isPassable(c + 1) ? c + 1 : -1;
             nbr[4 * c + 3] = c + w < cells && map.isPassable(c + w) ? c + w : -1;
-            cellCap[c] = this.source[c] ? INF : unit + map.neighbours(c, out);
+            narrow[c] = map.neighbours(c, out);
+            cellCap[c] = this.source[c] ? INF : 1;
             if (this.source[c]) {
                 sources++;
             }
@@ -108,52 +119,95 @@ final class VertexCut {
                 sourceList[i++] = c;
             }
         }
-        int nodes = 2 * cells + 2;
-        this.nodeS = 2 * cells;
-        this.nodeT = 2 * cells + 1;
-        this.level = new int[nodes];
-        this.iter = new int[nodes];
+        int nodes = 2 * cells;
         this.queue = new int[nodes];
-        this.pathNode = new int[nodes + 1];
-        this.pathArc = new int[nodes + 1];
         this.seen = new int[nodes];
         this.via = new int[nodes];
         this.viaArc = new byte[nodes];
+        this.dead = new int[nodes];
+        this.nextInBucket = new int[nodes];
+        this.toSource = new int[cells];
+        Arrays.fill(toSource, INF);
+        int tail = 0;
+        for (int c : sourceList) {
+            toSource[c] = 0;
+            queue[tail++] = c;
+        }
+        int far = 0;
+        for (int head = 0; head < tail; head++) {
+            int c = queue[head];
+            far = toSource[c];
+            for (int d = 0; d < 4; d++) {
+                int v = nbr[4 * c + d];
+                if (v >= 0 && toSource[v] == INF) {
+                    toSource[v] = toSource[c] + 1;
+                    queue[tail++] = v;
+                }
+            }
+        }
+        this.bucketHead = new int[far + 2];
+        Arrays.fill(bucketHead, -1);
     }
 
-    /** Flow value in cut units: the cheapest cut sealing the active sinks has {@code flow / unit} cells. */
+    /** The flow value: cut cells, or after {@link #preferNarrowCells()} {@code unit} per cell plus tie-breaks. */
     long flow() {
         return flow;
     }
 
-    /** Cells of the cheapest cut for the current (maximum) flow, i.e. {@code flow() / unit}. */
+    /** Cells of the cheapest cut for the current (maximum) flow. */
     int cutSize() {
-        return (int) (flow / unit);
+        return (int) (weighted ? flow / unit : flow);
     }
 
     /** The flow value at which a cut needs more than {@code budget} cells. */
     long overBudget() {
-        return (long) unit * (budget + 1);
+        return weighted ? (long) unit * (budget + 1) : budget + 1;
+    }
+
+    /**
+     * Switches to the capacities that prefer narrow cells (scaling the current flow, which stays
+     * feasible) and augments to a maximum flow again. The sinks and the cut size stay; the cut may move
+     * to narrower cells. Call once the flow is maximum.
+     */
+    void preferNarrowCells() {
+        if (weighted) {
+            return;
+        }
+        weighted = true;
+        for (int c = 0; c < cells; c++) {
+            if (cellCap[c] == 1) {
+                cellCap[c] = unit + narrow[c];
+                cellFlow[c] *= unit;
+            }
+        }
+        for (int i = 0; i < edgeFlow.length; i++) {
+            edgeFlow[i] *= unit;
+        }
+        flow *= unit;
+        version = ++versions;
+        int n = 0;
+        int[] starts = new int[16];
+        for (int c = 0; c < cells; c++) {
+            if (sink[c]) {
+                if (n == starts.length) {
+                    starts = Arrays.copyOf(starts, 2 * n);
+                }
+                starts[n++] = 2 * c + 1;
+            }
+        }
+        undoSize = 0;
+        while (true) {
+            int amount = augment(starts, n, INF);
+            if (amount == 0) {
+                break;
+            }
+            flow += amount;
+            undoSize = 0;
+        }
     }
 
     boolean isSink(int c) {
         return sink[c];
-    }
-
-    /**
-     * Activates {@code sinks} (passable non-source cells) and runs Dinic until the flow is maximum or
-     * reaches {@code limit} flow units. A flow below {@link #overBudget()} on return is maximum.
-     *
-     * @return the flow value
-     */
-    long maxFlow(int[] sinks, long limit) {
-        for (int t : sinks) {
-            activate(t);
-        }
-        while (flow < limit && levels()) {
-            flow += blockingFlow(limit - flow);
-        }
-        return flow;
     }
 
     /** Removes all flow and all sinks. */
@@ -162,6 +216,13 @@ final class VertexCut {
         Arrays.fill(edgeFlow, 0);
         Arrays.fill(sink, false);
         flow = 0;
+        weighted = false;
+        for (int c = 0; c < cells; c++) {
+            if (cellCap[c] != 0 && cellCap[c] != INF) {
+                cellCap[c] = 1;
+            }
+        }
+        version = ++versions;
     }
 
     /**
@@ -171,7 +232,7 @@ final class VertexCut {
      *
      * <p>Augmenting paths can only end at the new sink: the set X the super-source reaches in the
      * residual network has no residual arc leaving it before the sink is added, and augmenting inside X
-     * creates only arcs inside X, so a BFS backwards from {@code t} finds every path that exists.
+     * creates only arcs inside X, so a search backwards from {@code t} finds every path that exists.
      */
     boolean tryAddSink(int t) {
         if (sink[t] || source[t] || cellCap[t] == 0) {
@@ -179,10 +240,12 @@ final class VertexCut {
         }
         sink[t] = true;
         undoSize = 0;
+        int before = version;
         long limit = overBudget();
         long gained = 0;
         while (flow + gained < limit) {
-            int amount = augmentTowards(t, limit - flow - gained);
+            single[0] = 2 * t + 1;
+            int amount = augment(single, 1, limit - flow - gained);
             if (amount == 0) {
                 flow += gained;
                 return true;
@@ -192,17 +255,9 @@ final class VertexCut {
         for (int i = undoSize - 3; i >= 0; i -= 3) {
             apply(undo[i], undo[i + 1], -undo[i + 2]);
         }
+        version = before; // the network is as it was, so what was known dead then is dead again
         sink[t] = false;
         return false;
-    }
-
-    private void activate(int t) {
-        if (t < 0 || t >= cells || cellCap[t] == 0) {
-            throw new IllegalArgumentException("sink " + t + " is not a passable cell");
-        }
-        if (!source[t]) {
-            sink[t] = true;
-        }
     }
 
     /**
@@ -228,7 +283,14 @@ final class VertexCut {
             if ((y & 1) == 1 && source[c]) {
                 throw new IllegalStateException("the flow is not maximum: a source reaches a sink");
             }
-            tail = predecessors(y, tail, false);
+            int k = predecessors(y);
+            for (int i = 0; i < k; i++) {
+                int p = predNode[i];
+                if (seen[p] != stamp) {
+                    seen[p] = stamp;
+                    queue[tail++] = p;
+                }
+            }
         }
         int n = 0;
         int[] cut = new int[16];
@@ -245,30 +307,12 @@ final class VertexCut {
 
     // --- residual network -------------------------------------------------------------------------
 
-    private int arcCount(int x) {
-        return x == nodeS ? sourceList.length : (x & 1) == 0 ? 5 : 6;
-    }
-
-    /** Head of arc k of node x. Arcs of in(c): 0 cell arc, 1 + d reverse of out(nb_d) -> in(c); of out(c): d to in(nb_d), 4 reverse cell arc, 5 to the sink. */
-    private int head(int x, int k) {
-        if (x == nodeS) {
-            return 2 * sourceList[k] + 1;
-        }
-        int c = x >> 1;
-        if ((x & 1) == 0) {
-            return k == 0 ? x + 1 : 2 * nbr[4 * c + k - 1] + 1;
-        }
-        if (k < 4) {
-            return 2 * nbr[4 * c + k];
-        }
-        return k == 4 ? x - 1 : nodeT;
-    }
-
-    /** Residual capacity of arc k of node x (0 when the arc is absent). */
+    /**
+     * Residual capacity of arc k of node x (0 when the arc is absent). Arcs of in(c): 0 the cell arc,
+     * 1 + d the reverse of {@code out(nb_d) -> in(c)}; of out(c): d to {@code in(nb_d)}, 4 the reverse
+     * cell arc, 5 to the super-sink.
+     */
     private int residual(int x, int k) {
-        if (x == nodeS) {
-            return INF;
-        }
         int c = x >> 1;
         if ((x & 1) == 0) {
             if (k == 0) {
@@ -288,9 +332,6 @@ final class VertexCut {
     }
 
     private void apply(int x, int k, int amount) {
-        if (x == nodeS) {
-            return;
-        }
         int c = x >> 1;
         if ((x & 1) == 0) {
             if (k == 0) {
@@ -306,118 +347,85 @@ final class VertexCut {
         }
     }
 
-    /** BFS levels from the super-source over residual arcs; true if the super-sink is reached. */
-    private boolean levels() {
-        Arrays.fill(level, -1);
-        int head = 0;
-        int tail = 0;
-        level[nodeS] = 0;
-        queue[tail++] = nodeS;
-        int sinkLevel = Integer.MAX_VALUE;
-        while (head < tail) {
-            int x = queue[head++];
-            if (level[x] >= sinkLevel) {
-                break;
-            }
-            int arcs = arcCount(x);
-            for (int k = 0; k < arcs; k++) {
-                if (residual(x, k) > 0) {
-                    int y = head(x, k);
-                    if (level[y] < 0) {
-                        level[y] = level[x] + 1;
-                        if (y == nodeT) {
-                            sinkLevel = level[y];
-                        } else {
-                            queue[tail++] = y;
-                        }
-                    }
-                }
-            }
-        }
-        return level[nodeT] >= 0;
-    }
-
-    /** One Dinic phase: augments along level-increasing paths until none is left or {@code limit} is pushed. */
-    private long blockingFlow(long limit) {
-        Arrays.fill(iter, 0);
-        long pushed = 0;
-        int top = 0;
-        pathNode[0] = nodeS;
-        while (pushed < limit) {
-            int x = pathNode[top];
-            if (x == nodeT) {
-                long amount = limit - pushed;
-                for (int i = 0; i < top; i++) {
-                    amount = Math.min(amount, residual(pathNode[i], pathArc[i]));
-                }
-                for (int i = 0; i < top; i++) {
-                    apply(pathNode[i], pathArc[i], (int) amount);
-                }
-                pushed += amount;
-                top = 0;
-                continue;
-            }
-            int arcs = arcCount(x);
-            boolean advanced = false;
-            while (iter[x] < arcs) {
-                int k = iter[x];
-                if (residual(x, k) > 0) {
-                    int y = head(x, k);
-                    if (level[y] == level[x] + 1) {
-                        pathArc[top] = k;
-                        pathNode[++top] = y;
-                        advanced = true;
-                        break;
-                    }
-                }
-                iter[x]++;
-            }
-            if (!advanced) {
-                if (top == 0) {
-                    break;
-                }
-                level[x] = -1; // dead end for the rest of the phase
-                top--;
-                iter[pathNode[top]]++;
-            }
-        }
-        return pushed;
-    }
-
     /**
-     * Breadth-first search backwards from {@code out(t)} for a residual path from a source cell; augments
-     * along the first one found by its bottleneck (at most {@code limit}) and logs it for undoing.
+     * Searches backwards from the given sink out-nodes for a residual path from a source cell, best
+     * first by the grid distance to the sources (any augmenting path keeps Ford-Fulkerson exact; the
+     * guide keeps the search close to a straight line on open ground), and augments along the first one
+     * found by its bottleneck (at most {@code limit}), logging it for undoing. A search that fails has
+     * seen every node from which a start is reachable; those are marked dead until the flow changes.
      *
      * @return the amount pushed, 0 if no path exists
      */
-    private int augmentTowards(int t, long limit) {
+    private int augment(int[] starts, int count, long limit) {
         stamp++;
-        int start = 2 * t + 1;
-        seen[start] = stamp;
-        queue[0] = start;
-        int head = 0;
-        int tail = 1;
-        while (head < tail) {
-            int y = queue[head++];
-            int before = tail;
-            tail = predecessors(y, tail, true);
-            for (int i = before; i < tail; i++) {
-                int p = queue[i];
+        int seenCount = 0;
+        int lo = Integer.MAX_VALUE;
+        int hi = -1;
+        for (int i = 0; i < count; i++) {
+            int start = starts[i];
+            int h = toSource[start >> 1];
+            if (dead[start] == version || h == INF || seen[start] == stamp) {
+                continue;
+            }
+            seen[start] = stamp;
+            via[start] = -1;
+            queue[seenCount++] = start;
+            nextInBucket[start] = bucketHead[h];
+            bucketHead[h] = start;
+            lo = Math.min(lo, h);
+            hi = Math.max(hi, h);
+        }
+        while (true) {
+            while (lo <= hi && bucketHead[lo] < 0) {
+                lo++;
+            }
+            if (lo > hi) {
+                break;
+            }
+            int y = bucketHead[lo];
+            bucketHead[lo] = nextInBucket[y];
+            int k = predecessors(y);
+            for (int i = 0; i < k; i++) {
+                int p = predNode[i];
+                if (seen[p] == stamp || dead[p] == version) {
+                    continue;
+                }
+                int h = toSource[p >> 1];
+                if (h == INF) {
+                    continue;
+                }
+                seen[p] = stamp;
+                via[p] = y;
+                viaArc[p] = predArc[i];
                 if ((p & 1) == 1 && source[p >> 1]) {
-                    return push(p, start, limit);
+                    Arrays.fill(bucketHead, Math.min(lo, h), hi + 1, -1);
+                    return push(p, limit);
+                }
+                queue[seenCount++] = p;
+                nextInBucket[p] = bucketHead[h];
+                bucketHead[h] = p;
+                if (h < lo) {
+                    lo = h;
+                }
+                if (h > hi) {
+                    hi = h;
                 }
             }
+        }
+        for (int i = 0; i < seenCount; i++) {
+            dead[queue[i]] = version;
         }
         return 0;
     }
 
-    private int push(int from, int to, long limit) {
+    /** Pushes along the recorded path from out(source) {@code from} to a start (whose via is -1). */
+    private int push(int from, long limit) {
         long amount = limit;
-        for (int p = from; p != to; p = via[p]) {
+        for (int p = from; via[p] >= 0; p = via[p]) {
             amount = Math.min(amount, residual(p, viaArc[p]));
         }
         int a = (int) amount;
-        for (int p = from; p != to; p = via[p]) {
+        for (int p = from; via[p] >= 0; p = via[p]) {
             apply(p, viaArc[p], a);
             if (undoSize + 3 > undo.length) {
                 undo = Arrays.copyOf(undo, 2 * undo.length);
@@ -426,55 +434,45 @@ final class VertexCut {
             undo[undoSize++] = viaArc[p];
             undo[undoSize++] = a;
         }
+        version = ++versions;
         return a;
     }
 
     /**
-     * Appends to the queue the not yet seen nodes p with a residual arc p -> y (marking them seen and,
-     * when {@code track}, remembering the arc), and returns the new tail. Source cells' out-nodes are
-     * fed by the super-source, which is left implicit.
+     * Fills {@code predNode}/{@code predArc} with the nodes p having a residual arc p -> y (and that arc's
+     * index among p's arcs); returns how many. Source cells' out-nodes are fed by the super-source, which
+     * is left implicit.
      */
-    private int predecessors(int y, int tail, boolean track) {
+    private int predecessors(int y) {
         int c = y >> 1;
+        int k = 0;
         if ((y & 1) == 0) {
             // in(c): from out(u) over the neighbour arc u -> c; from out(c) over the reverse cell arc
             for (int d = 0; d < 4; d++) {
                 int u = nbr[4 * c + d];
                 if (u >= 0) {
-                    tail = visit(2 * u + 1, OPP[d], y, tail, track);
+                    predNode[k] = 2 * u + 1;
+                    predArc[k++] = (byte) OPP[d];
                 }
             }
             if (cellFlow[c] > 0) {
-                tail = visit(y + 1, 4, y, tail, track);
+                predNode[k] = y + 1;
+                predArc[k++] = 4;
             }
-        } else {
-            if (source[c]) {
-                return tail;
-            }
+        } else if (!source[c]) {
             // out(c): from in(c) over the cell arc; from in(v) over the reverse of out(c) -> in(v)
             if (cellFlow[c] < cellCap[c]) {
-                tail = visit(y - 1, 0, y, tail, track);
+                predNode[k] = y - 1;
+                predArc[k++] = 0;
             }
             for (int d = 0; d < 4; d++) {
                 int v = nbr[4 * c + d];
                 if (v >= 0 && !source[v] && edgeFlow[4 * c + d] > 0) {
-                    tail = visit(2 * v, 1 + OPP[d], y, tail, track);
+                    predNode[k] = 2 * v;
+                    predArc[k++] = (byte) (1 + OPP[d]);
                 }
             }
         }
-        return tail;
-    }
-
-    private int visit(int p, int arc, int y, int tail, boolean track) {
-        if (seen[p] == stamp) {
-            return tail;
-        }
-        seen[p] = stamp;
-        if (track) {
-            via[p] = y;
-            viaArc[p] = (byte) arc;
-        }
-        queue[tail] = p;
-        return tail + 1;
+        return k;
     }
 }

@@ -138,17 +138,22 @@ class VertexCutTest {
     }
 
     @Test
-    void dinicFindsTheCheapestCutOnRandomMaps() {
+    void sealingAllSinksFindsTheCheapestCutOnRandomMaps() {
         SplittableRandom rng = new SplittableRandom(11);
         int checked = 0;
         for (int round = 0; round < 150; round++) {
             Case c = randomCase(rng);
             int budget = 1 + rng.nextInt(4);
             VertexCut vc = new VertexCut(c.map(), c.source(), budget);
-            boolean fits = vc.maxFlow(c.sinks(), vc.overBudget()) < vc.overBudget();
+            boolean fits = true;
+            for (int t : c.sinks()) {
+                fits &= vc.tryAddSink(t);
+            }
             int[] brute = bruteForce(c.map(), c.source(), c.sinks(), budget);
             assertEquals(brute != null, fits, "round " + round);
             if (fits) {
+                assertEquals(brute.length, vc.cutSize(), "round " + round);
+                vc.preferNarrowCells();
                 int[] cut = vc.cutCells();
                 assertEquals(brute.length, cut.length, "round " + round);
                 assertEquals(cut.length, vc.cutSize());
@@ -168,6 +173,10 @@ class VertexCutTest {
             Case c = randomCase(rng);
             int budget = 1 + rng.nextInt(3);
             VertexCut vc = new VertexCut(c.map(), c.source(), budget);
+            boolean narrowFirst = rng.nextBoolean(); // exercise both capacity stages
+            if (narrowFirst) {
+                vc.preferNarrowCells();
+            }
             List<Integer> kept = new ArrayList<>();
             for (int t : c.sinks()) {
                 List<Integer> trial = new ArrayList<>(kept);
@@ -184,7 +193,10 @@ class VertexCutTest {
                 int[] cut = vc.cutCells();
                 int[] brute = bruteForce(c.map(), c.source(), now, budget);
                 assertEquals(brute.length, cut.length, "round " + round);
-                assertEquals(neighbourSum(c.map(), brute), neighbourSum(c.map(), cut), "round " + round);
+                assertEquals(cut.length, vc.cutSize());
+                if (narrowFirst) {
+                    assertEquals(neighbourSum(c.map(), brute), neighbourSum(c.map(), cut), "round " + round);
+                }
                 assertTrue(seals(c.map(), c.source(), now, cut));
                 for (int s : c.sinks()) {
                     assertEquals(kept.contains(s), vc.isSink(s));
@@ -207,7 +219,8 @@ class VertexCutTest {
         boolean[] source = new boolean[map.cells()];
         source[map.cell(1, 1)] = true;
         VertexCut vc = new VertexCut(map, source, 3);
-        assertTrue(vc.maxFlow(new int[] {map.cell(6, 2)}, vc.overBudget()) < vc.overBudget());
+        assertTrue(vc.tryAddSink(map.cell(6, 2)));
+        vc.preferNarrowCells();
         assertArrayEquals(new int[] {map.cell(4, 1)}, vc.cutCells());
     }
 
@@ -223,7 +236,8 @@ class VertexCutTest {
         boolean[] source = new boolean[map.cells()];
         source[map.cell(2, 2)] = true;
         VertexCut vc = new VertexCut(map, source, 2);
-        vc.maxFlow(new int[] {map.cell(10, 2)}, vc.overBudget());
+        assertTrue(vc.tryAddSink(map.cell(10, 2)));
+        vc.preferNarrowCells();
         assertArrayEquals(new int[] {map.cell(8, 2)}, vc.cutCells());
         assertEquals(1, vc.cutSize());
     }
