@@ -4,9 +4,12 @@ import java.util.Arrays;
 
 /**
  * Bottleneck assignment: match rows (cells to man) to columns (defenders) so that as many rows as
- * possible are matched and, among such matchings, the largest cost used is as small as possible
- * (the latest arrival is as early as possible). Binary search on the threshold over the distinct costs,
- * with Hopcroft-Karp for the maximum matching at each threshold: O(E sqrt(V) log E).
+ * possible are matched; among such matchings, the largest cost used is as small as possible (the latest
+ * arrival is as early as possible); and when every row is matched, the sum of the costs is the
+ * smallest among those (nobody walks further than needed). Binary search on the threshold over the
+ * distinct costs, with Hopcroft-Karp for the maximum matching at each threshold, O(E sqrt(V) log E);
+ * then the Hungarian algorithm on the pairs within the threshold, O(rows^2 cols), skipped (keeping the
+ * Hopcroft-Karp matching) above {@value #HUNGARIAN_LIMIT} elementary steps.
  *
  * <p>Costs are non-negative ints; {@link #NONE} marks a pair that may not be matched. Each row tries its
  * columns cheapest first (ties to the lower column), so the result is deterministic.
@@ -14,6 +17,7 @@ import java.util.Arrays;
 final class BottleneckMatching {
     /** Cost of a forbidden pair. */
     static final int NONE = Integer.MAX_VALUE;
+    static final long HUNGARIAN_LIMIT = 200_000_000L;
 
     private final int[][] cost;
     private final int rows;
@@ -98,7 +102,79 @@ final class BottleneckMatching {
             }
         }
         m.maxMatching(values[lo]);
+        if (best == rows && (long) rows * rows * cols <= HUNGARIAN_LIMIT) {
+            return m.minimumSum(values[lo]);
+        }
         return m.matchRow.clone();
+    }
+
+    /**
+     * Hungarian algorithm (shortest augmenting paths with potentials) for a perfect matching of the rows
+     * of least total cost over the pairs of cost at most {@code limit}; one exists (Hopcroft-Karp found
+     * it). Forbidden pairs cost more than any sum of allowed ones, so they are never used.
+     */
+    private int[] minimumSum(int limit) {
+        long forbidden = 1L << 50;
+        long[] u = new long[rows + 1];
+        long[] v = new long[cols + 1];
+        int[] p = new int[cols + 1]; // p[j]: row (1-based) matched to column j (1-based), 0 none
+        int[] way = new int[cols + 1];
+        long[] minv = new long[cols + 1];
+        boolean[] used = new boolean[cols + 1];
+        for (int i = 1; i <= rows; i++) {
+            p[0] = i;
+            int j0 = 0;
+            Arrays.fill(minv, Long.MAX_VALUE);
+            Arrays.fill(used, false);
+            do {
+                used[j0] = true;
+                int i0 = p[j0];
+                long delta = Long.MAX_VALUE;
+                int j1 = -1;
+                int[] row = cost[i0 - 1];
+                for (int j = 1; j <= cols; j++) {
+                    if (!used[j]) {
+                        long c = row[j - 1] <= limit ? row[j - 1] : forbidden;
+                        long cur = c - u[i0] - v[j];
+                        if (cur < minv[j]) {
+                            minv[j] = cur;
+                            way[j] = j0;
+                        }
+                        if (minv[j] < delta) {
+                            delta = minv[j];
+                            j1 = j;
+                        }
+                    }
+                }
+                for (int j = 0; j <= cols; j++) {
+                    if (used[j]) {
+                        u[p[j]] += delta;
+                        v[j] -= delta;
+                    } else {
+                        minv[j] -= delta;
+                    }
+                }
+                j0 = j1;
+            } while (p[j0] != 0);
+            do {
+                int j1 = way[j0];
+                p[j0] = p[j1];
+                j0 = j1;
+            } while (j0 != 0);
+        }
+        int[] result = new int[rows];
+        Arrays.fill(result, -1);
+        for (int j = 1; j <= cols; j++) {
+            if (p[j] != 0) {
+                result[p[j] - 1] = j - 1;
+            }
+        }
+        for (int r = 0; r < rows; r++) {
+            if (result[r] < 0 || cost[r][result[r]] > limit) {
+                throw new IllegalStateException("Hungarian matching left row " + r + " without an allowed pair");
+            }
+        }
+        return result;
     }
 
     /** Hopcroft-Karp over the pairs of cost at most {@code limit}; leaves the matching in matchRow. */

@@ -23,15 +23,15 @@ import org.areaprotection.grid.GridMap;
  *     margin demands slack for congestion; a negative one accepts cells reached up to -margin steps
  *     late (a seal that leaks a few attackers).</li>
  * <li><b>Cut.</b> A minimum vertex cut ({@link VertexCut}) between the attackers' ground and the
- *     targets the attackers can reach, through holdable cells only, the narrowest cells among equally
- *     small cuts and then the cut nearest the targets. If sealing all targets needs more cells than
- *     there are defenders, the sealed set is grown target by target, nearest the defenders first,
- *     keeping a target only if the cut still fits; the flow is augmented incrementally, so the cut may
- *     move outwards to enclose a whole group of targets.</li>
+ *     targets the attackers can reach, through holdable cells only: the narrowest cells among equally
+ *     small cuts, then the cut nearest the targets. The sealed set is grown target by target, nearest
+ *     the defenders first, keeping a target only if the cut still fits the defenders; when they all
+ *     fit, this is the minimum cut for all of them. The flow is augmented incrementally, so the cut
+ *     moves outwards to enclose a whole group of targets when that is cheaper.</li>
  * <li><b>Manning.</b> Defenders whose current goal is a cut cell keep it (multi-stage); the other cut
  *     cells are matched to the other defenders by a bottleneck matching that minimises the latest
- *     arrival among matchings that man every cell in time (falling back to one ignoring the race if
- *     there is none).</li>
+ *     arrival, then the total walk, among matchings that man every cell in time (falling back to one
+ *     ignoring the race if there is none; {@link BottleneckMatching}).</li>
  * <li><b>The rest.</b> Remaining defenders go to the open targets, then to the sealed ones as a second
  *     line, each time the closest (defender, target) pair first; then to free cells near the
  *     targets; as a last resort a defender keeps its cell.</li>
@@ -50,12 +50,14 @@ final class CutPlanner {
      * @param currentGoals every defender's current goal, or null at t = 0
      * @param headStart    phases the defenders are ahead (0 at t = 0, 1 just before a defenders' phase)
      * @param margin       extra steps a defender must be ahead (negative: may be late)
+     * @param occupied     cells no defender should be sent to (attackers that have arrived)
      */
     record Situation(GridMap map, int[] attackers, int[] targets, int[] defenders, int[] currentGoals, int headStart,
-            int margin) {
+            int margin, int[] occupied) {
         Situation {
             Objects.requireNonNull(map, "map");
             Objects.requireNonNull(attackers, "attackers");
+            Objects.requireNonNull(occupied, "occupied");
             Objects.requireNonNull(targets, "targets");
             Objects.requireNonNull(defenders, "defenders");
             if (currentGoals != null && currentGoals.length != defenders.length) {
@@ -247,7 +249,7 @@ final class CutPlanner {
             used[c] = true;
             int moves = dist[i][match[i]];
             notes.add("defender " + d + " at " + map.format(s.defenders()[d]) + " -> cut cell " + map.format(c)
-                    + " (" + moves + " moves; nearest attacker " + dA[c] + " moves away)");
+                    + " (" + moves(moves) + "; nearest attacker " + moves(dA[c]) + " away)");
         }
     }
 
@@ -321,7 +323,7 @@ final class CutPlanner {
             goals[free[j]] = c;
             left--;
             notes.add("defender " + free[j] + " at " + map.format(s.defenders()[free[j]]) + " -> " + what + " "
-                    + map.format(c) + (dd == BottleneckMatching.NONE ? " (unreachable)" : " (" + dd + " moves)"));
+                    + map.format(c) + (dd == BottleneckMatching.NONE ? " (unreachable)" : " (" + moves(dd) + ")"));
         }
     }
 
@@ -332,7 +334,17 @@ final class CutPlanner {
         if (free.length == 0) {
             return;
         }
-        int[] near = s.targets().length > 0 ? Goals.nearestFreeCells(map, s.targets(), used, free.length) : new int[0];
+        boolean[] taken = used.clone(); // nor where an attacker stands: it may be there for good
+        for (int a : s.attackers()) {
+            taken[a] = true;
+        }
+        for (int c : s.occupied()) {
+            taken[c] = true;
+        }
+        int[] near = s.targets().length > 0 ? Goals.nearestFreeCells(map, s.targets(), taken, free.length) : new int[0];
+        for (int c : near) {
+            used[c] = true;
+        }
         for (int i = 0; i < free.length; i++) {
             int d = free[i];
             int own = s.defenders()[d];
@@ -354,6 +366,10 @@ final class CutPlanner {
                 notes.add("defender " + d + " -> " + map.format(goals[d]) + " (nothing better left)");
             }
         }
+    }
+
+    private static String moves(int n) {
+        return n == 1 ? "1 move" : n + " moves";
     }
 
     private static int[] freeDefenders(int[] goals) {

@@ -18,8 +18,9 @@ import org.areaprotection.grid.GridMap;
  * <ul>
  * <li>every {@value #EVERY} steps (default {@value #DEFAULT_EVERY}; 0: only on events),</li>
  * <li>when an attacker is inside the sealed area (the cut was bypassed) or stands on a cut cell,</li>
- * <li>when a defender has not moved towards its goal for {@value #STUCK} steps (default
- *     {@value #DEFAULT_STUCK}).</li>
+ * <li>when a defender bound for a cut cell has not moved for {@value #STUCK} steps (default
+ *     {@value #DEFAULT_STUCK}; then twice as long before it counts again, until it moves), or an
+ *     attacker has taken the target a defender was heading for.</li>
  * </ul>
  * A new plan is the min-cut plan from the current cells: the attackers not standing on a target are the
  * sources (one on a target is taken to have arrived), the sinks are the free targets some attacker
@@ -53,6 +54,7 @@ final class MultiStageStrategy implements Strategy {
     private int[] prevDefenders;
     private int[] misses;
     private int[] still;
+    private int[] patience;
     private boolean[] inside;
     private boolean[] onCut;
     private int plans;
@@ -95,11 +97,13 @@ final class MultiStageStrategy implements Strategy {
         prevDefenders = view.defenderStarts();
         misses = new int[view.attackers() * targets.length];
         still = new int[view.defenders()];
+        patience = new int[view.defenders()];
+        Arrays.fill(patience, stuck);
         inside = new boolean[map.cells()];
         onCut = new boolean[map.cells()];
         plans = 0;
         CutPlanner.Plan plan = CutPlanner.plan(new CutPlanner.Situation(map, view.attackerStarts(), targets,
-                view.defenderStarts(), null, 0, margin));
+                view.defenderStarts(), null, 0, margin, new int[0]));
         adopt(plan);
         List<String> notes = new ArrayList<>();
         notes.add("stage 1 at t = 0; plans again " + (every > 0 ? "every " + every + " steps, " : "")
@@ -128,10 +132,10 @@ final class MultiStageStrategy implements Strategy {
         if (active.length == 0) {
             return null;
         }
+        int[] arrived = Arrays.stream(attackers).filter(c -> isTarget[c]).toArray();
         CutPlanner.Plan plan = CutPlanner.plan(new CutPlanner.Situation(map, active, likelyTargets(attackers), defenders,
-                goals, 1, margin));
+                goals, 1, margin, arrived));
         adopt(plan);
-        Arrays.fill(still, 0);
         plans++;
         List<String> notes = new ArrayList<>();
         notes.add("stage " + (plans + 1) + " at step " + now.step() + ": " + why);
@@ -197,13 +201,34 @@ final class MultiStageStrategy implements Strategy {
         return Arrays.copyOf(out, n);
     }
 
-    /** Why to plan again now, or null. Also updates the stuck counters. */
+    /**
+     * Why to plan again now, or null. Also updates the stuck counters: a defender bound for a cut cell
+     * that has not moved for its patience (at first {@code stuck} steps) calls for a plan once, and its
+     * patience doubles until it moves again, so a crowd that stays jammed does not replan every step.
+     * A defender whose goal an attacker has taken calls for one at once.
+     */
     private String trigger(int step, int[] attackers, int[] defenders, int[] goals) {
         String why = null;
+        boolean[] attacked = new boolean[map.cells()];
+        for (int c : attackers) {
+            attacked[c] = true;
+        }
         for (int d = 0; d < defenders.length; d++) {
-            still[d] = defenders[d] != goals[d] && defenders[d] == prevDefenders[d] ? still[d] + 1 : 0;
-            if (why == null && still[d] >= stuck) {
-                why = "defender " + d + " stuck at " + map.format(defenders[d]) + " for " + still[d] + " steps";
+            if (defenders[d] != prevDefenders[d]) {
+                still[d] = 0;
+                patience[d] = stuck;
+            } else if (defenders[d] != goals[d]) {
+                still[d]++;
+            }
+            if (why != null) {
+                continue;
+            }
+            if (attacked[goals[d]] && isTarget[goals[d]]) {
+                why = "the goal " + map.format(goals[d]) + " of defender " + d + " is taken by an attacker";
+            } else if (onCut[goals[d]] && still[d] >= patience[d]) {
+                why = "defender " + d + " bound for cut cell " + map.format(goals[d]) + " stuck at "
+                        + map.format(defenders[d]) + " for " + still[d] + " steps";
+                patience[d] = (int) Math.min(1L << 20, 2L * patience[d]);
             }
         }
         for (int a = 0; a < attackers.length && why == null; a++) {

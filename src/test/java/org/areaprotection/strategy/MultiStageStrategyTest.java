@@ -89,7 +89,7 @@ class MultiStageStrategyTest {
         assertNull(ms.reallocate(new Observation(view, 2, s.attackers(), far, goals)));
         ms.reallocate(new Observation(view, 3, s.attackers(), far, goals));
         assertEquals(1, ms.replans());
-        assertTrue(text(ms.lastNotes()).contains("defender 0 stuck at (13,6) for 2 steps"), text(ms.lastNotes()));
+        assertTrue(text(ms.lastNotes()).contains("defender 0 bound for cut cell (8,2) stuck at (13,6) for 2 steps"), text(ms.lastNotes()));
     }
 
     @Test
