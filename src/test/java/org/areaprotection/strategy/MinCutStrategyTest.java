@@ -163,6 +163,38 @@ class MinCutStrategyTest {
         assertEquals(s.cell(8, 5), a.goal(1), text(a));
     }
 
+    @Test
+    void whenNoMatchingMansEveryCellInTimeTheCutIsStillMannedAsEarlyAsPossible() {
+        // Both doors are holdable thanks to defender 0 (2 and 3 moves against the attackers' 5), but
+        // defender 1 reaches neither in time (5 and 8); the plan says so and minimises the latest arrival.
+        Drawn s = Drawn.of(
+                "@@@@@@@@@@@@@@@",
+                "@...a....@....@",
+                "@...a.........@",
+                "@...a....@d.t.@",
+                "@...a....@.t..@",
+                "@...a.........@",
+                "@...a....@..td@",
+                "@@@@@@@@@@@@@@@");
+        Allocation a = allocate(s, 0);
+        assertEquals(s.cell(9, 2), a.goal(0), text(a));
+        assertEquals(s.cell(9, 5), a.goal(1), text(a));
+        assertTrue(text(a).contains("the defenders cannot man every cut cell in time"), text(a));
+    }
+
+    @Test
+    void emptyTeamsAndNoTargetsAreHandled() {
+        Drawn noAttackers = Drawn.of("d..t", "....");
+        Allocation a = allocate(noAttackers, 0);
+        assertEquals(1, a.goals().length);
+        assertTrue(text(a).contains("1 target no attacker can reach"), text(a));
+        Drawn noDefenders = Drawn.of("a..t", "....");
+        assertEquals(0, allocate(noDefenders, 0).goals().length);
+        assertTrue(text(allocate(noDefenders, 0)).contains("no defenders"));
+        Drawn noTargets = Drawn.of("a..d", "....");
+        assertArrayEquals(new int[] {noTargets.cell(3, 0)}, allocate(noTargets, 0).goals());
+    }
+
     static GridMap twoRooms() {
         return GridMap.fromRows("two rooms",
                 "@@@@@@@@@@@@@@@@@@@@@@@@@@",
