@@ -15,12 +15,14 @@ import org.areaprotection.Params;
  * defenders reach up to -margin steps late). Among the cheapest cuts the planner takes the narrowest
  * cells, then the cut nearest the targets. When sealing every target needs more cells than there are
  * defenders, it seals as many targets as it can (grown target by target, nearest the defenders first)
- * and sends the remaining defenders to the open targets, closest pairs first. Cut cells are manned by a
- * matching that minimises the latest arrival. See {@link CutPlanner}.
+ * and says so in its explanation. Cut cells are manned by a matching that minimises the latest arrival;
+ * remaining defenders go to open targets, then to sealed ones, closest pairs first. See
+ * {@link CutPlanner}.
  *
  * <p>Deterministic: the generator is not used. The allocation's groups are the cut's 8-connected
- * pieces. Cost: two BFS, a max-flow on the split grid (Dinic, int arrays) and one cached distance field
- * per cut cell.
+ * pieces. Cost: two BFS, a max-flow on the split grid (int arrays, grown sink by sink), a BFS per cut
+ * cell bounded by its deadline, and a small assignment problem; nothing is added to the map's distance
+ * cache. About 0.1-0.3 s for 100 attackers on a 512 x 512 map (see README).
  */
 final class MinCutStrategy implements Strategy {
     static final String NAME = "min-cut";
