@@ -32,6 +32,11 @@ public final class Strategies {
                 Set.of(), p -> new StrictGreedyStrategy()));
         register(new Entry(BottleneckStrategy.NAME, "close the gaps the attackers' estimated paths crowd through (SIM)",
                 BottleneckStrategy.parameters(), BottleneckStrategy::fromParams));
+        register(new Entry(MinCutStrategy.NAME, "defenders hold a minimum vertex cut they can man before the attackers arrive",
+                Set.of(MinCutStrategy.RACE_MARGIN), MinCutStrategy::from));
+        register(new Entry(MultiStageStrategy.NAME, "min-cut, planned again during the run from the attackers' moves",
+                Set.of(MultiStageStrategy.EVERY, MultiStageStrategy.STUCK, MultiStageStrategy.SLACK,
+                        MultiStageStrategy.RACE_MARGIN), MultiStageStrategy::from));
     }
 
     private Strategies() {
