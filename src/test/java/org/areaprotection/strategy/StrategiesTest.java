@@ -12,8 +12,8 @@ import org.junit.jupiter.api.Test;
 /** The registry: the four strategies by name, their parameters, and clear errors. */
 class StrategiesTest {
     @Test
-    void holdsThePapersFourStrategies() {
-        assertEquals(List.of("random", "greedy", "strict-greedy", "bottleneck"), Strategies.names());
+    void holdsThePapersFourStrategiesAndOurTwo() {
+        assertEquals(List.of("random", "greedy", "strict-greedy", "bottleneck", "min-cut", "multi-stage"), Strategies.names());
         assertEquals("greedy", Strategies.defaultName());
         for (String name : Strategies.names()) {
             assertEquals(name, Strategies.create(name, Params.empty()).name());
@@ -30,7 +30,7 @@ class StrategiesTest {
     @Test
     void unknownNameIsOneClearLine() {
         InputException e = assertThrows(InputException.class, () -> Strategies.create("bottelneck", Params.empty()));
-        assertEquals("unknown strategy 'bottelneck' (known: random, greedy, strict-greedy, bottleneck)", e.getMessage());
+        assertEquals("unknown strategy 'bottelneck' (known: random, greedy, strict-greedy, bottleneck, min-cut, multi-stage)", e.getMessage());
     }
 
     @Test
