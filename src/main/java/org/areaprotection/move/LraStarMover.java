@@ -30,10 +30,12 @@ import org.areaprotection.grid.GridMap;
 public final class LraStarMover {
     private static final int NO_CELL = -1;
     /**
-     * Failed whole-component searches (this phase and the team's last) after which start and goal are
-     * first compared by component labels: one O(cells) labelling then pays for itself.
+     * Failed searches (this phase and the team's last) after which start and goal are first compared by
+     * component labels. A failed search explores the start's whole component, about the cost of one
+     * labelling, so labels pay for themselves from the second failure on; they are recomputed only when
+     * what blocks the team changes.
      */
-    private static final int LABEL_AFTER_FAILURES = 3;
+    private static final int LABEL_AFTER_FAILURES = 1;
 
     private final GridMap map;
     private final DistanceFields fields;
@@ -70,10 +72,14 @@ public final class LraStarMover {
     private final int[] bfsQueue;
     private Team labelledTeam;
     private long labelledVersion = -1;
-    private final long[] movedVersion = new long[2];
+    /**
+     * Per team, a counter bumped whenever what blocks that team's planning changes: an opponent moved, or
+     * a team-mate settled on or left its goal. A failed search and a labelling stay valid while it holds.
+     */
+    private final long[] blockVersion = new long[2];
     private final int[] failuresThisPhase = new int[2];
     private final int[] failuresLastPhase = new int[2];
-    private final long[] failedAtVersion; // agent -> opponents' version + 1 when its last search failed, else 0
+    private final long[] failedAtVersion; // agent -> its team's block version + 1 when its last search failed, else 0
 
     private long searches;
 
@@ -222,7 +228,7 @@ public final class LraStarMover {
         }
         if (goal[agent] != newGoal) {
             goal[agent] = newGoal;
-            settled[cell[agent]] = cell[agent] == newGoal;
+            setSettled(cell[agent], cell[agent] == newGoal, agent);
             teamFields[agent < attackers ? 0 : 1] = null;
             pathLen[agent] = 0;
             stuck[agent] = 0;
@@ -232,7 +238,7 @@ public final class LraStarMover {
     /** Fixes an agent in place for the rest of the run (an arrived attacker). */
     public void freeze(int agent) {
         frozen[agent] = true;
-        settled[cell[agent]] = true;
+        setSettled(cell[agent], true, agent);
         pathLen[agent] = 0;
     }
 
@@ -270,7 +276,7 @@ public final class LraStarMover {
                 stuck[a] = 0;
                 continue;
             }
-            if (pathLen[a] == 0 && failedAtVersion[a] == movedVersion[team.opponent().ordinal()] + 1) {
+            if (pathLen[a] == 0 && failedAtVersion[a] == blockVersion[team.ordinal()] + 1) {
                 stuck[a]++; // still no way: nothing that blocked it has moved
                 continue;
             }
@@ -302,13 +308,14 @@ public final class LraStarMover {
         int start = cell[a];
         int g = goal[a];
         pathLen[a] = 0;
-        long opponentsVersion = movedVersion[team.opponent().ordinal()];
+        long opponentsVersion = blockVersion[team.ordinal()];
         if (!repair && failedAtVersion[a] == opponentsVersion + 1) {
             return; // nothing that blocked it has moved since its last failed search
         }
         int t = team.ordinal();
         if (failuresThisPhase[t] + failuresLastPhase[t] >= LABEL_AFTER_FAILURES && apart(start, g, team, opLo, opHi)) {
             failedAtVersion[a] = opponentsVersion + 1;
+            failuresThisPhase[t]++; // still failing: keep the labels in use next phase
             return;
         }
         int[] h = exact ? fields.to(g) : teamField(team);
@@ -365,7 +372,7 @@ public final class LraStarMover {
      * labelling is reused until the opponents move again.
      */
     private boolean apart(int start, int g, Team team, int opLo, int opHi) {
-        long version = movedVersion[team.opponent().ordinal()];
+        long version = blockVersion[team.ordinal()];
         if (labelledTeam != team || labelledVersion != version) {
             label(opLo, opHi);
             labelledTeam = team;
@@ -375,13 +382,21 @@ public final class LraStarMover {
         return cg < 0 || component[start] != cg;
     }
 
+    /** Marks a cell settled or not, bumping the owner team's block version when that changes. */
+    private void setSettled(int c, boolean on, int agent) {
+        if (settled[c] != on) {
+            settled[c] = on;
+            blockVersion[agent < attackers ? 0 : 1]++;
+        }
+    }
+
     private void label(int opLo, int opHi) {
         Arrays.fill(component, -1);
         int w = map.width();
         int cells = map.cells();
         int next = 0;
         for (int s = 0; s < cells; s++) {
-            if (component[s] >= 0 || !map.isPassable(s) || isOpponent(occupant[s], opLo, opHi)) {
+            if (component[s] >= 0 || !open(s, opLo, opHi)) {
                 continue;
             }
             int id = next++;
@@ -408,8 +423,13 @@ public final class LraStarMover {
         }
     }
 
+    /** Whether planning may pass the cell: passable, no opponent, and not a settled team-mate's. */
+    private boolean open(int c, int opLo, int opHi) {
+        return map.isPassable(c) && !isOpponent(occupant[c], opLo, opHi) && !(avoidSettled && settled[c]);
+    }
+
     private int visit(int c, int id, int tail, int opLo, int opHi) {
-        if (component[c] < 0 && map.isPassable(c) && !isOpponent(occupant[c], opLo, opHi)) {
+        if (component[c] < 0 && open(c, opLo, opHi)) {
             component[c] = id;
             bfsQueue[tail++] = c;
         }
@@ -444,7 +464,7 @@ public final class LraStarMover {
             int a = proposers[i];
             if (moves[a]) {
                 occupant[cell[a]] = NO_CELL;
-                settled[cell[a]] = false;
+                setSettled(cell[a], false, a);
             }
         }
         for (int i = 0; i < kept; i++) {
@@ -452,7 +472,7 @@ public final class LraStarMover {
             if (moves[a]) {
                 cell[a] = want[a];
                 occupant[cell[a]] = a;
-                settled[cell[a]] = cell[a] == goal[a];
+                setSettled(cell[a], cell[a] == goal[a], a);
                 pathLen[a]--;
                 stuck[a] = 0;
                 moved++;
@@ -461,7 +481,7 @@ public final class LraStarMover {
             }
         }
         if (moved > 0) {
-            movedVersion[team.ordinal()]++;
+            blockVersion[team.opponent().ordinal()]++;
         }
         return moved;
     }

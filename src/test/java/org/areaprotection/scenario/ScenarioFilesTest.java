@@ -36,7 +36,8 @@ class ScenarioFilesTest {
         assertEquals(List.of(new Ratio(1, 1), new Ratio(1, 2), new Ratio(1, 10)), paper.ratios());
         assertEquals(10, paper.seeds().length);
         assertEquals(24, paper.cells().size());
-        assertEquals(720, paper.runs());
+        assertEquals(List.of("random", "greedy", "bottleneck", "min-cut", "multi-stage"), paper.strategies());
+        assertEquals(24 * 10 * 5, paper.runs());
         assertEquals(List.of(100, 50, 10), paper.cells("dark-forest", "separated").stream().map(Cell::defenders).toList());
         for (Cell c : paper.cells()) {
             assertEquals(100, c.attackers());
