@@ -148,6 +148,7 @@ final class Findings {
             int n = 0;
             double sumOurs = 0;
             double sumBest = 0;
+            StringBuilder losses = new StringBuilder();
             for (String map : MAPS) {
                 for (String p : PLACEMENTS) {
                     for (String r : RATIOS) {
@@ -159,6 +160,9 @@ final class Findings {
                         n++;
                         if (c.mean() <= best) {
                             atLeast++;
+                        } else {
+                            losses.append(String.format(Locale.ROOT, "   - %s, %s, %s: %.1f ± %.1f against %.1f (%s)%n", map, p, r, c.mean(), c.sd(),
+                                    best, argBestOf(stats, map, p, r, List.of("random", "greedy", "bottleneck"))));
                         }
                         sumOurs += c.mean();
                         sumBest += best;
@@ -168,6 +172,26 @@ final class Findings {
             sb.append(String.format(Locale.ROOT,
                     "%n*Beyond the paper*: `%s` is at least as good as the best of random, greedy and bottleneck in %d of %d cells; mean arrivals %.1f against %.1f for the best paper strategy per cell.%n",
                     extra, atLeast, n, n == 0 ? 0 : sumOurs / n, n == 0 ? 0 : sumBest / n));
+            if (losses.length() > 0) {
+                sb.append("   It loses in:\n").append(losses);
+            }
+        }
+        if (strategies.contains("min-cut") || strategies.contains("multi-stage")) {
+            sb.append("""
+
+                    Where min-cut and multi-stage lose, `run --explain` on those cells shows three causes. In the
+                    overlap placement the attackers start among the defenders and win the race to every door, so
+                    the cut is made of targets alone and min-cut plays much like greedy, a little better or worse
+                    by chance (dark forest, overlap); multi-stage, which plans again as the attackers move, does
+                    better there. When the
+                    attackers reach some door first (the race rule: a defender must get there strictly before
+                    the nearest attacker), the cheapest cut the defenders can man is larger than their number,
+                    so they seal only a few targets, grown target by target, and the rest stay open (for
+                    example orthogonal rooms, separated, 1:10). And a single seed can go wrong where the others
+                    hold: one reallocation or one attacker slipping past before the cut is complete lets a
+                    crowd through, which shows as a large standard deviation (ruins, separated, 1:2: one seed
+                    of ten with 45 arrivals, the other nine with none).
+                    """);
         }
 
         sb.append("""
@@ -197,6 +221,19 @@ final class Findings {
             CellStats c = stats.get(CellStats.cellKey(map, p, r, s));
             if (c != null && (Double.isNaN(best) || c.mean() < best)) {
                 best = c.mean();
+            }
+        }
+        return best;
+    }
+
+    private static String argBestOf(Map<String, CellStats> stats, String map, String p, String r, List<String> strategies) {
+        String best = null;
+        double value = Double.POSITIVE_INFINITY;
+        for (String s : strategies) {
+            CellStats c = stats.get(CellStats.cellKey(map, p, r, s));
+            if (c != null && c.mean() < value) {
+                value = c.mean();
+                best = s;
             }
         }
         return best;
