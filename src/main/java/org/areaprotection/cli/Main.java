@@ -24,6 +24,7 @@ public final class Main {
                 new PaperCommand(),
                 new RunCommand(),
                 new ExperimentCommand(),
+                new TuneCommand(),
                 new MergeCommand(),
                 new BenchCommand(),
                 new ReplayCommand(),

@@ -13,10 +13,14 @@ import org.areaprotection.sim.Instance;
  * @param map        the map's name in {@code maps/} (e.g. {@code orthogonal-rooms})
  * @param placement  {@code overlap}, {@code separated}, or a sweep's own name
  * @param ratio      |D|:|A| as typed, e.g. {@code 1:2}
+ * @param strategy   the registry name of the strategy that plays the run
  * @param instance   builds the instance for a seed; must be a pure function of the seed
+ * @param label      what the CSV's {@code strategy} column holds: the strategy's name, or for runs that
+ *                   differ only in parameters (tuning) the name with the setting, e.g.
+ *                   {@code bottleneck[radius=8]}; no comma, quote or line break
  */
 public record Job(String map, String placement, String ratio, int attackers, int defenders, String strategy, long seed,
-        int steps, Params params, LongFunction<Instance> instance) {
+        int steps, Params params, LongFunction<Instance> instance, String label) {
     public Job {
         Objects.requireNonNull(map, "map");
         Objects.requireNonNull(placement, "placement");
@@ -24,10 +28,20 @@ public record Job(String map, String placement, String ratio, int attackers, int
         Objects.requireNonNull(strategy, "strategy");
         Objects.requireNonNull(params, "params");
         Objects.requireNonNull(instance, "instance");
+        Objects.requireNonNull(label, "label");
+        if (label.isEmpty() || label.chars().anyMatch(c -> c == ',' || c == '"' || c == '\n' || c == '\r')) {
+            throw new IllegalArgumentException("label must be non-empty without comma, quote or line break, got '" + label + "'");
+        }
     }
 
-    /** The identifying columns, joined as they appear in a CSV row. */
+    /** A job whose {@code strategy} column is the strategy's name. */
+    public Job(String map, String placement, String ratio, int attackers, int defenders, String strategy, long seed,
+            int steps, Params params, LongFunction<Instance> instance) {
+        this(map, placement, ratio, attackers, defenders, strategy, seed, steps, params, instance, strategy);
+    }
+
+    /** The identifying columns, joined as they appear in a CSV row (the label in the strategy column). */
     public String key() {
-        return ResultsCsv.key(map, placement, ratio, attackers, defenders, strategy, seed, steps);
+        return ResultsCsv.key(map, placement, ratio, attackers, defenders, label, seed, steps);
     }
 }
