@@ -6,13 +6,13 @@ import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
 import java.util.Locale;
+import org.areaprotection.AtomicFile;
 import org.areaprotection.InputException;
 import org.areaprotection.experiment.ExperimentRunner;
 import org.areaprotection.experiment.Progress;
 import org.areaprotection.experiment.Tuning;
 import org.areaprotection.experiment.TuningReport;
 import org.areaprotection.scenario.Scenario;
-import org.areaprotection.sim.PlanFile;
 
 /** {@code tune SCENARIO --out DIR}: sweep a strategy's parameters on training seeds, check the best on test seeds. */
 final class TuneCommand implements Command {
@@ -77,7 +77,7 @@ final class TuneCommand implements Command {
                 new ExperimentRunner.Options(threads, args.has("--resume"), 1, 1),
                 (label, total) -> new Progress(label, total, err, terminal));
         Path report = outDir.resolve(TuningReport.FILE);
-        PlanFile.writeAtomically(report, TuningReport.markdown(r));
+        AtomicFile.writeText(report, TuningReport.markdown(r));
         out.print(TuningReport.summary(r));
         out.printf(Locale.ROOT, "%d runs played in %.1f s; report %s%n", r.trainRuns().ran() + r.testRuns().ran(),
                 (System.nanoTime() - t0) / 1e9, report);
