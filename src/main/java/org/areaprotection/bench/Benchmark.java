@@ -30,8 +30,8 @@ import org.areaprotection.strategy.Strategies;
  * <li><b>run</b>: a paper-size run (100 + 100 agents, 150 steps) on the whole map per placement and
  *     strategy, on a fresh copy of the map each round so that its fields are computed inside the run,
  *     split into allocation and simulation, and its ratio to the floor;
- * <li><b>mover</b>: simulation cost per agent-step on a large map at growing crowd sizes, distance
- *     fields cached by a warm-up run;
+ * <li><b>mover</b>: simulation cost per agent-step on a large generated map at growing crowd sizes,
+ *     distance fields cached by a warm-up run;
  * <li><b>memory</b>: peak heap of the largest mover run.
  * </ul>
  */
@@ -57,13 +57,15 @@ public final class Benchmark {
     private final int warmup;
     private final int rounds;
     private final int[] crowdSizes;
+    private final int moverSteps;
     private final PrintStream out;
 
     /**
      * @param map        the map of the floor and run figures (the whole 512 x 512 dark forest)
      * @param crowdSizes total agents (attackers + defenders) of the mover figures
      */
-    public Benchmark(GridMap map, Placement overlap, Placement separated, int warmup, int rounds, int[] crowdSizes, PrintStream out) {
+    public Benchmark(GridMap map, Placement overlap, Placement separated, int warmup, int rounds, int[] crowdSizes, int moverSteps,
+            PrintStream out) {
         this.map = Objects.requireNonNull(map, "map");
         this.overlap = Objects.requireNonNull(overlap, "overlap");
         this.separated = Objects.requireNonNull(separated, "separated");
@@ -73,6 +75,7 @@ public final class Benchmark {
         this.warmup = warmup;
         this.rounds = rounds;
         this.crowdSizes = crowdSizes.clone();
+        this.moverSteps = moverSteps;
         this.out = Objects.requireNonNull(out, "out");
     }
 
@@ -169,9 +172,22 @@ public final class Benchmark {
         return new GridMap(m.name().replace(".map", "") + "-x2", w, h, p);
     }
 
+    /**
+     * A generated 1024 x 1024 map with 10% of its cells blocked at random (seeded): large enough for
+     * 20,000 agents, open enough that the mover's cost, not the heuristic's error, is what is measured.
+     */
+    public static GridMap largeRandomMap(int side, double blocked, long seed) {
+        java.util.SplittableRandom rng = new java.util.SplittableRandom(seed);
+        boolean[] p = new boolean[side * side];
+        for (int i = 0; i < p.length; i++) {
+            p[i] = rng.nextDouble() >= blocked;
+        }
+        return new GridMap("random-" + side + "-" + Math.round(blocked * 100), side, side, p);
+    }
+
     private void mover() {
-        GridMap big = scaledTwice(map);
-        out.println("## mover (" + big + ", defenders sent to random targets, 150 steps, fields cached by a warm-up run)");
+        GridMap big = largeRandomMap(1024, 0.10, 42);
+        out.println("## mover (" + big + ", defenders sent to random targets, " + moverSteps + " steps, fields cached by a warm-up run)");
         out.println();
         out.println("| agents | heuristic | simulation | per agent-step | peak heap |");
         out.println("|---:|---|---:|---:|---:|");
@@ -181,16 +197,16 @@ public final class Benchmark {
                 heap.add(pool);
             }
         }
+        String strategy = Strategies.names().contains("random") ? "random" : "greedy";
         for (int agents : crowdSizes) {
             int m = agents / 2;
             int n = agents - m;
             Placement p = crowdPlacement(big, m, n);
-            Instance inst = InstanceGenerator.generate(big, p, m, n, 150, 7);
+            Instance inst = InstanceGenerator.generate(big, p, m, n, moverSteps, 7);
             double[] ms = new double[rounds];
-            boolean exact = (long) Math.min(agents, inst.attackers() * 2) * big.cells() <= org.areaprotection.move.LraStarMover.EXACT_FIELD_BUDGET;
+            boolean exact = (long) agents * big.cells() <= org.areaprotection.move.LraStarMover.EXACT_FIELD_BUDGET;
             System.gc();
             heap.forEach(MemoryPoolMXBean::resetPeakUsage);
-            String strategy = Strategies.names().contains("random") ? "random" : "greedy";
             try {
                 for (int r = -Math.max(1, warmup); r < rounds; r++) {
                     RunResult res = new Simulation(inst, Strategies.create(strategy, Params.empty()), 1).run();
@@ -207,7 +223,7 @@ public final class Benchmark {
                 peak += pool.getPeakUsage().getUsed();
             }
             Timing t = Timing.of(ms);
-            double perStep = t.median() * 1e3 / ((double) agents * 150);
+            double perStep = t.median() * 1e3 / ((double) agents * moverSteps);
             out.printf(Locale.ROOT, "| %d | %s | %s | %.3f us | %d MB |%n", agents, exact ? "exact fields" : "team field + Manhattan",
                     t, perStep, peak >> 20);
         }
@@ -215,20 +231,19 @@ public final class Benchmark {
     }
 
     /**
-     * Square rectangles in the open middle band of the scaled map, sized for the crowd: attackers and
-     * defenders overlap in one, targets lie in another to the south-east.
+     * Two squares side by side, sized for the crowd: attackers and defenders overlap in the left one,
+     * the targets fill the right one, so trips are about one square long whatever the crowd.
      */
     static Placement crowdPlacement(GridMap big, int m, int n) {
         double free = (double) big.freeCells() / big.cells();
-        int side = (int) Math.ceil(Math.sqrt((m + n) / free * 1.6));
-        int tside = (int) Math.ceil(Math.sqrt(m / free * 1.6));
-        int cx = big.width() / 4;
-        int cy = big.height() / 4;
-        Rect starts = clamp(big, cx - side / 2, cy - side / 2, side);
-        Rect targets = clamp(big, big.width() / 2 - tside / 2 + big.width() / 8, big.height() / 2 - tside / 2 + big.height() / 8, tside);
+        int side = (int) Math.ceil(Math.sqrt((m + n) / free * 1.3));
+        int tside = (int) Math.ceil(Math.sqrt(m / free * 1.3));
+        int x0 = Math.max(0, big.width() / 2 - side - 4);
+        int y0 = Math.max(0, big.height() / 2 - side / 2);
+        Rect starts = clamp(big, x0, y0, side);
+        Rect targets = clamp(big, big.width() / 2 + 4, big.height() / 2 - tside / 2, tside);
         return new Placement(starts, starts, targets);
     }
-
     private static Rect clamp(GridMap m, int x0, int y0, int side) {
         x0 = Math.max(0, Math.min(x0, m.width() - side));
         y0 = Math.max(0, Math.min(y0, m.height() - side));

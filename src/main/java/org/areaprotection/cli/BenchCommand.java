@@ -30,10 +30,11 @@ final class BenchCommand implements Command {
                 Prints Markdown: the floor (one BFS distance field times the distinct goals of a run), one
                 paper-size run per placement and strategy on the whole 512 x 512 dark forest split into
                 allocation and simulation with its ratio to the floor, the mover's cost per agent-step at
-                200, 2,000 and 20,000 agents on the map scaled to 1024 x 1024, and the peak heap.
+                200, 2,000 and 20,000 agents on a generated 1024 x 1024 map (10% random obstacles), and the
+                peak heap.
                 Warm-up rounds first, then timed rounds; median and min-max.
 
-                  --quick      fewer rounds (under a minute)
+                  --quick      fewer rounds and 30 mover steps instead of 150 (about a minute)
                   --map FILE   the map (default maps/movingai/darkforest.map)
                 """;
     }
@@ -68,7 +69,8 @@ final class BenchCommand implements Command {
             separated = new Placement(teams, new Rect(w - 1 - w / 3, 0, w - 1, h / 3), targets);
         }
         boolean quick = args.has("--quick");
-        new Benchmark(map, overlap, separated, quick ? 1 : 3, quick ? 3 : 7, new int[] {200, 2_000, 20_000}, out).runAll();
+        new Benchmark(map, overlap, separated, quick ? 1 : 3, quick ? 3 : 7, new int[] {200, 2_000, 20_000}, quick ? 30 : 150, out)
+                .runAll();
         return 0;
     }
 }

@@ -29,13 +29,13 @@ import org.areaprotection.grid.GridMap;
  */
 public final class LraStarMover {
     private static final int NO_CELL = -1;
-    /**
-     * Failed searches (this phase and the team's last) after which start and goal are first compared by
-     * component labels. A failed search explores the start's whole component, about the cost of one
-     * labelling, so labels pay for themselves from the second failure on; they are recomputed only when
-     * what blocks the team changes.
+    /*
+     * Fast failure. A failed search explores the start's whole component in vain. The mover adds up that
+     * wasted work per team (this phase and the team's last); once it reaches the cost of one labelling
+     * (the map's cells), start and goal are first compared by component labels, recomputed only when what
+     * blocks the team changes. A failure the labels catch counts as the size of the start's component,
+     * the work it saved, so labels stay in use while failures go on and are dropped when they stop.
      */
-    private static final int LABEL_AFTER_FAILURES = 1;
 
     private final GridMap map;
     private final DistanceFields fields;
@@ -77,8 +77,9 @@ public final class LraStarMover {
      * a team-mate settled on or left its goal. A failed search and a labelling stay valid while it holds.
      */
     private final long[] blockVersion = new long[2];
-    private final int[] failuresThisPhase = new int[2];
-    private final int[] failuresLastPhase = new int[2];
+    private final long[] wastedThisPhase = new long[2];
+    private final long[] wastedLastPhase = new long[2];
+    private final int[] componentSize;
     private final long[] failedAtVersion; // agent -> its team's block version + 1 when its last search failed, else 0
 
     private long searches;
@@ -169,6 +170,7 @@ public final class LraStarMover {
         this.chain = new int[agents + 1];
         this.repairMark = new int[map.cells()];
         this.component = new int[map.cells()];
+        this.componentSize = new int[map.cells()];
         this.failedAtVersion = new long[agents];
         this.avoidSettled = avoidSettled;
         this.settled = new boolean[map.cells()];
@@ -191,6 +193,25 @@ public final class LraStarMover {
         }
         return n;
     }
+
+    /**
+     * The shortest-path distance from an agent's cell to its goal on the static map (agents ignored), or
+     * {@link DistanceFields#UNREACHABLE}: a field lookup when this run uses exact fields, else one A*
+     * search, so that runs too large for a field per goal never compute one.
+     */
+    public int staticDistanceToGoal(int agent) {
+        int from = cell[agent];
+        int to = goal[agent];
+        if (exact) {
+            return fields.to(to)[from];
+        }
+        int[] h = teamField(agent < attackers ? Team.ATTACKERS : Team.DEFENDERS);
+        // an empty output buffer: A* then reports the length without writing the path
+        int len = astar.search(from, to, h, true, occupant, 0, 0, null, 0, null, NO_PATH_BUFFER);
+        return len < 0 ? DistanceFields.UNREACHABLE : len;
+    }
+
+    private static final int[] NO_PATH_BUFFER = new int[0];
 
     /** True when A* uses exact per-goal distance fields (see {@link #EXACT_FIELD_BUDGET}). */
     public boolean exactHeuristic() {
@@ -259,8 +280,8 @@ public final class LraStarMover {
      */
     public int movePhase(Team team) {
         phaseId++;
-        failuresLastPhase[team.ordinal()] = failuresThisPhase[team.ordinal()];
-        failuresThisPhase[team.ordinal()] = 0;
+        wastedLastPhase[team.ordinal()] = wastedThisPhase[team.ordinal()];
+        wastedThisPhase[team.ordinal()] = 0;
         int lo = team == Team.ATTACKERS ? 0 : attackers;
         int hi = team == Team.ATTACKERS ? attackers : agents;
         int opLo = team == Team.ATTACKERS ? attackers : 0;
@@ -313,15 +334,16 @@ public final class LraStarMover {
             return; // nothing that blocked it has moved since its last failed search
         }
         int t = team.ordinal();
-        if (failuresThisPhase[t] + failuresLastPhase[t] >= LABEL_AFTER_FAILURES && apart(start, g, team, opLo, opHi)) {
+        if (wastedThisPhase[t] + wastedLastPhase[t] >= map.cells() && apart(start, g, team, opLo, opHi)) {
             failedAtVersion[a] = opponentsVersion + 1;
-            failuresThisPhase[t]++; // still failing: keep the labels in use next phase
+            wastedThisPhase[t] += component[start] >= 0 ? componentSize[component[start]] : 1;
             return;
         }
         int[] h = exact ? fields.to(g) : teamField(team);
         int stamp = repair ? repairStamp : 0;
         int[] extra = repair ? repairMark : null;
         searches++;
+        long before = astar.expanded();
         boolean[] fixed = avoidSettled ? settled : null;
         int len = astar.search(start, g, h, !exact, occupant, opLo, opHi, extra, stamp, fixed, path[a]);
         if (len > path[a].length) {
@@ -331,9 +353,7 @@ public final class LraStarMover {
         if (len < 0) {
             if (!repair) {
                 failedAtVersion[a] = opponentsVersion + 1;
-                if (h[start] != DistanceFields.UNREACHABLE && !isOpponent(occupant[g], opLo, opHi)) {
-                    failuresThisPhase[t]++; // a search that explored the whole component in vain
-                }
+                wastedThisPhase[t] += astar.expanded() - before;
             }
             return;
         }
@@ -420,6 +440,7 @@ public final class LraStarMover {
                     tail = visit(c + w, id, tail, opLo, opHi);
                 }
             }
+            componentSize[id] = tail;
         }
     }
 

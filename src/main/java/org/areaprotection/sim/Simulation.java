@@ -143,7 +143,7 @@ public final class Simulation {
             if (arrivalStep[a] > 0) {
                 captured += steps - arrivalStep[a] + 1;
             } else {
-                int d = map.distances().to(instance.attackerTarget(a))[prev[a]];
+                int d = mover.staticDistanceToGoal(a);
                 distanceSum += d == DistanceFields.UNREACHABLE ? map.cells() : d;
             }
         }
