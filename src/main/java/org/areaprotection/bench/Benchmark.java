@@ -203,12 +203,14 @@ public final class Benchmark {
             int n = agents - m;
             Placement p = crowdPlacement(big, m, n);
             Instance inst = InstanceGenerator.generate(big, p, m, n, moverSteps, 7);
-            double[] ms = new double[rounds];
+            int moverRounds = agents >= 20_000 ? Math.min(rounds, 1) : rounds;
+            double[] ms = new double[moverRounds];
             boolean exact = (long) agents * big.cells() <= org.areaprotection.move.LraStarMover.EXACT_FIELD_BUDGET;
             System.gc();
             heap.forEach(MemoryPoolMXBean::resetPeakUsage);
             try {
-                for (int r = -Math.max(1, warmup); r < rounds; r++) {
+                // the smaller crowds warm the JIT up; the largest runs once
+                for (int r = agents >= 20_000 ? 0 : -Math.max(1, warmup); r < moverRounds; r++) {
                     RunResult res = new Simulation(inst, Strategies.create(strategy, Params.empty()), 1).run();
                     if (r >= 0) {
                         ms[r] = res.simulationNanos() / 1e6;

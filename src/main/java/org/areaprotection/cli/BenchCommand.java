@@ -34,7 +34,7 @@ final class BenchCommand implements Command {
                 peak heap.
                 Warm-up rounds first, then timed rounds; median and min-max.
 
-                  --quick      fewer rounds and 30 mover steps instead of 150 (about a minute)
+                  --quick      fewer rounds and 10 mover steps instead of 150 (about a minute)
                   --map FILE   the map (default maps/movingai/darkforest.map)
                 """;
     }
@@ -69,7 +69,7 @@ final class BenchCommand implements Command {
             separated = new Placement(teams, new Rect(w - 1 - w / 3, 0, w - 1, h / 3), targets);
         }
         boolean quick = args.has("--quick");
-        new Benchmark(map, overlap, separated, quick ? 1 : 3, quick ? 3 : 7, new int[] {200, 2_000, 20_000}, quick ? 30 : 150, out)
+        new Benchmark(map, overlap, separated, quick ? 1 : 3, quick ? 3 : 7, new int[] {200, 2_000, 20_000}, quick ? 10 : 150, out)
                 .runAll();
         return 0;
     }
