@@ -89,8 +89,6 @@ public final class LineChart {
         }
         double[] xt = ticks(xMin, xMax, 8);
         double[] yt = ticks(yMin, yMax, 6);
-        xMin = Math.min(xMin, xt[0]);
-        xMax = Math.max(xMax, xt[xt.length - 1]);
         if (Double.isNaN(yMinFixed)) {
             yMax = Math.max(yMax, yt[yt.length - 1]);
         }
@@ -123,6 +121,9 @@ public final class LineChart {
             sb.append(String.format(Locale.ROOT, "<text x=\"%d\" y=\"%.1f\" font-size=\"12\" text-anchor=\"end\">%s</text>%n", left - 8, y + 4, num(v)));
         }
         for (double v : xt) {
+            if (v < xMin - 1e-9 || v > xMax + 1e-9) {
+                continue; // the x axis spans the data exactly
+            }
             double x = px.applyAsDouble(v);
             sb.append(String.format(Locale.ROOT, "<line x1=\"%.1f\" y1=\"%d\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"#f0f0f0\"/>%n", x, top, x, top + ph));
             sb.append(String.format(Locale.ROOT, "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"black\"/>%n", x, top + ph, x, top + ph + 5));
