@@ -167,15 +167,6 @@ final class RenderCommand implements Command {
     }
 
     private static Rect area(Args args, String flag, GridMap map) {
-        String v = args.get(flag, null);
-        if (v == null) {
-            return null;
-        }
-        Rect r = Rect.parse(v, flag);
-        if (!r.fits(map)) {
-            throw new InputException(flag + " " + v + " is off the map (" + map.width() + " x " + map.height()
-                    + ": x in 0.." + (map.width() - 1) + ", y in 0.." + (map.height() - 1) + ")");
-        }
-        return r;
+        return RunCommand.area(args, flag, null, map);
     }
 }

@@ -159,7 +159,8 @@ final class RunCommand implements Command {
         return p;
     }
 
-    private static Rect area(Args args, String flag, Rect def, GridMap map) {
+    /** The rectangle given by {@code flag}, checked to lie on the map, or {@code def} when the flag is absent. */
+    static Rect area(Args args, String flag, Rect def, GridMap map) {
         String v = args.get(flag, null);
         if (v == null) {
             return def;

@@ -11,13 +11,13 @@ import java.io.IOException;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.nio.file.StandardCopyOption;
 import java.util.ArrayList;
 import java.util.EnumSet;
 import java.util.List;
 import java.util.Objects;
 import java.util.Set;
 import javax.imageio.ImageIO;
+import org.areaprotection.AtomicFile;
 import org.areaprotection.InputException;
 import org.areaprotection.grid.GridMap;
 import org.areaprotection.grid.Rect;
@@ -235,24 +235,11 @@ public final class MapPicture {
     public BufferedImage writePng(Path file) {
         Objects.requireNonNull(file, "file");
         BufferedImage img = image();
-        Path abs = file.toAbsolutePath();
-        Path dir = abs.getParent();
-        try {
-            if (dir != null) {
-                Files.createDirectories(dir);
+        AtomicFile.write(file, out -> {
+            if (!ImageIO.write(img, "png", out)) {
+                throw new IOException("no PNG writer in this JVM");
             }
-            Path tmp = Files.createTempFile(dir, abs.getFileName().toString(), ".tmp");
-            try {
-                if (!ImageIO.write(img, "png", tmp.toFile())) {
-                    throw new IOException("no PNG writer in this JVM");
-                }
-                Files.move(tmp, abs, StandardCopyOption.REPLACE_EXISTING, StandardCopyOption.ATOMIC_MOVE);
-            } finally {
-                Files.deleteIfExists(tmp);
-            }
-        } catch (IOException e) {
-            throw new InputException(file + ": cannot write (" + e.getMessage() + ")");
-        }
+        });
         return img;
     }
 
