@@ -371,15 +371,24 @@ public final class LraStarMover {
         markIfOccupied(c - 1, x > 0);
         markIfOccupied(c + 1, x < w - 1);
         markIfOccupied(c + w, c + w < map.cells());
+        // plan into the spare buffer; the loser of the two becomes the next spare, so no allocation
         int[] saved = path[a];
         int savedLen = pathLen[a];
-        path[a] = new int[Math.max(16, saved.length)];
+        if (spare.length < saved.length) {
+            spare = new int[saved.length];
+        }
+        path[a] = spare;
         plan(a, team, opLo, opHi, true);
         if (pathLen[a] == 0) {
+            spare = path[a];
             path[a] = saved;
             pathLen[a] = savedLen;
+        } else {
+            spare = saved;
         }
     }
+
+    private int[] spare = new int[16];
 
     private void markIfOccupied(int c, boolean inside) {
         if (inside && occupant[c] != NO_CELL) {
