@@ -32,8 +32,9 @@ final class ReplayCommand implements Command {
                 Reads a plan file (SPEC section 8, as written by run --plan-out) for the given map, checks
                 that it is a valid run (starts and targets, one pair per agent in every line, lines in
                 order, every phase within the rules) and draws it. For a plan written by run, the GIF is
-                byte for byte the one run --gif draws with the same flags, except that a plan does not
-                record the strategy's bottlenecks, so replay does not outline them. The attackers'
+                byte for byte the one run --gif draws with the same flags: the strategy's bottlenecks or
+                cut cells, which SPEC section 8 has no place for, are read from FILE.groups beside the
+                plan (run --plan-out writes it when there are any). The attackers'
                 targets are the first 'attackers' entries of the goals line, the defenders' goals the rest.
                 The last line on stdout is
                   replay arrived=K attackers=M defenders=N steps=T
@@ -56,7 +57,7 @@ final class ReplayCommand implements Command {
         }
         PlanFile.Plan plan = PlanFile.read(planFile, map);
         Watching.check(args, map, plan.steps());
-        RunScene scene = RunScene.of(map, plan, planFile.toString());
+        RunScene scene = RunScene.of(map, plan, planFile.toString(), PlanFile.readGroups(planFile, map));
         if (!plan.mapFile().equals(map.name())) {
             err.println("note: the plan names map_file=" + plan.mapFile() + ", drawing it on " + map.name());
         }

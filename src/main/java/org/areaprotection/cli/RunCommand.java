@@ -129,7 +129,9 @@ final class RunCommand implements Command {
         boolean record = args.has("--plan-out") || watch;
         RunResult result = new Simulation(instance, strategy, seed).params(params).recording(record).run();
         if (args.has("--plan-out")) {
-            PlanFile.write(result, Path.of(args.get("--plan-out", null)));
+            Path planOut = Path.of(args.get("--plan-out", null));
+            PlanFile.write(result, planOut);
+            PlanFile.writeGroups(result, planOut); // bottlenecks and cuts, for replay's pictures
         }
         out.println("map " + map + ", strategy " + result.strategy() + ", seed " + seed);
         if (args.has("--explain")) {

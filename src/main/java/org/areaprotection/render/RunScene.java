@@ -87,12 +87,13 @@ public final class RunScene {
      * targets must make a valid instance (SPEC §2), the defenders' goals must be distinct passable cells,
      * configuration 0 must be the starts and every phase must obey SPEC §3 ({@link RunValidator}).
      * Attackers' targets are the first {@code attackers} entries of the goals line, the defenders' goals
-     * the rest. The plan carries no groups, so none are outlined.
+     * the rest. {@code groups} are the cell groups to outline ({@link PlanFile#readGroups}), possibly
+     * empty.
      *
      * @param name the plan's file name, used in messages
      * @throws InputException naming {@code name} and the line of the first problem
      */
-    public static RunScene of(GridMap map, PlanFile.Plan plan, String name) {
+    public static RunScene of(GridMap map, PlanFile.Plan plan, String name, List<int[]> groups) {
         Objects.requireNonNull(map, "map");
         Objects.requireNonNull(plan, "plan");
         Objects.requireNonNull(name, "name");
@@ -159,7 +160,12 @@ public final class RunScene {
             }
             prev = next;
         }
-        return new RunScene(map, targets, defenderGoals, List.of(), tr);
+        return new RunScene(map, targets, defenderGoals, groups, tr);
+    }
+
+    /** The scene of a plan without groups; see {@link #of(GridMap, PlanFile.Plan, String, List)}. */
+    public static RunScene of(GridMap map, PlanFile.Plan plan, String name) {
+        return of(map, plan, name, List.of());
     }
 
     private static String agent(int i, int m) {

@@ -88,6 +88,71 @@ public final class PlanFile {
     }
 
     /**
+     * The name of a plan's companion groups file: {@code FILE.groups}. SPEC §8 has no place for the cell
+     * groups a strategy held together (bottlenecks, cuts), so {@code run --plan-out} writes them beside
+     * the plan, one line {@code group=(x,y),(x,y),...} per group, and {@code replay} reads them back to
+     * draw the same picture.
+     */
+    public static Path groupsFile(Path plan) {
+        return plan.resolveSibling(plan.getFileName() + ".groups");
+    }
+
+    /** Writes the run's groups beside the plan, or removes a stale groups file when there are none. */
+    public static void writeGroups(RunResult result, Path plan) {
+        Path file = groupsFile(plan);
+        GridMap map = result.instance().map();
+        if (result.allocation().groups().isEmpty()) {
+            try {
+                Files.deleteIfExists(file);
+            } catch (IOException e) {
+                throw new InputException(file + ": cannot remove (" + e.getMessage() + ")");
+            }
+            return;
+        }
+        StringBuilder sb = new StringBuilder();
+        for (int[] g : result.allocation().groups()) {
+            sb.append("group=");
+            pairs(sb, map, g, false);
+        }
+        AtomicFile.writeText(file, sb.toString());
+    }
+
+    /**
+     * Reads the groups file beside a plan; no file means no groups.
+     *
+     * @throws InputException naming the file and line of a malformed line
+     */
+    public static List<int[]> readGroups(Path plan, GridMap map) {
+        Path file = groupsFile(plan);
+        if (!Files.exists(file)) {
+            return List.of();
+        }
+        List<String> lines;
+        try {
+            lines = Files.readAllLines(file, StandardCharsets.UTF_8);
+        } catch (IOException | UncheckedIOException e) {
+            throw new InputException(file + ": cannot read (" + e.getMessage() + ")");
+        }
+        List<int[]> groups = new ArrayList<>();
+        for (int i = 0; i < lines.size(); i++) {
+            String line = lines.get(i).strip();
+            if (line.isEmpty()) {
+                continue;
+            }
+            if (!line.startsWith("group=")) {
+                throw InputException.at(file.toString(), i + 1, 1, "expected 'group=(x,y),...'");
+            }
+            String body = line.substring("group=".length());
+            int count = body.length() - body.replace("(", "").length();
+            if (count == 0) {
+                throw InputException.at(file.toString(), i + 1, 7, "a group needs at least one cell");
+            }
+            groups.add(cells(file.toString(), i + 1, body, "group=".length(), count, map, false));
+        }
+        return groups;
+    }
+
+    /**
      * Reads a plan file for the given map.
      *
      * @throws InputException naming the file and line of the first problem

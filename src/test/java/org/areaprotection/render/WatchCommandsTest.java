@@ -58,6 +58,36 @@ class WatchCommandsTest {
     }
 
     @Test
+    void replayOutlinesTheStrategysGroupsFromTheFileBesideThePlan() throws IOException {
+        Path plan = dir.resolve("cut.plan");
+        Path g1 = dir.resolve("cut-run.gif");
+        Path g2 = dir.resolve("cut-replay.gif");
+        Outcome r = cli(run("--strategy", "min-cut", "--plan-out", plan.toString(), "--gif", g1.toString()));
+        assertEquals(0, r.code(), r.err());
+        Path groups = org.areaprotection.sim.PlanFile.groupsFile(plan);
+        assertTrue(Files.exists(groups), "min-cut reports its cut cells, written beside the plan");
+        assertTrue(Files.readString(groups).startsWith("group=("), Files.readString(groups));
+        Outcome p = cli("replay", "--map", map.toString(), "--plan", plan.toString(), "--gif", g2.toString());
+        assertEquals(0, p.code(), p.err());
+        assertEquals(-1L, Files.mismatch(g1, g2), "replay draws the cut cells as run did");
+        // without the groups file the picture lacks the outlines
+        Files.delete(groups);
+        Path g3 = dir.resolve("cut-replay-bare.gif");
+        assertEquals(0, cli("replay", "--map", map.toString(), "--plan", plan.toString(), "--gif", g3.toString()).code());
+        assertTrue(Files.mismatch(g1, g3) >= 0, "no groups file: no outlines");
+        // a strategy without groups leaves no stale groups file behind
+        Files.writeString(groups, "group=(0,0),\n");
+        assertEquals(0, cli(run("--strategy", "greedy", "--plan-out", plan.toString())).code());
+        assertTrue(!Files.exists(groups));
+        // a malformed groups file is bad input naming its line
+        assertEquals(0, cli(run("--strategy", "min-cut", "--plan-out", plan.toString())).code());
+        Files.writeString(groups, "group=(0,0)\ngroups=(1,1)\n");
+        Outcome bad = cli("replay", "--map", map.toString(), "--plan", plan.toString(), "--gif", g2.toString());
+        assertEquals(2, bad.code());
+        assertTrue(bad.err().strip().endsWith("cut.plan.groups:2:1: expected 'group=(x,y),...'"), bad.err());
+    }
+
+    @Test
     void replayOfAPlanWrittenByRunGivesTheSameGifBytes() throws IOException {
         for (String[] flags : List.of(new String[0], new String[] {"--gif-every", "4", "--cell-size", "3", "--gif-delay", "60"})) {
             Path plan = dir.resolve("run.plan");
