@@ -44,7 +44,7 @@ final class RunCommand implements Command {
                 prints the score. The last line on stdout is always
                   result arrived=K attackers=M defenders=N steps=T
 
-                  --map FILE             MovingAI .map file (required)
+                  --map FILE             MovingAI .map file (required unless --scenario, --instance or --scen)
                   --attackers N          number of attackers (default 100)
                   --defenders N          number of defenders (default 100)
                   --attacker-area x0,y0,x1,y1   where attackers start (default: whole map)
@@ -55,7 +55,8 @@ final class RunCommand implements Command {
                   --seed S               seed of the instance, the strategy and the movers (default 1)
                   --strategy NAME        %s (default %s)
                   --param KEY=VALUE      a parameter, repeatable; %s
-                  --plan-out FILE        write the whole run as a plan file (SPEC section 8)
+                  --plan-out FILE        write the whole run as a plan file (SPEC section 8), and the
+                                         strategy's bottlenecks or cut cells as FILE.groups
                   --verbose              also print timings: allocation and the simulation itself
                   --explain              print how the strategy chose the defenders' goals
 
