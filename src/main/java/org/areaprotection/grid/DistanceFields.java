@@ -1,5 +1,6 @@
 package org.areaprotection.grid;
 
+import java.lang.ref.SoftReference;
 import java.util.Arrays;
 import java.util.concurrent.atomic.AtomicReferenceArray;
 
@@ -10,7 +11,9 @@ import java.util.concurrent.atomic.AtomicReferenceArray;
  * {@link #UNREACHABLE}. It is both the exact heuristic of A* (admissible and consistent, since agents
  * only ever add obstacles) and the shortest-path metric the strategies use. Computing one costs
  * O(cells); every later lookup costs an array load. Thread-safe: two threads asking for the same new
- * field may both compute it, and both get equal arrays.
+ * field may both compute it, and both get equal arrays. Fields are held softly: under memory pressure
+ * the JVM may drop some, and they are computed again when asked for, identical, so long sweeps over
+ * many targets on large maps do not run out of memory and no result depends on what is cached.
  *
  * <p>Fields are never modified after publication; callers must not write into them.
  */
@@ -22,7 +25,7 @@ public final class DistanceFields {
     private static final ThreadLocal<int[]> SCRATCH = ThreadLocal.withInitial(() -> new int[0]);
 
     private final GridMap map;
-    private final AtomicReferenceArray<int[]> byGoal;
+    private final AtomicReferenceArray<SoftReference<int[]>> byGoal;
 
     DistanceFields(GridMap map) {
         this.map = map;
@@ -38,7 +41,8 @@ public final class DistanceFields {
         if (goal < 0 || goal >= map.cells()) {
             throw new IllegalArgumentException("goal " + goal + " is not a cell of " + map.name());
         }
-        int[] field = byGoal.get(goal);
+        SoftReference<int[]> ref = byGoal.get(goal);
+        int[] field = ref == null ? null : ref.get();
         if (field == null) {
             int[] queue = SCRATCH.get();
             if (queue.length < map.cells()) {
@@ -46,9 +50,7 @@ public final class DistanceFields {
                 SCRATCH.set(queue);
             }
             field = bfs(map, goal, new int[map.cells()], queue);
-            if (!byGoal.compareAndSet(goal, null, field)) {
-                field = byGoal.get(goal);
-            }
+            byGoal.set(goal, new SoftReference<>(field));
         }
         return field;
     }
@@ -62,7 +64,8 @@ public final class DistanceFields {
     public int cachedCount() {
         int n = 0;
         for (int i = 0; i < byGoal.length(); i++) {
-            if (byGoal.get(i) != null) {
+            SoftReference<int[]> ref = byGoal.get(i);
+            if (ref != null && ref.get() != null) {
                 n++;
             }
         }
