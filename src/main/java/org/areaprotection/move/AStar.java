@@ -28,7 +28,6 @@ final class AStar {
     private long[] heapKeys = new long[256];
     private int[] heapCells = new int[256];
     private int heapSize;
-    private final int[] nbr = new int[4];
     private long expanded;
 
     AStar(GridMap map) {
@@ -76,8 +75,19 @@ final class AStar {
         parent[start] = -1;
         seen[start] = id;
         int w = map.width();
+        int cells = map.cells();
         int gx = goal % w;
         int gy = goal / w;
+        this.h = h;
+        this.withManhattan = withManhattan;
+        this.occupant = occupant;
+        this.blockLo = blockLo;
+        this.blockHi = blockHi;
+        this.extra = extra;
+        this.extraStamp = extraStamp;
+        this.settled = settled;
+        this.gx = gx;
+        this.gy = gy;
         int h0 = withManhattan ? Math.max(h[start], Math.abs(start % w - gx) + Math.abs(start / w - gy)) : h[start];
         push(h0, h0, start);
         while (heapSize > 0) {
@@ -91,26 +101,53 @@ final class AStar {
                 return writePath(start, goal, out);
             }
             int gc = g[c] + 1;
-            int k = map.neighbours(c, nbr);
-            for (int i = 0; i < k; i++) {
-                int v = nbr[i];
-                if (closed[v] == id || (seen[v] == id && g[v] <= gc)) {
-                    continue;
-                }
-                int hv = h[v];
-                if (hv == DistanceFields.UNREACHABLE || isBlocked(v, occupant, blockLo, blockHi, extra, extraStamp, settled)) {
-                    continue;
-                }
-                if (withManhattan) {
-                    hv = Math.max(hv, Math.abs(v % w - gx) + Math.abs(v / w - gy));
-                }
-                seen[v] = id;
-                g[v] = gc;
-                parent[v] = c;
-                push(gc + hv, hv, v);
+            // the four neighbours in the fixed order up, left, right, down; blocked cells need no test of
+            // their own, since every heuristic field here marks them UNREACHABLE
+            int x = c % w;
+            if (c >= w) {
+                relax(c - w, c, gc, id);
+            }
+            if (x > 0) {
+                relax(c - 1, c, gc, id);
+            }
+            if (x < w - 1) {
+                relax(c + 1, c, gc, id);
+            }
+            if (c + w < cells) {
+                relax(c + w, c, gc, id);
             }
         }
         return -1;
+    }
+
+    // the current search's inputs, so that relax needs few arguments
+    private int[] h;
+    private boolean withManhattan;
+    private int[] occupant;
+    private int blockLo;
+    private int blockHi;
+    private int[] extra;
+    private int extraStamp;
+    private boolean[] settled;
+    private int gx;
+    private int gy;
+
+    private void relax(int v, int c, int gc, int id) {
+        if (closed[v] == id || (seen[v] == id && g[v] <= gc)) {
+            return;
+        }
+        int hv = h[v];
+        if (hv == DistanceFields.UNREACHABLE || isBlocked(v, occupant, blockLo, blockHi, extra, extraStamp, settled)) {
+            return;
+        }
+        if (withManhattan) {
+            int w = map.width();
+            hv = Math.max(hv, Math.abs(v % w - gx) + Math.abs(v / w - gy));
+        }
+        seen[v] = id;
+        g[v] = gc;
+        parent[v] = c;
+        push(gc + hv, hv, v);
     }
 
     private static boolean isBlocked(int c, int[] occupant, int lo, int hi, int[] extra, int stamp, boolean[] settled) {
