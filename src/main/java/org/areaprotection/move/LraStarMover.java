@@ -224,7 +224,7 @@ public final class LraStarMover {
         if (teamFields[t] == null) {
             int lo = team == Team.ATTACKERS ? 0 : attackers;
             int hi = team == Team.ATTACKERS ? attackers : agents;
-            teamFields[t] = DistanceFields.bfs(map, Arrays.copyOfRange(goal, lo, hi), new int[map.cells()], bfsQueue);
+            teamFields[t] = fields.toNearest(Arrays.copyOfRange(goal, lo, hi));
         }
         return teamFields[t];
     }
