@@ -215,17 +215,13 @@ final class Findings {
         return sb.toString();
     }
 
+    /** The lowest mean among {@code strategies} that have a value in the cell, or NaN if none has. */
     private static double bestOf(Map<String, CellStats> stats, String map, String p, String r, List<String> strategies) {
-        double best = Double.NaN;
-        for (String s : strategies) {
-            CellStats c = stats.get(CellStats.cellKey(map, p, r, s));
-            if (c != null && (Double.isNaN(best) || c.mean() < best)) {
-                best = c.mean();
-            }
-        }
-        return best;
+        String best = argBestOf(stats, map, p, r, strategies);
+        return best == null ? Double.NaN : stats.get(CellStats.cellKey(map, p, r, best)).mean();
     }
 
+    /** The strategy with the lowest mean in the cell (the first on ties), among those with a value. */
     private static String argBestOf(Map<String, CellStats> stats, String map, String p, String r, List<String> strategies) {
         String best = null;
         double value = Double.POSITIVE_INFINITY;
@@ -239,20 +235,15 @@ final class Findings {
         return best;
     }
 
+    /** The best of the paper's three strategies in the cell, or null unless all three ran there. */
     private static String argBest(Map<String, CellStats> stats, String map, String p, String r) {
-        String best = null;
-        double value = Double.POSITIVE_INFINITY;
-        for (String s : List.of("random", "greedy", "bottleneck")) {
-            CellStats c = stats.get(CellStats.cellKey(map, p, r, s));
-            if (c == null) {
+        List<String> paperStrategies = List.of("random", "greedy", "bottleneck");
+        for (String s : paperStrategies) {
+            if (!stats.containsKey(CellStats.cellKey(map, p, r, s))) {
                 return null;
             }
-            if (c.mean() < value) {
-                value = c.mean();
-                best = s;
-            }
         }
-        return best;
+        return argBestOf(stats, map, p, r, paperStrategies);
     }
 
     private static String paperBest(PaperTables paper, String map, String p, String r) {
