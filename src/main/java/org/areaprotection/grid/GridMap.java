@@ -25,6 +25,7 @@ public final class GridMap {
     private final boolean[] passable;
     private final int freeCells;
     private final DistanceFields distances;
+    private final ScratchPool scratch = new ScratchPool();
 
     /**
      * @param name     how the map is called in messages and plan files (usually its file name)
@@ -163,6 +164,11 @@ public final class GridMap {
     /** The per-goal BFS distance fields of this map. */
     public DistanceFields distances() {
         return distances;
+    }
+
+    /** Reusable per-cell scratch of runs on this map (see {@link ScratchPool}). */
+    public ScratchPool scratch() {
+        return scratch;
     }
 
     /** {@code (x,y)} as in plan files and messages. */

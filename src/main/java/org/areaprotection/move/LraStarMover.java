@@ -44,6 +44,9 @@ public final class LraStarMover {
     private final int repairAfter;
     private final SplittableRandom rng;
     private final AStar astar;
+    private final long expandedBefore; // the pooled A*'s count when this run began
+    /** The per-cell arrays, borrowed from the map's scratch pool; null once given back. */
+    private MoverCells scratch;
 
     private final int[] cell;
     private final int[] occupant;
@@ -67,9 +70,9 @@ public final class LraStarMover {
     private int repairStamp;
     private int phaseId;
 
-    // fast failure: component labels of (passable minus opponents of the labelled team)
-    private final int[] component;
-    private final int[] bfsQueue;
+    // fast failure: component labels of (passable minus opponents of the labelled team), made on first use
+    private int[] component;
+    private int[] bfsQueue;
     private Team labelledTeam;
     private long labelledVersion = -1;
     /**
@@ -79,7 +82,7 @@ public final class LraStarMover {
     private final long[] blockVersion = new long[2];
     private final long[] wastedThisPhase = new long[2];
     private final long[] wastedLastPhase = new long[2];
-    private final int[] componentSize;
+    private int[] componentSize;
     private final long[] failedAtVersion; // agent -> its team's block version + 1 when its last search failed, else 0
 
     private long searches;
@@ -140,11 +143,15 @@ public final class LraStarMover {
         this.attackers = attackers;
         this.agents = starts.length;
         this.repairAfter = repairAfter;
-        this.astar = new AStar(map);
+        this.scratch = map.scratch().take(MoverCells.class, () -> new MoverCells(map));
+        scratch.prepareStamps();
+        this.phaseId = scratch.phaseStamp;
+        this.repairStamp = scratch.repairStamp;
+        this.astar = scratch.astar;
+        this.expandedBefore = astar.expanded();
         this.cell = starts.clone();
         this.goal = goals.clone();
-        this.occupant = new int[map.cells()];
-        Arrays.fill(occupant, NO_CELL);
+        this.occupant = scratch.occupant;
         for (int a = 0; a < agents; a++) {
             int c = cell[a];
             if (c < 0 || c >= map.cells() || !map.isPassable(c)) {
@@ -161,25 +168,22 @@ public final class LraStarMover {
         this.stuck = new int[agents];
         this.proposers = new int[agents];
         this.want = new int[agents];
-        this.claim = new int[map.cells()];
+        this.claim = scratch.claim;
         this.keptMark = new int[agents];
         this.visitMark = new int[agents];
         this.doneMark = new int[agents];
         this.chainPos = new int[agents];
         this.moves = new boolean[agents];
         this.chain = new int[agents + 1];
-        this.repairMark = new int[map.cells()];
-        this.component = new int[map.cells()];
-        this.componentSize = new int[map.cells()];
+        this.repairMark = scratch.repairMark;
         this.failedAtVersion = new long[agents];
         this.avoidSettled = avoidSettled;
-        this.settled = new boolean[map.cells()];
+        this.settled = scratch.settled;
         for (int a = 0; a < agents; a++) {
             settled[cell[a]] = cell[a] == goal[a];
         }
 
         this.exact = (long) distinct(goals) * map.cells() <= EXACT_FIELD_BUDGET;
-        this.bfsQueue = new int[map.cells()];
     }
 
     private static int distinct(int[] cells) {
@@ -200,6 +204,7 @@ public final class LraStarMover {
      * search, so that runs too large for a field per goal never compute one.
      */
     public int staticDistanceToGoal(int agent) {
+        requireLive();
         int from = cell[agent];
         int to = goal[agent];
         if (exact) {
@@ -244,6 +249,7 @@ public final class LraStarMover {
 
     /** Gives an agent a new goal; its path is dropped and replanned in its next phase. */
     public void setGoal(int agent, int newGoal) {
+        requireLive();
         if (newGoal < 0 || newGoal >= map.cells()) {
             throw new IllegalArgumentException("goal " + newGoal + " is off the map");
         }
@@ -258,9 +264,36 @@ public final class LraStarMover {
 
     /** Fixes an agent in place for the rest of the run (an arrived attacker). */
     public void freeze(int agent) {
+        requireLive();
         frozen[agent] = true;
         setSettled(cell[agent], true, agent);
         pathLen[agent] = 0;
+    }
+
+    /**
+     * Ends this mover's use: its per-cell arrays go back to the map's scratch pool for the next run, so a
+     * run on a large map does not allocate them again. Optional (a mover that is never released is simply
+     * collected); after it, only the read-only accessors may be called. Idempotent.
+     */
+    public void release() {
+        MoverCells s = scratch;
+        if (s == null) {
+            return;
+        }
+        scratch = null;
+        for (int a = 0; a < agents; a++) {
+            occupant[cell[a]] = NO_CELL;
+            settled[cell[a]] = false; // only agents' cells are ever settled
+        }
+        s.phaseStamp = phaseId;
+        s.repairStamp = repairStamp;
+        map.scratch().give(s);
+    }
+
+    private void requireLive() {
+        if (scratch == null) {
+            throw new IllegalStateException("the mover was released");
+        }
     }
 
     /** Number of A* searches run, for benchmarks. */
@@ -270,7 +303,7 @@ public final class LraStarMover {
 
     /** Number of A* node expansions, for benchmarks. */
     public long expansions() {
-        return astar.expanded();
+        return astar.expanded() - expandedBefore;
     }
 
     /**
@@ -279,6 +312,7 @@ public final class LraStarMover {
      * @return the number of agents that moved
      */
     public int movePhase(Team team) {
+        requireLive();
         phaseId++;
         wastedLastPhase[team.ordinal()] = wastedThisPhase[team.ordinal()];
         wastedThisPhase[team.ordinal()] = 0;
@@ -420,6 +454,12 @@ public final class LraStarMover {
     }
 
     private void label(int opLo, int opHi) {
+        if (component == null) {
+            scratch.ensureLabels(map.cells());
+            component = scratch.component;
+            componentSize = scratch.componentSize;
+            bfsQueue = scratch.bfsQueue;
+        }
         Arrays.fill(component, -1);
         int w = map.width();
         int cells = map.cells();

@@ -22,13 +22,50 @@ public final class RunValidator {
     private final int[] prevOcc;  // cell -> agent in the previous frame (valid where prevStamp matches)
     private final int[] prevStamp;
     private int stamp;
+    private Cells cells;
+
+    /**
+     * The per-cell stamp arrays, pooled per map (see {@link GridMap#scratch()}): stamps only grow, so a
+     * reused array needs no clearing; it is cleared only before the stamp could overflow.
+     */
+    private static final class Cells {
+        final int[] seenAt;
+        final int[] prevOcc;
+        final int[] prevStamp;
+        int stamp;
+
+        Cells(int n) {
+            seenAt = new int[n];
+            prevOcc = new int[n];
+            prevStamp = new int[n];
+        }
+    }
 
     public RunValidator(Instance instance) {
         this.instance = Objects.requireNonNull(instance, "instance");
         this.map = instance.map();
-        this.seenAt = new int[map.cells()];
-        this.prevOcc = new int[map.cells()];
-        this.prevStamp = new int[map.cells()];
+        this.cells = map.scratch().take(Cells.class, () -> new Cells(map.cells()));
+        if (cells.stamp > Integer.MAX_VALUE / 2) {
+            java.util.Arrays.fill(cells.seenAt, 0);
+            java.util.Arrays.fill(cells.prevStamp, 0);
+            cells.stamp = 0;
+        }
+        this.seenAt = cells.seenAt;
+        this.prevOcc = cells.prevOcc;
+        this.prevStamp = cells.prevStamp;
+        this.stamp = cells.stamp;
+    }
+
+    /**
+     * Gives the per-cell arrays back to the map's pool for the next run. Optional; the validator must not
+     * be used afterwards. Idempotent.
+     */
+    public void release() {
+        if (cells != null) {
+            cells.stamp = stamp;
+            map.scratch().give(cells);
+            cells = null;
+        }
     }
 
     /** Every violation in the trajectory, in frame order; empty when the run obeys the rules. */
@@ -57,6 +94,7 @@ public final class RunValidator {
             v.checkPhase(f, prev, next, problems);
             prev = next;
         }
+        v.release();
         return problems;
     }
 

@@ -147,6 +147,8 @@ public final class Simulation {
                 distanceSum += d == DistanceFields.UNREACHABLE ? map.cells() : d;
             }
         }
+        mover.release();
+        validator.release();
         return new RunResult(instance, strategy.name(), seed, allocation, arrived, arrivalStep, prev.clone(), distanceSum,
                 captured, trajectory, allocationNanos, simulationNanos, mover.searches(), mover.expansions());
     }
@@ -171,16 +173,19 @@ public final class Simulation {
         if (goals.length != n) {
             throw new IllegalStateException(strategy.name() + " " + what + ": " + goals.length + " goals for " + n + " defenders");
         }
-        boolean[] used = new boolean[map.cells()];
         for (int d = 0; d < n; d++) {
             int g = goals[d];
             if (g < 0 || g >= map.cells() || !map.isPassable(g)) {
                 throw new IllegalStateException(strategy.name() + " " + what + ": defender " + d + " sent to a blocked or off-map cell " + g);
             }
-            if (used[g]) {
-                throw new IllegalStateException(strategy.name() + " " + what + ": two defenders sent to " + map.format(g));
+        }
+        // sorting, not a per-cell array: multi-stage reallocates every step and maps may be large
+        int[] sorted = goals.clone();
+        java.util.Arrays.sort(sorted);
+        for (int i = 1; i < n; i++) {
+            if (sorted[i] == sorted[i - 1]) {
+                throw new IllegalStateException(strategy.name() + " " + what + ": two defenders sent to " + map.format(sorted[i]));
             }
-            used[g] = true;
         }
     }
 }
