@@ -6,24 +6,26 @@ import org.areaprotection.grid.GridMap;
 /**
  * A* on the 4-connected grid with dense int nodes, for one run at a time.
  *
- * <p>Why this form is fast: every per-node record (g, parent, open/closed mark) lives in a primitive
- * array sized once per map; a search-id stamp tells current records from stale ones, so starting a
- * search clears nothing and a search costs only what it visits. The open list is one reusable binary
+ * <p>Why this form is fast: every per-node record (state stamp, g, parent) lives side by side in one
+ * primitive array sized once per map, so relaxing a neighbour touches one cache line of records; a
+ * search-id stamp tells current records from stale ones, so starting a search clears nothing and a search
+ * costs only what it visits. The open list is one reusable binary
  * heap of primitive keys. Blocked cells are given as arrays too: the occupant of each cell with the
  * range of agent ids that count as obstacles, and an optional stamp array of extra blocked cells
  * (local repair).
  *
  * <p>The heuristic is the exact static-map distance field of the goal or, for runs with too many goals
  * to keep one field each, the larger of the Manhattan distance and the distance to the nearest of the
- * team's goals. Both are consistent, so a node is final when popped. Ties on f go to the smaller h (the deeper node), then to the earlier push: a
+ * team's goals. Both are consistent, so a node is final when popped. Ties on f go to the smaller h (the deeper node), then by the binary heap's own order: a
  * fixed rule, so searches are deterministic.
  */
 final class AStar {
     private final GridMap map;
-    private final int[] g;
-    private final int[] parent;
-    private final int[] seen;   // == search id: g/parent valid for this search
-    private final int[] closed; // == search id: expanded
+    /*
+     * Node records, three ints per cell: [3c] the state stamp (2 * search id: reached in this search, g and
+     * parent valid; 2 * search id + 1: expanded), [3c + 1] g, [3c + 2] parent.
+     */
+    private final int[] rec;
     private int searchId;
     private long[] heapKeys = new long[256];
     private int[] heapCells = new int[256];
@@ -32,11 +34,7 @@ final class AStar {
 
     AStar(GridMap map) {
         this.map = map;
-        int cells = map.cells();
-        g = new int[cells];
-        parent = new int[cells];
-        seen = new int[cells];
-        closed = new int[cells];
+        rec = new int[3 * map.cells()];
     }
 
     /** Total nodes expanded by this instance, for benchmarks. */
@@ -70,10 +68,12 @@ final class AStar {
             return -1;
         }
         int id = nextId();
+        int reached = 2 * id;
+        int done = reached + 1;
         heapSize = 0;
-        g[start] = 0;
-        parent[start] = -1;
-        seen[start] = id;
+        rec[3 * start] = reached;
+        rec[3 * start + 1] = 0;
+        rec[3 * start + 2] = -1;
         int w = map.width();
         int cells = map.cells();
         int gx = goal % w;
@@ -90,31 +90,38 @@ final class AStar {
         this.gy = gy;
         int h0 = withManhattan ? Math.max(h[start], Math.abs(start % w - gx) + Math.abs(start / w - gy)) : h[start];
         push(h0, h0, start);
+        long expandedAtStart = expanded;
+        long nextSealCheck = SEAL_CHECK_FACTOR * (long) h0 + SEAL_CHECK_MIN;
         while (heapSize > 0) {
             int c = popCell();
-            if (closed[c] == id) {
+            if (rec[3 * c] == done) {
                 continue;
             }
-            closed[c] = id;
-            expanded++;
+            rec[3 * c] = done;
+            if (++expanded - expandedAtStart == nextSealCheck) {
+                if (goalSealed(start, goal, (int) Math.min(nextSealCheck, cells))) {
+                    return -1;
+                }
+                nextSealCheck *= 2;
+            }
             if (c == goal) {
                 return writePath(start, goal, out);
             }
-            int gc = g[c] + 1;
+            int gc = rec[3 * c + 1] + 1;
             // the four neighbours in the fixed order up, left, right, down; blocked cells need no test of
             // their own, since every heuristic field here marks them UNREACHABLE
             int x = c % w;
             if (c >= w) {
-                relax(c - w, c, gc, id);
+                relax(c - w, c, gc, reached);
             }
             if (x > 0) {
-                relax(c - 1, c, gc, id);
+                relax(c - 1, c, gc, reached);
             }
             if (x < w - 1) {
-                relax(c + 1, c, gc, id);
+                relax(c + 1, c, gc, reached);
             }
             if (c + w < cells) {
-                relax(c + w, c, gc, id);
+                relax(c + w, c, gc, reached);
             }
         }
         return -1;
@@ -132,8 +139,10 @@ final class AStar {
     private int gx;
     private int gy;
 
-    private void relax(int v, int c, int gc, int id) {
-        if (closed[v] == id || (seen[v] == id && g[v] <= gc)) {
+    private void relax(int v, int c, int gc, int reached) {
+        int r = 3 * v;
+        int state = rec[r];
+        if (state == reached + 1 || (state == reached && rec[r + 1] <= gc)) {
             return;
         }
         int hv = h[v];
@@ -144,10 +153,84 @@ final class AStar {
             int w = map.width();
             hv = Math.max(hv, Math.abs(v % w - gx) + Math.abs(v / w - gy));
         }
-        seen[v] = id;
-        g[v] = gc;
-        parent[v] = c;
+        rec[r] = reached;
+        rec[r + 1] = gc;
+        rec[r + 2] = c;
         push(gc + hv, hv, v);
+    }
+
+    /*
+     * Fast failure when the goal is sealed in a small pocket. A search that fails explores the start's whole
+     * component, which on a large map is most of the map, while the goal's side may be a handful of cells
+     * (a target walled in by agents). So once a search has expanded SEAL_CHECK_FACTOR times its
+     * heuristic estimate (plus SEAL_CHECK_MIN), and again each time it doubles that, a breadth-first search
+     * from the goal over the same open cells, limited to as many cells as the forward search has expanded,
+     * checks whether the goal's side is closed off from the start. A failure then costs about twice the
+     * smaller side. The answer is exact (no path exists exactly when the goal's side closes without
+     * touching the start), so the search result is the same as without the check.
+     */
+    private static final int SEAL_CHECK_FACTOR = 4;
+    private static final int SEAL_CHECK_MIN = 64;
+    private int[] sealMark;
+    private int[] sealQueue;
+    private int sealStamp;
+
+    /** True when the cells open from {@code goal} close off, within {@code limit} cells, without reaching {@code start}. */
+    private boolean goalSealed(int start, int goal, int limit) {
+        if (sealMark == null) {
+            sealMark = new int[map.cells()];
+            sealQueue = new int[map.cells()];
+        }
+        if (++sealStamp == Integer.MAX_VALUE) {
+            java.util.Arrays.fill(sealMark, 0);
+            sealStamp = 1;
+        }
+        int stamp = sealStamp;
+        int w = map.width();
+        int cells = map.cells();
+        int head = 0;
+        int tail = 0;
+        sealMark[goal] = stamp;
+        sealQueue[tail++] = goal;
+        while (head < tail) {
+            if (tail > limit) {
+                return false; // the goal's side is not small: let the forward search go on
+            }
+            int c = sealQueue[head++];
+            int x = c % w;
+            int n;
+            for (int k = 0; k < 4; k++) {
+                if (k == 0) {
+                    if (c < w) {
+                        continue;
+                    }
+                    n = c - w;
+                } else if (k == 1) {
+                    if (x == 0) {
+                        continue;
+                    }
+                    n = c - 1;
+                } else if (k == 2) {
+                    if (x == w - 1) {
+                        continue;
+                    }
+                    n = c + 1;
+                } else {
+                    if (c + w >= cells) {
+                        continue;
+                    }
+                    n = c + w;
+                }
+                if (n == start) {
+                    return false;
+                }
+                if (sealMark[n] != stamp && map.isPassable(n) && !isBlocked(n, occupant, blockLo, blockHi, extra, extraStamp, settled)) {
+                    sealMark[n] = stamp;
+                    sealQueue[tail++] = n;
+                }
+            }
+        }
+        return true;
     }
 
     private static boolean isBlocked(int c, int[] occupant, int lo, int hi, int[] extra, int stamp, boolean[] settled) {
@@ -156,21 +239,20 @@ final class AStar {
     }
 
     private int writePath(int start, int goal, int[] out) {
-        int len = g[goal];
+        int len = rec[3 * goal + 1];
         if (len > out.length) {
             return len;
         }
         int i = 0;
-        for (int c = goal; c != start; c = parent[c]) {
+        for (int c = goal; c != start; c = rec[3 * c + 2]) {
             out[i++] = c;
         }
         return len;
     }
 
     private int nextId() {
-        if (++searchId == Integer.MAX_VALUE) {
-            java.util.Arrays.fill(seen, 0);
-            java.util.Arrays.fill(closed, 0);
+        if (++searchId >= Integer.MAX_VALUE / 2) {
+            java.util.Arrays.fill(rec, 0);
             searchId = 1;
         }
         return searchId;
