@@ -18,7 +18,10 @@ import org.areaprotection.sim.InstanceGenerator;
 import org.areaprotection.sim.Placement;
 import org.areaprotection.sim.RunResult;
 import org.areaprotection.sim.Simulation;
+import org.areaprotection.strategy.Allocation;
+import org.areaprotection.strategy.DefenderView;
 import org.areaprotection.strategy.Strategies;
+import org.areaprotection.strategy.Strategy;
 
 /**
  * The speed figures of the simulator, measured with the JDK alone: warm-up rounds, then timed rounds
@@ -80,11 +83,20 @@ public final class Benchmark {
     }
 
     public void runAll() {
+        run(true, true);
+    }
+
+    /** Prints the floor and run figures when {@code runs}, the mover and memory figures when {@code mover}. */
+    public void run(boolean runs, boolean mover) {
         out.println("# area-protection bench");
         out.println();
         out.printf(Locale.ROOT, "machine: %d cores, %s %s, Java %s, max heap %d MB; %d warm-up and %d timed rounds%n%n",
                 Runtime.getRuntime().availableProcessors(), System.getProperty("os.name"), System.getProperty("os.arch"),
                 System.getProperty("java.version"), Runtime.getRuntime().maxMemory() >> 20, warmup, rounds);
+        if (!runs) {
+            mover();
+            return;
+        }
         Timing bfs = floorField();
         out.println("## floor");
         out.println();
@@ -100,7 +112,9 @@ public final class Benchmark {
             }
         }
         out.println();
-        mover();
+        if (mover) {
+            mover();
+        }
     }
 
     private Timing floorField() {
@@ -187,37 +201,62 @@ public final class Benchmark {
 
     private void mover() {
         GridMap big = largeRandomMap(1024, 0.10, 42);
-        out.println("## mover (" + big + ", defenders sent to random targets, " + moverSteps + " steps, fields cached by a warm-up run)");
-        out.println();
-        out.println("| agents | heuristic | simulation | per agent-step | peak heap |");
-        out.println("|---:|---|---:|---:|---:|");
         List<MemoryPoolMXBean> heap = new ArrayList<>();
         for (MemoryPoolMXBean pool : ManagementFactory.getMemoryPoolMXBeans()) {
             if (pool.getType() == MemoryType.HEAP) {
                 heap.add(pool);
             }
         }
-        String strategy = Strategies.names().contains("random") ? "random" : "greedy";
+        out.println("## mover (" + big + ", " + moverSteps + " steps)");
+        out.println();
+        out.println("Tiled: the crowd of 200 (100 attackers and 100 defenders in a square, the attackers' targets in a"
+                + " square beside it, each defender sent to a random target of its own tile) copied into 1, 10 and 100"
+                + " tiles of 100 x 100 cells, so trips stay as long as the crowd grows: the cost per agent-step"
+                + " should stay flat.");
+        out.println();
+        moverTable(big, heap, true);
+        out.println("One crowd: all agents in one square, targets in one square beside it, defenders sent to random"
+                + " targets (the `random` strategy); squares and trips grow with the square root of the crowd.");
+        out.println();
+        moverTable(big, heap, false);
+    }
+
+    private void moverTable(GridMap big, List<MemoryPoolMXBean> heap, boolean tiled) {
+        out.println("| agents | heuristic | simulation | per agent-step | expansions per agent-step | peak heap |");
+        out.println("|---:|---|---:|---:|---:|---:|");
         for (int agents : crowdSizes) {
             int m = agents / 2;
             int n = agents - m;
-            Placement p = crowdPlacement(big, m, n);
-            Instance inst = InstanceGenerator.generate(big, p, m, n, moverSteps, 7);
+            Instance inst;
+            Strategy strategy;
+            if (tiled) {
+                int tiles = Math.max(1, agents / 200);
+                int[][] goals = new int[1][];
+                inst = tiledInstance(big, tiles, moverSteps, 7, goals);
+                strategy = new FixedGoals(goals[0]);
+                m = inst.attackers();
+                n = inst.defenders();
+            } else {
+                inst = InstanceGenerator.generate(big, crowdPlacement(big, m, n), m, n, moverSteps, 7);
+                strategy = Strategies.create("random", Params.empty());
+            }
             int moverRounds = agents >= 20_000 ? Math.min(rounds, 1) : rounds;
             double[] ms = new double[moverRounds];
-            boolean exact = (long) agents * big.cells() <= org.areaprotection.move.LraStarMover.EXACT_FIELD_BUDGET;
+            long expansions = 0;
+            boolean exact = false;
             System.gc();
             heap.forEach(MemoryPoolMXBean::resetPeakUsage);
             try {
-                // the smaller crowds warm the JIT up; the largest runs once
-                for (int r = agents >= 20_000 ? 0 : -Math.max(1, warmup); r < moverRounds; r++) {
-                    RunResult res = new Simulation(inst, Strategies.create(strategy, Params.empty()), 1).run();
+                // a warm-up run first (it also fills the map's distance caches), then the timed rounds
+                for (int r = -Math.max(1, warmup); r < moverRounds; r++) {
+                    RunResult res = new Simulation(inst, strategy, 1).run();
                     if (r >= 0) {
                         ms[r] = res.simulationNanos() / 1e6;
+                        expansions = res.expansions();
                     }
                 }
             } catch (OutOfMemoryError e) {
-                out.printf(Locale.ROOT, "| %d | - | out of memory | - | - |%n", agents);
+                out.printf(Locale.ROOT, "| %d | - | out of memory | - | - | - |%n", m + n);
                 continue;
             }
             long peak = 0;
@@ -225,11 +264,89 @@ public final class Benchmark {
                 peak += pool.getPeakUsage().getUsed();
             }
             Timing t = Timing.of(ms);
-            double perStep = t.median() * 1e3 / ((double) agents * moverSteps);
-            out.printf(Locale.ROOT, "| %d | %s | %s | %.3f us | %d MB |%n", agents, exact ? "exact fields" : "team field + Manhattan",
-                    t, perStep, peak >> 20);
+            double agentSteps = (double) (m + n) * moverSteps;
+            out.printf(Locale.ROOT, "| %d | %s | %s | %.3f us | %.1f | %d MB |%n", m + n, heuristicName(inst), t,
+                    t.median() * 1e3 / agentSteps, expansions / agentSteps, peak >> 20);
         }
         out.println();
+    }
+
+    private static String heuristicName(Instance inst) {
+        int[] goals = new int[inst.attackers()];
+        for (int a = 0; a < goals.length; a++) {
+            goals[a] = inst.attackerTarget(a);
+        }
+        // defenders' goals are attackers' targets in both layouts, so the attackers' count them all
+        return org.areaprotection.move.LraStarMover.usesFullFields(inst.map(), goals.length)
+                ? "BFS field per goal" : "exact, computed lazily";
+    }
+
+    /**
+     * {@code tiles} copies of the 200-agent crowd, one per 100 x 100 tile of the map (tiles in rows, from the
+     * top-left corner), each with its own seeded draw; {@code goalsOut[0]} receives the defenders' goals, each
+     * a random target of its own tile.
+     */
+    static Instance tiledInstance(GridMap big, int tiles, int steps, long seed, int[][] goalsOut) {
+        int perRow = big.width() / TILE;
+        if (tiles > perRow * (big.height() / TILE)) {
+            throw new IllegalArgumentException(tiles + " tiles do not fit " + big);
+        }
+        int[] as = new int[tiles * 100];
+        int[] at = new int[tiles * 100];
+        int[] ds = new int[tiles * 100];
+        int[] dg = new int[tiles * 100];
+        java.util.SplittableRandom rng = new java.util.SplittableRandom(seed);
+        for (int k = 0; k < tiles; k++) {
+            int ox = (k % perRow) * TILE;
+            int oy = (k / perRow) * TILE;
+            Placement local = crowdPlacement(TILE, TILE, (double) big.freeCells() / big.cells(), 100, 100);
+            Placement p = new Placement(shift(local.attackers(), ox, oy), shift(local.defenders(), ox, oy), shift(local.targets(), ox, oy));
+            Instance one = InstanceGenerator.generate(big, p, 100, 100, steps, rng.nextLong());
+            int[] order = permutation(100, rng);
+            for (int i = 0; i < 100; i++) {
+                as[k * 100 + i] = one.attackerStart(i);
+                at[k * 100 + i] = one.attackerTarget(i);
+                ds[k * 100 + i] = one.defenderStart(i);
+            }
+            for (int i = 0; i < 100; i++) {
+                dg[k * 100 + i] = at[k * 100 + order[i]];
+            }
+        }
+        goalsOut[0] = dg;
+        return new Instance(big, as, at, ds, steps);
+    }
+
+    private static final int TILE = 100;
+
+    private static int[] permutation(int n, java.util.SplittableRandom rng) {
+        int[] p = new int[n];
+        for (int i = 0; i < n; i++) {
+            p[i] = i;
+        }
+        for (int i = n - 1; i > 0; i--) {
+            int j = rng.nextInt(i + 1);
+            int t = p[i];
+            p[i] = p[j];
+            p[j] = t;
+        }
+        return p;
+    }
+
+    private static Rect shift(Rect r, int dx, int dy) {
+        return new Rect(r.x0() + dx, r.y0() + dy, r.x1() + dx, r.y1() + dy);
+    }
+
+    /** A strategy that sends the defenders to given goals: the mover bench's tiles choose their own. */
+    private record FixedGoals(int[] goals) implements Strategy {
+        @Override
+        public String name() {
+            return "tile-random";
+        }
+
+        @Override
+        public Allocation allocate(DefenderView view, java.util.SplittableRandom rng) {
+            return new Allocation(goals.clone(), List.of());
+        }
     }
 
     /**
@@ -237,18 +354,23 @@ public final class Benchmark {
      * the targets fill the right one, so trips are about one square long whatever the crowd.
      */
     static Placement crowdPlacement(GridMap big, int m, int n) {
-        double free = (double) big.freeCells() / big.cells();
+        return crowdPlacement(big.width(), big.height(), (double) big.freeCells() / big.cells(), m, n);
+    }
+
+    /** The same squares centred in a {@code width x height} area whose cells are free with share {@code free}. */
+    static Placement crowdPlacement(int width, int height, double free, int m, int n) {
         int side = (int) Math.ceil(Math.sqrt((m + n) / free * 1.3));
         int tside = (int) Math.ceil(Math.sqrt(m / free * 1.3));
-        int x0 = Math.max(0, big.width() / 2 - side - 4);
-        int y0 = Math.max(0, big.height() / 2 - side / 2);
-        Rect starts = clamp(big, x0, y0, side);
-        Rect targets = clamp(big, big.width() / 2 + 4, big.height() / 2 - tside / 2, tside);
+        int x0 = Math.max(0, width / 2 - side - 4);
+        int y0 = Math.max(0, height / 2 - side / 2);
+        Rect starts = clamp(width, height, x0, y0, side);
+        Rect targets = clamp(width, height, width / 2 + 4, height / 2 - tside / 2, tside);
         return new Placement(starts, starts, targets);
     }
-    private static Rect clamp(GridMap m, int x0, int y0, int side) {
-        x0 = Math.max(0, Math.min(x0, m.width() - side));
-        y0 = Math.max(0, Math.min(y0, m.height() - side));
-        return new Rect(x0, y0, Math.min(m.width() - 1, x0 + side - 1), Math.min(m.height() - 1, y0 + side - 1));
+
+    private static Rect clamp(int width, int height, int x0, int y0, int side) {
+        x0 = Math.max(0, Math.min(x0, width - side));
+        y0 = Math.max(0, Math.min(y0, height - side));
+        return new Rect(x0, y0, Math.min(width - 1, x0 + side - 1), Math.min(height - 1, y0 + side - 1));
     }
 }

@@ -25,7 +25,7 @@ final class BenchCommand implements Command {
     @Override
     public String help() {
         return """
-                usage: bench [--quick] [--map FILE]
+                usage: bench [--quick] [--only run|mover] [--map FILE]
 
                 Prints Markdown: the floor (one BFS distance field times the distinct goals of a run), one
                 paper-size run per placement and strategy on the whole 512 x 512 dark forest split into
@@ -35,13 +35,18 @@ final class BenchCommand implements Command {
                 Warm-up rounds first, then timed rounds; median and min-max.
 
                   --quick      fewer rounds and 10 mover steps instead of 150 (about a minute)
+                  --only PART  only the floor and run figures (run) or only the mover figures (mover)
                   --map FILE   the map (default maps/movingai/darkforest.map)
                 """;
     }
 
     @Override
     public int run(List<String> argList, PrintStream out, PrintStream err) {
-        Args args = new Args("bench").flag("--quick").option("--map").parse(argList);
+        Args args = new Args("bench").flag("--quick").option("--only").option("--map").parse(argList);
+        String only = args.get("--only", "all");
+        if (!List.of("all", "run", "mover").contains(only)) {
+            throw new InputException("--only: expected run or mover, got " + only);
+        }
         Path mapFile = Path.of(args.get("--map", "maps/movingai/darkforest.map"));
         if (!Files.exists(mapFile) && !args.has("--map")) {
             Path shared = Path.of("../shared/maps/movingai/darkforest.map");
@@ -70,7 +75,7 @@ final class BenchCommand implements Command {
         }
         boolean quick = args.has("--quick");
         new Benchmark(map, overlap, separated, quick ? 1 : 3, quick ? 3 : 7, new int[] {200, 2_000, 20_000}, quick ? 10 : 150, out)
-                .runAll();
+                .run(!only.equals("mover"), !only.equals("run"));
         return 0;
     }
 }

@@ -183,7 +183,7 @@ public final class LraStarMover {
             settled[cell[a]] = cell[a] == goal[a];
         }
 
-        this.exact = (long) distinct(goals) * map.cells() <= EXACT_FIELD_BUDGET;
+        this.exact = usesFullFields(map, distinct(goals));
     }
 
     private static int distinct(int[] cells) {
@@ -217,6 +217,14 @@ public final class LraStarMover {
     }
 
     private static final int[] NO_PATH_BUFFER = new int[0];
+
+    /**
+     * Whether a run with {@code distinctGoals} goals on {@code map} keeps one BFS distance field per goal
+     * (goals times cells at most {@link #EXACT_FIELD_BUDGET}).
+     */
+    public static boolean usesFullFields(GridMap map, int distinctGoals) {
+        return (long) distinctGoals * map.cells() <= EXACT_FIELD_BUDGET;
+    }
 
     /** True when A* uses exact per-goal distance fields (see {@link #EXACT_FIELD_BUDGET}). */
     public boolean exactHeuristic() {
