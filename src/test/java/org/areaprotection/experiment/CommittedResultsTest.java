@@ -1,0 +1,160 @@
+package org.areaprotection.experiment;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+import static org.junit.jupiter.api.Assertions.fail;
+import static org.junit.jupiter.api.Assumptions.assumeTrue;
+
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.HashMap;
+import java.util.LinkedHashMap;
+import java.util.LinkedHashSet;
+import java.util.List;
+import java.util.Map;
+import java.util.Optional;
+import java.util.Set;
+import org.areaprotection.Params;
+import org.areaprotection.scenario.Scenario;
+import org.junit.jupiter.api.io.TempDir;
+import org.junit.jupiter.params.ParameterizedTest;
+import org.junit.jupiter.params.provider.ValueSource;
+
+/**
+ * Pins the committed results: reruns a deterministic sample of the rows of {@code results/NAME/runs.csv}
+ * through the same code path as the {@code paper} command ({@link Scenario#load} of
+ * {@code scenarios/NAME.scenario}, {@link ScenarioJobs#of} with no extra strategies or parameters,
+ * {@link ExperimentRunner#run} with several threads) and requires every column but the two timings to be
+ * equal to the committed text, so work on the engine's speed cannot change a result unnoticed.
+ *
+ * <p>The sample is one run of every (map, placement, ratio, strategy) combination of the file, its seed
+ * rotating through the scenario's seeds with the combination's position in the file, so every seed and
+ * every combination are met (210 runs of the 2,050, about 10 s on 2 cores; two seeds per combination of
+ * the paper's matrix took over 20 s). Skipped when run outside a checkout holding {@code results/}.
+ */
+class CommittedResultsTest {
+
+    @ParameterizedTest(name = "{0}")
+    @ValueSource(strings = { "paper", "empty-side-by-side", "empty-opposite", "single-orthogonal-rooms" })
+    void sampledRowsRerunToTheCommittedValues(String name, @TempDir Path tmp) throws Exception {
+        Optional<Path> root = repositoryRoot();
+        assumeTrue(root.isPresent(), "no checkout with pom.xml and results/ above the working directory");
+        Path csv = root.get().resolve("results").resolve(name).resolve(ExperimentRunner.RUNS_FILE);
+        Path scenarioFile = root.get().resolve("scenarios").resolve(name + ".scenario");
+        // In a checkout the files must be there: a moved or renamed file fails rather than skips.
+        assertTrue(Files.isRegularFile(csv), "no committed results " + csv);
+        assertTrue(Files.isRegularFile(scenarioFile), "no scenario " + scenarioFile);
+
+        Scenario scenario = Scenario.load(scenarioFile);
+        List<Job> jobs = ScenarioJobs.of(scenario, List.of(), Params.empty()); // as PaperReproduction.run
+        List<ResultsCsv.Row> committed = ResultsCsv.read(csv);
+
+        // The committed file is the whole experiment: one row per job, nothing else.
+        Map<String, Job> jobByKey = new HashMap<>();
+        for (Job j : jobs) {
+            jobByKey.put(j.key(), j);
+        }
+        Set<String> committedKeys = new LinkedHashSet<>();
+        for (ResultsCsv.Row r : committed) {
+            committedKeys.add(r.key());
+        }
+        assertEquals(jobs.size(), committed.size(), csv + ": rows vs jobs of " + scenarioFile);
+        assertEquals(jobByKey.keySet(), committedKeys, csv + ": its keys are not the jobs of " + scenarioFile);
+
+        // Group the committed rows by combination, in file order.
+        Map<String, List<ResultsCsv.Row>> byCombination = new LinkedHashMap<>();
+        for (ResultsCsv.Row r : committed) {
+            byCombination.computeIfAbsent(combination(r.fields()), k -> new ArrayList<>()).add(r);
+        }
+        assertEquals((long) scenario.cells().size() * scenario.strategies().size(), byCombination.size(),
+                csv + ": combinations of map, placement, ratio and strategy");
+
+        long[] seeds = scenario.seeds();
+        List<ResultsCsv.Row> sample = new ArrayList<>();
+        int index = 0;
+        for (List<ResultsCsv.Row> rows : byCombination.values()) {
+            long seed = seeds[index++ % seeds.length];
+            for (ResultsCsv.Row r : rows) {
+                if (Long.parseLong(r.field(6)) == seed) {
+                    sample.add(r);
+                }
+            }
+        }
+        assertFalse(sample.isEmpty(), csv + ": empty sample");
+        Set<String> covered = new LinkedHashSet<>();
+        for (ResultsCsv.Row r : sample) {
+            covered.add(combination(r.fields()));
+        }
+        assertEquals(byCombination.keySet(), covered, csv + ": the sample misses combinations");
+        assertEquals(byCombination.size(), sample.size(),
+                csv + ": sample size");
+
+        List<Job> sampleJobs = new ArrayList<>();
+        for (ResultsCsv.Row r : sample) {
+            sampleJobs.add(jobByKey.get(r.key()));
+        }
+        Path out = tmp.resolve(name);
+        int threads = Math.max(2, Runtime.getRuntime().availableProcessors());
+        ExperimentRunner.run(sampleJobs, out, new ExperimentRunner.Options(threads, true, 1, 1), null);
+        Map<String, ResultsCsv.Row> rerun = new HashMap<>();
+        for (ResultsCsv.Row r : ResultsCsv.read(out.resolve(ExperimentRunner.RUNS_FILE))) {
+            rerun.put(r.key(), r);
+        }
+
+        String[] header = ResultsCsv.HEADER.split(",", -1);
+        List<String> problems = new ArrayList<>();
+        for (ResultsCsv.Row want : sample) {
+            ResultsCsv.Row got = rerun.get(want.key());
+            if (got == null) {
+                problems.add(want.key() + ": no row in the rerun");
+                continue;
+            }
+            for (int i = 0; i < header.length; i++) {
+                if (i == ResultsCsv.ALLOCATION_MS || i == ResultsCsv.SIMULATION_MS) {
+                    continue;
+                }
+                if (!want.field(i).equals(got.field(i))) {
+                    problems.add(want.key() + ": " + header[i] + " " + difference(want.field(i), got.field(i)));
+                    break;
+                }
+            }
+        }
+        if (!problems.isEmpty()) {
+            fail(problems.size() + " of " + sample.size() + " sampled runs of " + csv + " differ from the committed rows; first: "
+                    + String.join("; ", problems.subList(0, Math.min(5, problems.size()))));
+        }
+    }
+
+    /** map, placement, ratio, strategy: what every seed of a combination shares. */
+    private static String combination(String[] f) {
+        return f[0] + "," + f[1] + "," + f[2] + "," + f[5];
+    }
+
+    /** "committed X, rerun Y", long texts (arrival_steps) cut around their first differing character. */
+    private static String difference(String want, String got) {
+        if (want.length() <= 40 && got.length() <= 40) {
+            return "committed '" + want + "', rerun '" + got + "'";
+        }
+        int at = 0;
+        while (at < want.length() && at < got.length() && want.charAt(at) == got.charAt(at)) {
+            at++;
+        }
+        int from = Math.max(0, at - 15);
+        return "differs from character " + at + ": committed '..." + want.substring(from, Math.min(want.length(), at + 25))
+                + "', rerun '..." + got.substring(from, Math.min(got.length(), at + 25)) + "'";
+    }
+
+    /** The folder holding {@code pom.xml} and {@code results/}, from the working directory upwards. */
+    private static Optional<Path> repositoryRoot() {
+        Path dir = Path.of("").toAbsolutePath();
+        while (dir != null) {
+            if (Files.isRegularFile(dir.resolve("pom.xml")) && Files.isDirectory(dir.resolve("results"))) {
+                return Optional.of(dir);
+            }
+            dir = dir.getParent();
+        }
+        return Optional.empty();
+    }
+}
