@@ -84,6 +84,24 @@ public final class Params {
         return v;
     }
 
+    public long getLong(String key, long def, long min, long max) {
+        String v = values.get(key);
+        long n;
+        if (v == null) {
+            n = def;
+        } else {
+            try {
+                n = Long.parseLong(v);
+            } catch (NumberFormatException e) {
+                throw new InputException("parameter " + key + "=" + v + ": not an integer");
+            }
+        }
+        if (n < min || n > max) {
+            throw new InputException("parameter " + key + "=" + n + ": must be in " + min + ".." + max);
+        }
+        return n;
+    }
+
     public double getDouble(String key, double def) {
         String v = values.get(key);
         if (v == null) {

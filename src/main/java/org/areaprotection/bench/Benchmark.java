@@ -240,7 +240,9 @@ public final class Benchmark {
                 inst = InstanceGenerator.generate(big, crowdPlacement(big, m, n), m, n, moverSteps, 7);
                 strategy = Strategies.create("random", Params.empty());
             }
-            int moverRounds = agents >= 20_000 ? Math.min(rounds, 1) : rounds;
+            int moverRounds = agents >= 20_000 ? Math.min(rounds, 3) : rounds;
+            // warm-up runs fill the map's distance caches and let the JIT settle; small crowds need more
+            int warmRuns = agents >= 20_000 ? 1 : agents >= 2_000 ? 2 : 6;
             double[] ms = new double[moverRounds];
             long expansions = 0;
             boolean exact = false;
@@ -248,7 +250,7 @@ public final class Benchmark {
             heap.forEach(MemoryPoolMXBean::resetPeakUsage);
             try {
                 // a warm-up run first (it also fills the map's distance caches), then the timed rounds
-                for (int r = -Math.max(1, warmup); r < moverRounds; r++) {
+                for (int r = -warmRuns; r < moverRounds; r++) {
                     RunResult res = new Simulation(inst, strategy, 1).run();
                     if (r >= 0) {
                         ms[r] = res.simulationNanos() / 1e6;

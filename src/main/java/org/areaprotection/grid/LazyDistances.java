@@ -27,11 +27,12 @@ import java.util.Objects;
  * labels and the goal-to-slot table), independent of the number of goals.
  *
  * <p><b>Storage and memory bound.</b> No object per cell or node. Per goal: a block table (one int per
- * block of 256 consecutive cell indices, {@code cell >>> 8}; -1 = not allocated), covering only the
+ * block of 32 consecutive cell indices, {@code cell >>> 5}; -1 = not allocated; short strips, so that the
+ * compact regions a search reaches waste little of their blocks), covering only the
  * range of blocks the search has reached so that a short search on a large map has a short table; its
  * value blocks, in one int pool shared by all goals; and an open list (a binary heap of long keys and int
  * cells, grown by doubling; stale duplicates are skipped on pop instead of keeping a decrease-key index).
- * {@link #storedCells()} counts these in ints (4 bytes): 256 per block, the table length, 3 per heap
+ * {@link #storedCells()} counts these in ints (4 bytes): 32 per block, the table length, 3 per heap
  * entry of capacity. Before taking more storage, the least recently used other goals are evicted whole
  * (blocks back to a free list, table and heap dropped) until the total fits
  * {@code budgetCells}. The goal being queried is never evicted: if it alone needs more than the budget it
@@ -48,7 +49,7 @@ import java.util.Objects;
  * <p>Not thread-safe: one instance per simulation run.
  */
 public final class LazyDistances {
-    static final int BLOCK_BITS = 8;
+    static final int BLOCK_BITS = 5;
     static final int BLOCK = 1 << BLOCK_BITS;
     static final int BLOCK_MASK = BLOCK - 1;
     /** Ints of storage per open-list entry: a long key and an int cell. */

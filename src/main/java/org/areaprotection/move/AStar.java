@@ -2,6 +2,7 @@ package org.areaprotection.move;
 
 import org.areaprotection.grid.DistanceFields;
 import org.areaprotection.grid.GridMap;
+import org.areaprotection.grid.LazyDistances;
 
 /**
  * A* on the 4-connected grid with dense int nodes, for one run at a time.
@@ -14,9 +15,9 @@ import org.areaprotection.grid.GridMap;
  * range of agent ids that count as obstacles, and an optional stamp array of extra blocked cells
  * (local repair).
  *
- * <p>The heuristic is the exact static-map distance field of the goal or, for runs with too many goals
- * to keep one field each, the larger of the Manhattan distance and the distance to the nearest of the
- * team's goals. Both are consistent, so a node is final when popped. Ties on f go to the smaller h (the deeper node), then by the binary heap's own order: a
+ * <p>The heuristic is the exact static-map distance to the goal, read from the goal's BFS field or, for
+ * runs with too many goals to keep one field each, from {@link LazyDistances}, which gives the same
+ * values. It is consistent, so a node is final when popped. Ties on f go to the smaller h (the deeper node), then by the binary heap's own order: a
  * fixed rule, so searches are deterministic.
  */
 final class AStar {
@@ -51,20 +52,23 @@ final class AStar {
      * never blocked. The path is written reversed into {@code out}: {@code out[0]} is the goal and
      * {@code out[len - 1]} the first step, so following it pops from the end.
      *
-     * @param h heuristic: the goal's distance field, or a field of distances to a set of cells that
-     *     contains the goal (a lower bound on the distance to the goal)
-     * @param withManhattan whether to take the larger of {@code h} and the Manhattan distance: needed
-     *     when {@code h} is a set's field, pointless (but harmless) when it is the goal's own
+     * @param field the goal's distance field, or null to read the distances from {@code lazy}
+     * @param lazy the lazily computed distances when {@code field} is null
+     * @param slot the goal's slot in {@code lazy}
      * @return the path length in moves (0 when start == goal), or -1 when no path exists; when the
      *     returned length exceeds {@code out.length} nothing is written and the caller must grow the
      *     buffer to at least that size and search again
      */
-    int search(int start, int goal, int[] h, boolean withManhattan, int[] occupant, int blockLo, int blockHi, int[] extra,
-            int extraStamp, boolean[] settled, int[] out) {
+    int search(int start, int goal, int[] field, LazyDistances lazy, int slot, int[] occupant, int blockLo, int blockHi,
+            int[] extra, int extraStamp, boolean[] settled, int[] out) {
         if (start == goal) {
             return 0;
         }
-        if (h[start] == DistanceFields.UNREACHABLE || isBlocked(goal, occupant, blockLo, blockHi, extra, extraStamp, settled)) {
+        this.field = field;
+        this.lazy = lazy;
+        this.slot = slot;
+        int h0 = h(start);
+        if (h0 == DistanceFields.UNREACHABLE || isBlocked(goal, occupant, blockLo, blockHi, extra, extraStamp, settled)) {
             return -1;
         }
         int id = nextId();
@@ -76,19 +80,12 @@ final class AStar {
         rec[3 * start + 2] = -1;
         int w = map.width();
         int cells = map.cells();
-        int gx = goal % w;
-        int gy = goal / w;
-        this.h = h;
-        this.withManhattan = withManhattan;
         this.occupant = occupant;
         this.blockLo = blockLo;
         this.blockHi = blockHi;
         this.extra = extra;
         this.extraStamp = extraStamp;
         this.settled = settled;
-        this.gx = gx;
-        this.gy = gy;
-        int h0 = withManhattan ? Math.max(h[start], Math.abs(start % w - gx) + Math.abs(start / w - gy)) : h[start];
         push(h0, h0, start);
         long expandedAtStart = expanded;
         long nextSealCheck = SEAL_CHECK_FACTOR * (long) h0 + SEAL_CHECK_MIN;
@@ -128,16 +125,19 @@ final class AStar {
     }
 
     // the current search's inputs, so that relax needs few arguments
-    private int[] h;
-    private boolean withManhattan;
+    private int[] field;
+    private LazyDistances lazy;
+    private int slot;
     private int[] occupant;
     private int blockLo;
     private int blockHi;
     private int[] extra;
     private int extraStamp;
     private boolean[] settled;
-    private int gx;
-    private int gy;
+
+    private int h(int v) {
+        return field != null ? field[v] : lazy.distance(slot, v);
+    }
 
     private void relax(int v, int c, int gc, int reached) {
         int r = 3 * v;
@@ -145,13 +145,12 @@ final class AStar {
         if (state == reached + 1 || (state == reached && rec[r + 1] <= gc)) {
             return;
         }
-        int hv = h[v];
-        if (hv == DistanceFields.UNREACHABLE || isBlocked(v, occupant, blockLo, blockHi, extra, extraStamp, settled)) {
+        if (isBlocked(v, occupant, blockLo, blockHi, extra, extraStamp, settled)) {
             return;
         }
-        if (withManhattan) {
-            int w = map.width();
-            hv = Math.max(hv, Math.abs(v % w - gx) + Math.abs(v / w - gy));
+        int hv = h(v);
+        if (hv == DistanceFields.UNREACHABLE) {
+            return;
         }
         rec[r] = reached;
         rec[r + 1] = gc;

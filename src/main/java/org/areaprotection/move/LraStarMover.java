@@ -5,6 +5,7 @@ import java.util.Objects;
 import java.util.SplittableRandom;
 import org.areaprotection.grid.DistanceFields;
 import org.areaprotection.grid.GridMap;
+import org.areaprotection.grid.LazyDistances;
 
 /**
  * LRA* (local repair A*) for both teams of one run (SPEC §4), and the agents' positions it moves.
@@ -100,16 +101,20 @@ public final class LraStarMover {
     private final boolean[] settled;
 
     /**
-     * Whether A* uses each goal's exact distance field. Decided once per run from the instance alone
-     * (goals times cells against {@link #EXACT_FIELD_BUDGET}), never from what happens to be cached, so
-     * a run's result does not depend on the cache. Otherwise the heuristic is the larger of Manhattan and
-     * the distance to the nearest goal of the team, one field per team.
+     * A*'s heuristic is always the exact obstacle-only distance to the goal. Runs whose goals fit (goals
+     * times cells at most {@link #EXACT_FIELD_BUDGET}) read it from the map's BFS field per goal; larger
+     * runs get the same values from {@link LazyDistances}, which computes them only where asked, within
+     * {@link #LAZY_BUDGET}, and is kept in the map's scratch pool so later runs reuse what it learnt. The
+     * values are equal either way, so the choice, the cache and any eviction never change a result.
      */
-    private final boolean exact;
-    private final int[][] teamFields = new int[2][];
+    private final boolean fullFields;
+    private LazyDistances lazy;
+    private final int[] goalSlot; // agent -> slot of its goal in lazy, -1 until asked
 
-    /** Distinct goals times map cells up to which exact per-goal fields are used (256 MB of ints). */
+    /** Distinct goals times map cells up to which a BFS field per goal is kept (256 MB of ints). */
     public static final long EXACT_FIELD_BUDGET = 1L << 26;
+    /** Storage, in ints, of the lazily computed distances of one mover (256 MB). */
+    public static final long LAZY_BUDGET = 1L << 26;
 
     /**
      * @param starts       start cell per agent, attackers first; distinct passable cells
@@ -126,6 +131,16 @@ public final class LraStarMover {
      */
     public LraStarMover(GridMap map, int attackers, int[] starts, int[] goals, int repairAfter, boolean avoidSettled,
             SplittableRandom rng) {
+        this(map, attackers, starts, goals, repairAfter, avoidSettled, EXACT_FIELD_BUDGET, rng);
+    }
+
+    /**
+     * @param fieldBudget distinct goals times map cells up to which A* reads a BFS field per goal; above it
+     *     the same distances are computed lazily (see {@link #usesFullFields()}). Only memory and speed
+     *     depend on it, never the moves.
+     */
+    public LraStarMover(GridMap map, int attackers, int[] starts, int[] goals, int repairAfter, boolean avoidSettled,
+            long fieldBudget, SplittableRandom rng) {
         this.map = Objects.requireNonNull(map, "map");
         this.rng = Objects.requireNonNull(rng, "rng");
         Objects.requireNonNull(starts, "starts");
@@ -183,7 +198,15 @@ public final class LraStarMover {
             settled[cell[a]] = cell[a] == goal[a];
         }
 
-        this.exact = usesFullFields(map, distinct(goals));
+        if (fieldBudget < 0) {
+            throw new IllegalArgumentException("fieldBudget must not be negative, got " + fieldBudget);
+        }
+        this.fullFields = (long) distinct(goals) * map.cells() <= fieldBudget;
+        this.goalSlot = new int[agents];
+        if (!fullFields) {
+            Arrays.fill(goalSlot, -1);
+            this.lazy = map.scratch().take(LazyDistances.class, () -> new LazyDistances(map, LAZY_BUDGET));
+        }
     }
 
     private static int distinct(int[] cells) {
@@ -200,23 +223,24 @@ public final class LraStarMover {
 
     /**
      * The shortest-path distance from an agent's cell to its goal on the static map (agents ignored), or
-     * {@link DistanceFields#UNREACHABLE}: a field lookup when this run uses exact fields, else one A*
-     * search, so that runs too large for a field per goal never compute one.
+     * {@link DistanceFields#UNREACHABLE}: the exact distance A* uses as its heuristic, so runs too large
+     * for a field per goal never compute one.
      */
     public int staticDistanceToGoal(int agent) {
         requireLive();
         int from = cell[agent];
-        int to = goal[agent];
-        if (exact) {
-            return fields.to(to)[from];
-        }
-        int[] h = teamField(agent < attackers ? Team.ATTACKERS : Team.DEFENDERS);
-        // an empty output buffer: A* then reports the length without writing the path
-        int len = astar.search(from, to, h, true, occupant, 0, 0, null, 0, null, NO_PATH_BUFFER);
-        return len < 0 ? DistanceFields.UNREACHABLE : len;
+        return fullFields ? fields.to(goal[agent])[from] : lazy.distance(slotOf(agent), from);
     }
 
-    private static final int[] NO_PATH_BUFFER = new int[0];
+    /** The agent's goal's slot in the lazy distances, its current cell steering their search. */
+    private int slotOf(int agent) {
+        int s = goalSlot[agent];
+        if (s < 0) {
+            s = lazy.slot(goal[agent], cell[agent]);
+            goalSlot[agent] = s;
+        }
+        return s;
+    }
 
     /**
      * Whether a run with {@code distinctGoals} goals on {@code map} keeps one BFS distance field per goal
@@ -226,20 +250,9 @@ public final class LraStarMover {
         return (long) distinctGoals * map.cells() <= EXACT_FIELD_BUDGET;
     }
 
-    /** True when A* uses exact per-goal distance fields (see {@link #EXACT_FIELD_BUDGET}). */
-    public boolean exactHeuristic() {
-        return exact;
-    }
-
-    /** Distances to the nearest goal of the team's agents, recomputed when a goal changes. */
-    private int[] teamField(Team team) {
-        int t = team.ordinal();
-        if (teamFields[t] == null) {
-            int lo = team == Team.ATTACKERS ? 0 : attackers;
-            int hi = team == Team.ATTACKERS ? attackers : agents;
-            teamFields[t] = fields.toNearest(Arrays.copyOfRange(goal, lo, hi));
-        }
-        return teamFields[t];
+    /** True when A* reads a BFS field per goal, false when it uses the lazily computed distances. */
+    public boolean usesFullFields() {
+        return fullFields;
     }
 
     public int cellOf(int agent) {
@@ -264,7 +277,9 @@ public final class LraStarMover {
         if (goal[agent] != newGoal) {
             goal[agent] = newGoal;
             setSettled(cell[agent], cell[agent] == newGoal, agent);
-            teamFields[agent < attackers ? 0 : 1] = null;
+            if (!fullFields) {
+                goalSlot[agent] = -1;
+            }
             pathLen[agent] = 0;
             stuck[agent] = 0;
         }
@@ -296,6 +311,10 @@ public final class LraStarMover {
         s.phaseStamp = phaseId;
         s.repairStamp = repairStamp;
         map.scratch().give(s);
+        if (lazy != null) {
+            map.scratch().give(lazy); // what it learnt is exact, so the next run may start from it
+            lazy = null;
+        }
     }
 
     private void requireLive() {
@@ -381,16 +400,17 @@ public final class LraStarMover {
             wastedThisPhase[t] += component[start] >= 0 ? componentSize[component[start]] : 1;
             return;
         }
-        int[] h = exact ? fields.to(g) : teamField(team);
+        int[] field = fullFields ? fields.to(g) : null;
+        int slot = fullFields ? -1 : slotOf(a);
         int stamp = repair ? repairStamp : 0;
         int[] extra = repair ? repairMark : null;
         searches++;
         long before = astar.expanded();
         boolean[] fixed = avoidSettled ? settled : null;
-        int len = astar.search(start, g, h, !exact, occupant, opLo, opHi, extra, stamp, fixed, path[a]);
+        int len = astar.search(start, g, field, lazy, slot, occupant, opLo, opHi, extra, stamp, fixed, path[a]);
         if (len > path[a].length) {
             path[a] = new int[Math.max(len, path[a].length * 2)];
-            len = astar.search(start, g, h, !exact, occupant, opLo, opHi, extra, stamp, fixed, path[a]);
+            len = astar.search(start, g, field, lazy, slot, occupant, opLo, opHi, extra, stamp, fixed, path[a]);
         }
         if (len < 0) {
             if (!repair) {

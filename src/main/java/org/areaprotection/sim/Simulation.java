@@ -36,6 +36,11 @@ public final class Simulation {
     public static final int DEFAULT_REPAIR_AFTER = 3;
     /** Parameter: whether agents plan around team-mates standing on their goals (true), or through them as SPEC §4 literally says. */
     public static final String AVOID_SETTLED = "move.avoidSettled";
+    /**
+     * Parameter: distinct goals times map cells up to which the mover keeps a BFS distance field per goal;
+     * above it, the same exact distances are computed lazily. A memory knob: results do not depend on it.
+     */
+    public static final String FIELD_BUDGET = "move.fieldBudget";
 
     private final Instance instance;
     private final Strategy strategy;
@@ -51,7 +56,7 @@ public final class Simulation {
 
     /** The parameter keys the simulation itself reads. */
     public static Set<String> parameters() {
-        return Set.of(REPAIR_AFTER, AVOID_SETTLED);
+        return Set.of(REPAIR_AFTER, AVOID_SETTLED, FIELD_BUDGET);
     }
 
     public Simulation params(Params p) {
@@ -93,7 +98,8 @@ public final class Simulation {
             goals[m + d] = allocation.goal(d);
         }
         LraStarMover mover = new LraStarMover(map, m, instance.starts(), goals, repairAfter,
-                params.getBoolean(AVOID_SETTLED, true), moveRng);
+                params.getBoolean(AVOID_SETTLED, true), params.getLong(FIELD_BUDGET, LraStarMover.EXACT_FIELD_BUDGET, 0, Long.MAX_VALUE),
+                moveRng);
         Trajectory trajectory = recording ? new Trajectory(m, agents, 2 * steps + 1) : null;
         RunValidator validator = new RunValidator(instance);
         List<String> problems = new ArrayList<>();

@@ -195,8 +195,8 @@ class LazyDistancesTest {
     @Test
     void staysExactAndWithinBudgetWhileEvicting() {
         GridMap map = randomMap(40, 30, 0.25, 4);
-        int table = (map.cells() + 255) / 256;
-        long budget = 4L * 256 + 2 * (1 + table + 64 * 3); // a few blocks: about two small searches
+        int table = (map.cells() + LazyDistances.BLOCK - 1) / LazyDistances.BLOCK;
+        long budget = 2L * (map.cells() + LazyDistances.BLOCK + 1 + table + 64 * 3 * 2); // about two whole searches, not 25
         SplittableRandom rng = new SplittableRandom(9);
         LazyDistances lazy = new LazyDistances(map, budget);
         LazyDistances unbounded = new LazyDistances(map, UNBOUNDED);
@@ -230,13 +230,13 @@ class LazyDistancesTest {
     @Test
     void aSingleGoalMayExceedTheBudgetUntilAnotherNeedsRoom() {
         GridMap map = randomMap(40, 30, 0.25, 2);
-        LazyDistances lazy = new LazyDistances(map, 256);
+        LazyDistances lazy = new LazyDistances(map, LazyDistances.BLOCK);
         int a = firstPassable(map, map.cell(0, 0));
         int b = firstPassable(map, map.cell(39, 29));
         int sa = lazy.slot(a, b);
         int sb = lazy.slot(b, a);
         assertAllExact(map, lazy, a, sa, farFirst(map.distances().to(a)));
-        assertTrue(lazy.storedCells() > 256, "one whole search exceeds one block");
+        assertTrue(lazy.storedCells() > LazyDistances.BLOCK, "one whole search exceeds one block");
         assertEquals(1, lazy.residentGoals());
         assertEquals(lazy.recountStored(), lazy.storedCells());
         assertEquals(map.distances().to(b)[a], lazy.distance(sb, a));
@@ -248,8 +248,8 @@ class LazyDistancesTest {
     @Test
     void evictsTheLeastRecentlyUsedGoal() {
         GridMap open = GridMap.fromRows("open", "..........", "..........", "..........");
-        // each goal: table (base + 1 block) + heap 64 * 3 + one block = 450 ints; the budget holds two, not three
-        long perGoal = 2 + 64 * 3 + 256;
+        // each goal: table (base + 1 block) + heap 64 * 3 + one block; the budget holds two, not three
+        long perGoal = 2 + 64 * 3 + LazyDistances.BLOCK;
         LazyDistances lazy = new LazyDistances(open, 2 * perGoal + 100);
         int a = lazy.slot(0, 29);
         int b = lazy.slot(9, 20);
@@ -283,8 +283,8 @@ class LazyDistancesTest {
     void rejectsBadArguments() {
         GridMap map = randomMap(40, 30, 0.25, 1);
         assertThrows(NullPointerException.class, () -> new LazyDistances(null, 1000));
-        assertThrows(IllegalArgumentException.class, () -> new LazyDistances(map, 255));
-        LazyDistances lazy = new LazyDistances(map, 256);
+        assertThrows(IllegalArgumentException.class, () -> new LazyDistances(map, LazyDistances.BLOCK - 1));
+        LazyDistances lazy = new LazyDistances(map, LazyDistances.BLOCK);
         assertThrows(IllegalArgumentException.class, () -> lazy.slot(-1, 0));
         assertThrows(IllegalArgumentException.class, () -> lazy.slot(map.cells(), 0));
         assertThrows(IllegalArgumentException.class, () -> lazy.slot(0, -1));

@@ -1,11 +1,13 @@
 package org.areaprotection.move;
 
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.util.Arrays;
 import java.util.SplittableRandom;
 import org.areaprotection.grid.GridMap;
+import org.areaprotection.grid.LazyDistances;
 import org.junit.jupiter.api.Test;
 
 /** A* against plain BFS on the grid with agents blocked, and the fast failure for sealed goals. */
@@ -52,6 +54,7 @@ class AStarTest {
             }
             GridMap map = new GridMap("r" + m, w, h, passable);
             AStar astar = new AStar(map);
+            LazyDistances lazy = new LazyDistances(map, 4096); // small: evictions happen, values stay exact
             int[] occupant = new int[map.cells()];
             Arrays.fill(occupant, -1);
             boolean[] blocked = new boolean[map.cells()];
@@ -74,10 +77,14 @@ class AStarTest {
                 boolean startWasBlocked = blocked[start];
                 blocked[start] = false;
                 int[] field = map.distances().to(goal);
-                int len = astar.search(start, goal, field, false, occupant, 100, 150, null, 0, null, out);
+                int len = astar.search(start, goal, field, null, -1, occupant, 100, 150, null, 0, null, out);
+                int[] path = Arrays.copyOf(out, Math.max(len, 0));
+                int viaLazy = astar.search(start, goal, null, lazy, lazy.slot(goal, start), occupant, 100, 150, null, 0, null, out);
                 int expected = bfs(map, start, goal, blocked);
                 blocked[start] = startWasBlocked;
                 assertEquals(expected, len, "map " + m + " from " + map.format(start) + " to " + map.format(goal));
+                assertEquals(len, viaLazy, "lazy distances, map " + m);
+                assertArrayEquals(path, Arrays.copyOf(out, Math.max(len, 0)), "lazy distances give the same path, map " + m);
                 compared++;
                 if (expected < 0) {
                     failures++;
@@ -108,7 +115,7 @@ class AStarTest {
         }
         AStar astar = new AStar(map);
         int start = map.cell(3, 5);
-        int len = astar.search(start, goal, map.distances().to(goal), false, occupant, 5, id, null, 0, null, new int[400]);
+        int len = astar.search(start, goal, map.distances().to(goal), null, -1, occupant, 5, id, null, 0, null, new int[400]);
         assertEquals(-1, len);
         // 4 x the estimate + 64 expansions before the check, then the 25-cell pocket: far below the map's 40,000
         assertTrue(astar.expanded() < 2_000, "expanded " + astar.expanded());
