@@ -61,14 +61,16 @@ public final class Benchmark {
     private final int rounds;
     private final int[] crowdSizes;
     private final int moverSteps;
+    private final boolean quick;
     private final PrintStream out;
 
     /**
      * @param map        the map of the floor and run figures (the whole 512 x 512 dark forest)
      * @param crowdSizes total agents (attackers + defenders) of the mover figures
+     * @param quick      whether to leave out the slowest mover figures (lazy exact tiles, one crowd of 20,000)
      */
     public Benchmark(GridMap map, Placement overlap, Placement separated, int warmup, int rounds, int[] crowdSizes, int moverSteps,
-            PrintStream out) {
+            boolean quick, PrintStream out) {
         this.map = Objects.requireNonNull(map, "map");
         this.overlap = Objects.requireNonNull(overlap, "overlap");
         this.separated = Objects.requireNonNull(separated, "separated");
@@ -79,6 +81,7 @@ public final class Benchmark {
         this.rounds = rounds;
         this.crowdSizes = crowdSizes.clone();
         this.moverSteps = moverSteps;
+        this.quick = quick;
         this.out = Objects.requireNonNull(out, "out");
     }
 
@@ -214,17 +217,24 @@ public final class Benchmark {
                 + " tiles of 100 x 100 cells, so trips stay as long as the crowd grows: the cost per agent-step"
                 + " should stay flat.");
         out.println();
-        moverTable(big, heap, true);
+        moverTable(big, heap, true, Params.empty(), crowdSizes);
+        if (!quick) {
+            out.println("Tiled again with `move.lazyExact=true`: the exact distance, computed lazily, instead of the team"
+                    + " field and Manhattan distance (the runs' moves then equal those with a BFS field per goal).");
+            out.println();
+            moverTable(big, heap, true, Params.of(java.util.Map.of(Simulation.LAZY_EXACT, "true")), crowdSizes);
+        }
         out.println("One crowd: all agents in one square, targets in one square beside it, defenders sent to random"
-                + " targets (the `random` strategy); squares and trips grow with the square root of the crowd.");
+                + " targets (the `random` strategy); squares and trips grow with the square root of the crowd."
+                + (quick ? " Up to 2,000 agents with `--quick`." : ""));
         out.println();
-        moverTable(big, heap, false);
+        moverTable(big, heap, false, Params.empty(), quick ? Arrays.stream(crowdSizes).filter(a -> a <= 2_000).toArray() : crowdSizes);
     }
 
-    private void moverTable(GridMap big, List<MemoryPoolMXBean> heap, boolean tiled) {
+    private void moverTable(GridMap big, List<MemoryPoolMXBean> heap, boolean tiled, Params params, int[] sizes) {
         out.println("| agents | heuristic | simulation | per agent-step | expansions per agent-step | peak heap |");
         out.println("|---:|---|---:|---:|---:|---:|");
-        for (int agents : crowdSizes) {
+        for (int agents : sizes) {
             int m = agents / 2;
             int n = agents - m;
             Instance inst;
@@ -240,9 +250,13 @@ public final class Benchmark {
                 inst = InstanceGenerator.generate(big, crowdPlacement(big, m, n), m, n, moverSteps, 7);
                 strategy = Strategies.create("random", Params.empty());
             }
-            int moverRounds = agents >= 20_000 ? Math.min(rounds, 3) : rounds;
-            // warm-up runs fill the map's distance caches and let the JIT settle; small crowds need more
-            int warmRuns = agents >= 20_000 ? 1 : agents >= 2_000 ? 2 : 6;
+            // warm-up runs fill the map's distance caches and let the JIT settle; small crowds need more, and
+            // being cheap they get more timed rounds too, so that the median holds on a shared machine
+            int moverRounds = agents >= 20_000 ? (quick ? 1 : 3) : agents >= 2_000 ? rounds : 5 * rounds;
+            int warmRuns = agents >= 20_000 ? (tiled ? 1 : 0) : agents >= 2_000 ? 2 : 10;
+            if (!tiled && agents >= 20_000) {
+                moverRounds = 1; // minutes per run: long trips through a dense crowd; its team fields are cheap
+            }
             double[] ms = new double[moverRounds];
             long expansions = 0;
             boolean exact = false;
@@ -251,7 +265,7 @@ public final class Benchmark {
             try {
                 // a warm-up run first (it also fills the map's distance caches), then the timed rounds
                 for (int r = -warmRuns; r < moverRounds; r++) {
-                    RunResult res = new Simulation(inst, strategy, 1).run();
+                    RunResult res = new Simulation(inst, strategy, 1).params(params).run();
                     if (r >= 0) {
                         ms[r] = res.simulationNanos() / 1e6;
                         expansions = res.expansions();
@@ -267,20 +281,20 @@ public final class Benchmark {
             }
             Timing t = Timing.of(ms);
             double agentSteps = (double) (m + n) * moverSteps;
-            out.printf(Locale.ROOT, "| %d | %s | %s | %.3f us | %.1f | %d MB |%n", m + n, heuristicName(inst), t,
+            out.printf(Locale.ROOT, "| %d | %s | %s | %.3f us | %.1f | %d MB |%n", m + n, heuristicName(inst, params), t,
                     t.median() * 1e3 / agentSteps, expansions / agentSteps, peak >> 20);
         }
         out.println();
     }
 
-    private static String heuristicName(Instance inst) {
+    private static String heuristicName(Instance inst, Params params) {
         int[] goals = new int[inst.attackers()];
         for (int a = 0; a < goals.length; a++) {
             goals[a] = inst.attackerTarget(a);
         }
         // defenders' goals are attackers' targets in both layouts, so the attackers' count them all
         return org.areaprotection.move.LraStarMover.usesFullFields(inst.map(), goals.length)
-                ? "BFS field per goal" : "exact, computed lazily";
+                ? "BFS field per goal" : params.getBoolean(Simulation.LAZY_EXACT, false) ? "exact, computed lazily" : "team field + Manhattan";
     }
 
     /**

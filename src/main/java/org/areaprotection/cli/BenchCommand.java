@@ -34,7 +34,8 @@ final class BenchCommand implements Command {
                 peak heap.
                 Warm-up rounds first, then timed rounds; median and min-max.
 
-                  --quick      fewer rounds and 10 mover steps instead of 150 (about a minute)
+                  --quick      fewer rounds; leaves out the lazy-exact tiles and the one crowd of 20,000
+                               (under a minute)
                   --only PART  only the floor and run figures (run) or only the mover figures (mover)
                   --map FILE   the map (default maps/movingai/darkforest.map)
                 """;
@@ -74,7 +75,7 @@ final class BenchCommand implements Command {
             separated = new Placement(teams, new Rect(w - 1 - w / 3, 0, w - 1, h / 3), targets);
         }
         boolean quick = args.has("--quick");
-        new Benchmark(map, overlap, separated, quick ? 1 : 3, quick ? 3 : 7, new int[] {200, 2_000, 20_000}, 150, out)
+        new Benchmark(map, overlap, separated, quick ? 1 : 3, quick ? 3 : 7, new int[] {200, 2_000, 20_000}, 150, quick, out)
                 .run(!only.equals("mover"), !only.equals("run"));
         return 0;
     }

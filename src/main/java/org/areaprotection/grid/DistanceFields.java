@@ -55,6 +55,48 @@ public final class DistanceFields {
         return field;
     }
 
+    /** Multi-source fields by their sorted source set; a few, held softly like the per-goal ones. */
+    private final java.util.Map<SourceSet, SoftReference<int[]>> bySources =
+            java.util.Collections.synchronizedMap(new java.util.LinkedHashMap<>(16, 0.75f, true) {
+                private static final long serialVersionUID = 1L;
+
+                @Override
+                protected boolean removeEldestEntry(java.util.Map.Entry<SourceSet, SoftReference<int[]>> eldest) {
+                    return size() > MAX_SOURCE_SETS;
+                }
+            });
+    private static final int MAX_SOURCE_SETS = 32;
+
+    /** A set of source cells, compared by content (sorted, duplicates kept as given). */
+    private record SourceSet(int[] cells) {
+        @Override
+        public boolean equals(Object o) {
+            return o instanceof SourceSet other && Arrays.equals(cells, other.cells);
+        }
+
+        @Override
+        public int hashCode() {
+            return Arrays.hashCode(cells);
+        }
+    }
+
+    /**
+     * The distance from each cell to the nearest of {@code sources} (multi-source BFS), cached by the
+     * set of sources: runs on the same map with the same goals share it. O(cells) the first time.
+     */
+    public int[] toNearest(int[] sources) {
+        int[] key = sources.clone();
+        Arrays.sort(key);
+        SourceSet set = new SourceSet(key);
+        SoftReference<int[]> ref = bySources.get(set);
+        int[] field = ref == null ? null : ref.get();
+        if (field == null) {
+            field = bfs(map, key, new int[map.cells()], new int[map.cells()]);
+            bySources.put(set, new SoftReference<>(field));
+        }
+        return field;
+    }
+
     /** Shortest-path distance between two cells on the static map, or {@link #UNREACHABLE}. */
     public int between(int from, int goal) {
         return to(goal)[from];

@@ -15,9 +15,10 @@ import org.areaprotection.grid.LazyDistances;
  * range of agent ids that count as obstacles, and an optional stamp array of extra blocked cells
  * (local repair).
  *
- * <p>The heuristic is the exact static-map distance to the goal, read from the goal's BFS field or, for
- * runs with too many goals to keep one field each, from {@link LazyDistances}, which gives the same
- * values. It is consistent, so a node is final when popped. Ties on f go to the smaller h (the deeper node), then by the binary heap's own order: a
+ * <p>The heuristic is the exact static-map distance to the goal, read from the goal's BFS field or from
+ * {@link LazyDistances} (the same values), or, for runs with too many goals to keep a field each, the
+ * larger of the Manhattan distance and the distance to the nearest of the team's goals. All are
+ * consistent, so a node is final when popped. Ties on f go to the smaller h (the deeper node), then by the binary heap's own order: a
  * fixed rule, so searches are deterministic.
  */
 final class AStar {
@@ -52,21 +53,27 @@ final class AStar {
      * never blocked. The path is written reversed into {@code out}: {@code out[0]} is the goal and
      * {@code out[len - 1]} the first step, so following it pops from the end.
      *
-     * @param field the goal's distance field, or null to read the distances from {@code lazy}
+     * @param field the goal's distance field, or a field of distances to a set of cells that contains the
+     *     goal (with {@code withManhattan}), or null to read the distances from {@code lazy}
+     * @param withManhattan whether to take the larger of the field's value and the Manhattan distance:
+     *     needed when {@code field} is a set's field
      * @param lazy the lazily computed distances when {@code field} is null
      * @param slot the goal's slot in {@code lazy}
      * @return the path length in moves (0 when start == goal), or -1 when no path exists; when the
      *     returned length exceeds {@code out.length} nothing is written and the caller must grow the
      *     buffer to at least that size and search again
      */
-    int search(int start, int goal, int[] field, LazyDistances lazy, int slot, int[] occupant, int blockLo, int blockHi,
-            int[] extra, int extraStamp, boolean[] settled, int[] out) {
+    int search(int start, int goal, int[] field, boolean withManhattan, LazyDistances lazy, int slot, int[] occupant,
+            int blockLo, int blockHi, int[] extra, int extraStamp, boolean[] settled, int[] out) {
         if (start == goal) {
             return 0;
         }
         this.field = field;
+        this.withManhattan = withManhattan;
         this.lazy = lazy;
         this.slot = slot;
+        this.gx = goal % map.width();
+        this.gy = goal / map.width();
         int h0 = h(start);
         if (h0 == DistanceFields.UNREACHABLE || isBlocked(goal, occupant, blockLo, blockHi, extra, extraStamp, settled)) {
             return -1;
@@ -107,18 +114,22 @@ final class AStar {
             int gc = rec[3 * c + 1] + 1;
             // the four neighbours in the fixed order up, left, right, down; blocked cells need no test of
             // their own, since every heuristic field here marks them UNREACHABLE
-            int x = c % w;
+            // the neighbours' Manhattan distances follow from the cell's by one step: no division per neighbour
+            int y = c / w;
+            int x = c - y * w;
+            int dx = Math.abs(x - gx);
+            int dy = Math.abs(y - gy);
             if (c >= w) {
-                relax(c - w, c, gc, reached);
+                relax(c - w, c, gc, reached, dx + Math.abs(y - 1 - gy));
             }
             if (x > 0) {
-                relax(c - 1, c, gc, reached);
+                relax(c - 1, c, gc, reached, Math.abs(x - 1 - gx) + dy);
             }
             if (x < w - 1) {
-                relax(c + 1, c, gc, reached);
+                relax(c + 1, c, gc, reached, Math.abs(x + 1 - gx) + dy);
             }
             if (c + w < cells) {
-                relax(c + w, c, gc, reached);
+                relax(c + w, c, gc, reached, dx + Math.abs(y + 1 - gy));
             }
         }
         return -1;
@@ -126,6 +137,9 @@ final class AStar {
 
     // the current search's inputs, so that relax needs few arguments
     private int[] field;
+    private boolean withManhattan;
+    private int gx;
+    private int gy;
     private LazyDistances lazy;
     private int slot;
     private int[] occupant;
@@ -136,10 +150,18 @@ final class AStar {
     private boolean[] settled;
 
     private int h(int v) {
-        return field != null ? field[v] : lazy.distance(slot, v);
+        if (field == null) {
+            return lazy.distance(slot, v);
+        }
+        int hv = field[v];
+        if (withManhattan && hv != DistanceFields.UNREACHABLE) {
+            int w = map.width();
+            hv = Math.max(hv, Math.abs(v % w - gx) + Math.abs(v / w - gy));
+        }
+        return hv;
     }
 
-    private void relax(int v, int c, int gc, int reached) {
+    private void relax(int v, int c, int gc, int reached, int manhattan) {
         int r = 3 * v;
         int state = rec[r];
         if (state == reached + 1 || (state == reached && rec[r + 1] <= gc)) {
@@ -148,7 +170,15 @@ final class AStar {
         if (isBlocked(v, occupant, blockLo, blockHi, extra, extraStamp, settled)) {
             return;
         }
-        int hv = h(v);
+        int hv;
+        if (field == null) {
+            hv = lazy.distance(slot, v);
+        } else {
+            hv = field[v];
+            if (withManhattan && hv != DistanceFields.UNREACHABLE && manhattan > hv) {
+                hv = manhattan;
+            }
+        }
         if (hv == DistanceFields.UNREACHABLE) {
             return;
         }

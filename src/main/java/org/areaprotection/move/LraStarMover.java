@@ -101,15 +101,22 @@ public final class LraStarMover {
     private final boolean[] settled;
 
     /**
-     * A*'s heuristic is always the exact obstacle-only distance to the goal. Runs whose goals fit (goals
-     * times cells at most {@link #EXACT_FIELD_BUDGET}) read it from the map's BFS field per goal; larger
-     * runs get the same values from {@link LazyDistances}, which computes them only where asked, within
-     * {@link #LAZY_BUDGET}, and is kept in the map's scratch pool so later runs reuse what it learnt. The
-     * values are equal either way, so the choice, the cache and any eviction never change a result.
+     * A*'s heuristic. Runs whose goals fit (distinct goals times cells at most the field budget, by
+     * default {@link #EXACT_FIELD_BUDGET}) read the exact distance from the map's BFS field per goal.
+     * Larger runs, decided from the instance alone, use one of two:
+     * <ul>
+     * <li>by default the larger of the Manhattan distance and the distance to the nearest goal of the
+     *     team (one field per team): cheap, and robust in dense crowds on long trips;
+     * <li>with {@code lazyExact}, the same exact distances as the fields, from {@link LazyDistances}
+     *     (computed only where A* asks, within {@link #LAZY_BUDGET}, kept in the map's scratch pool so
+     *     later runs reuse what it learnt). Results are then those of the fields whatever the budget;
+     *     the reverse searches can cost more than the moves when crowds are dense and trips long.
+     * </ul>
      */
     private final boolean fullFields;
     private LazyDistances lazy;
     private final int[] goalSlot; // agent -> slot of its goal in lazy, -1 until asked
+    private final int[][] teamFields = new int[2][];
 
     /** Distinct goals times map cells up to which a BFS field per goal is kept (256 MB of ints). */
     public static final long EXACT_FIELD_BUDGET = 1L << 26;
@@ -131,16 +138,17 @@ public final class LraStarMover {
      */
     public LraStarMover(GridMap map, int attackers, int[] starts, int[] goals, int repairAfter, boolean avoidSettled,
             SplittableRandom rng) {
-        this(map, attackers, starts, goals, repairAfter, avoidSettled, EXACT_FIELD_BUDGET, rng);
+        this(map, attackers, starts, goals, repairAfter, avoidSettled, EXACT_FIELD_BUDGET, false, rng);
     }
 
     /**
-     * @param fieldBudget distinct goals times map cells up to which A* reads a BFS field per goal; above it
-     *     the same distances are computed lazily (see {@link #usesFullFields()}). Only memory and speed
-     *     depend on it, never the moves.
+     * @param fieldBudget distinct goals times map cells up to which A* reads a BFS field per goal
+     * @param lazyExact   whether runs above the budget still use the exact distance, computed lazily (then
+     *     the budget changes only memory and speed, never the moves), instead of the team field and
+     *     Manhattan distance
      */
     public LraStarMover(GridMap map, int attackers, int[] starts, int[] goals, int repairAfter, boolean avoidSettled,
-            long fieldBudget, SplittableRandom rng) {
+            long fieldBudget, boolean lazyExact, SplittableRandom rng) {
         this.map = Objects.requireNonNull(map, "map");
         this.rng = Objects.requireNonNull(rng, "rng");
         Objects.requireNonNull(starts, "starts");
@@ -203,7 +211,7 @@ public final class LraStarMover {
         }
         this.fullFields = (long) distinct(goals) * map.cells() <= fieldBudget;
         this.goalSlot = new int[agents];
-        if (!fullFields) {
+        if (!fullFields && lazyExact) {
             Arrays.fill(goalSlot, -1);
             this.lazy = map.scratch().take(LazyDistances.class, () -> new LazyDistances(map, LAZY_BUDGET));
         }
@@ -229,7 +237,29 @@ public final class LraStarMover {
     public int staticDistanceToGoal(int agent) {
         requireLive();
         int from = cell[agent];
-        return fullFields ? fields.to(goal[agent])[from] : lazy.distance(slotOf(agent), from);
+        if (fullFields) {
+            return fields.to(goal[agent])[from];
+        }
+        if (lazy != null) {
+            return lazy.distance(slotOf(agent), from);
+        }
+        int[] h = teamField(agent < attackers ? Team.ATTACKERS : Team.DEFENDERS);
+        // an empty output buffer: A* then reports the length without writing the path
+        int len = astar.search(from, goal[agent], h, true, null, -1, occupant, 0, 0, null, 0, null, NO_PATH_BUFFER);
+        return len < 0 ? DistanceFields.UNREACHABLE : len;
+    }
+
+    private static final int[] NO_PATH_BUFFER = new int[0];
+
+    /** Distances to the nearest goal of the team's agents, recomputed when a goal changes. */
+    private int[] teamField(Team team) {
+        int t = team.ordinal();
+        if (teamFields[t] == null) {
+            int lo = team == Team.ATTACKERS ? 0 : attackers;
+            int hi = team == Team.ATTACKERS ? attackers : agents;
+            teamFields[t] = fields.toNearest(Arrays.copyOfRange(goal, lo, hi));
+        }
+        return teamFields[t];
     }
 
     /** The agent's goal's slot in the lazy distances, its current cell steering their search. */
@@ -250,7 +280,7 @@ public final class LraStarMover {
         return (long) distinctGoals * map.cells() <= EXACT_FIELD_BUDGET;
     }
 
-    /** True when A* reads a BFS field per goal, false when it uses the lazily computed distances. */
+    /** True when A* reads a BFS field per goal (false: the team field and Manhattan, or lazy exact distances). */
     public boolean usesFullFields() {
         return fullFields;
     }
@@ -277,9 +307,10 @@ public final class LraStarMover {
         if (goal[agent] != newGoal) {
             goal[agent] = newGoal;
             setSettled(cell[agent], cell[agent] == newGoal, agent);
-            if (!fullFields) {
+            if (lazy != null) {
                 goalSlot[agent] = -1;
             }
+            teamFields[agent < attackers ? 0 : 1] = null;
             pathLen[agent] = 0;
             stuck[agent] = 0;
         }
@@ -400,17 +431,18 @@ public final class LraStarMover {
             wastedThisPhase[t] += component[start] >= 0 ? componentSize[component[start]] : 1;
             return;
         }
-        int[] field = fullFields ? fields.to(g) : null;
-        int slot = fullFields ? -1 : slotOf(a);
+        boolean teamMode = !fullFields && lazy == null;
+        int[] field = fullFields ? fields.to(g) : teamMode ? teamField(team) : null;
+        int slot = lazy != null ? slotOf(a) : -1;
         int stamp = repair ? repairStamp : 0;
         int[] extra = repair ? repairMark : null;
         searches++;
         long before = astar.expanded();
         boolean[] fixed = avoidSettled ? settled : null;
-        int len = astar.search(start, g, field, lazy, slot, occupant, opLo, opHi, extra, stamp, fixed, path[a]);
+        int len = astar.search(start, g, field, teamMode, lazy, slot, occupant, opLo, opHi, extra, stamp, fixed, path[a]);
         if (len > path[a].length) {
             path[a] = new int[Math.max(len, path[a].length * 2)];
-            len = astar.search(start, g, field, lazy, slot, occupant, opLo, opHi, extra, stamp, fixed, path[a]);
+            len = astar.search(start, g, field, teamMode, lazy, slot, occupant, opLo, opHi, extra, stamp, fixed, path[a]);
         }
         if (len < 0) {
             if (!repair) {

@@ -37,10 +37,16 @@ public final class Simulation {
     /** Parameter: whether agents plan around team-mates standing on their goals (true), or through them as SPEC §4 literally says. */
     public static final String AVOID_SETTLED = "move.avoidSettled";
     /**
-     * Parameter: distinct goals times map cells up to which the mover keeps a BFS distance field per goal;
-     * above it, the same exact distances are computed lazily. A memory knob: results do not depend on it.
+     * Parameter: distinct goals times map cells up to which the mover keeps a BFS distance field per goal
+     * (default 2^26); above it A* uses the team field and Manhattan distance, or with
+     * {@link #LAZY_EXACT} the exact distances computed lazily.
      */
     public static final String FIELD_BUDGET = "move.fieldBudget";
+    /**
+     * Parameter: whether runs above the field budget still use the exact distance, computed lazily
+     * (default false). With it, results equal those with a field per goal whatever the budget.
+     */
+    public static final String LAZY_EXACT = "move.lazyExact";
 
     private final Instance instance;
     private final Strategy strategy;
@@ -56,7 +62,7 @@ public final class Simulation {
 
     /** The parameter keys the simulation itself reads. */
     public static Set<String> parameters() {
-        return Set.of(REPAIR_AFTER, AVOID_SETTLED, FIELD_BUDGET);
+        return Set.of(REPAIR_AFTER, AVOID_SETTLED, FIELD_BUDGET, LAZY_EXACT);
     }
 
     public Simulation params(Params p) {
@@ -99,7 +105,7 @@ public final class Simulation {
         }
         LraStarMover mover = new LraStarMover(map, m, instance.starts(), goals, repairAfter,
                 params.getBoolean(AVOID_SETTLED, true), params.getLong(FIELD_BUDGET, LraStarMover.EXACT_FIELD_BUDGET, 0, Long.MAX_VALUE),
-                moveRng);
+                params.getBoolean(LAZY_EXACT, false), moveRng);
         Trajectory trajectory = recording ? new Trajectory(m, agents, 2 * steps + 1) : null;
         RunValidator validator = new RunValidator(instance);
         List<String> problems = new ArrayList<>();

@@ -13,9 +13,9 @@ import org.areaprotection.strategy.Strategies;
 import org.junit.jupiter.api.Test;
 
 /**
- * The mover's heuristic comes from a BFS field per goal on small runs and from lazily computed distances
- * on large ones ({@code move.fieldBudget}). Both are the exact distances, so every plan must be the same
- * byte for byte whichever is used.
+ * The mover's heuristic comes from a BFS field per goal on small runs and, with {@code move.lazyExact},
+ * from lazily computed distances on large ones ({@code move.fieldBudget}). Both are the exact distances,
+ * so every plan must be the same byte for byte whichever is used.
  */
 class LazyHeuristicTest {
 
@@ -26,7 +26,7 @@ class LazyHeuristicTest {
     @Test
     void lazyDistancesGiveTheSamePlansAsFields() {
         SplittableRandom rng = new SplittableRandom(77);
-        Params lazy = Params.of(Map.of(Simulation.FIELD_BUDGET, "0"));
+        Params lazy = Params.of(Map.of(Simulation.FIELD_BUDGET, "0", Simulation.LAZY_EXACT, "true"));
         int compared = 0;
         for (int i = 0; i < 12; i++) {
             int w = 20 + rng.nextInt(30);
