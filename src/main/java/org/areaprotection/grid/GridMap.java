@@ -16,7 +16,10 @@ import org.areaprotection.InputException;
  * loops cost an array load. Every move costs 1.
  *
  * <p>Each map owns a cache of BFS distance fields per goal ({@link #distances()}), shared by every run
- * on the map: the exact obstacle-only distance is both A*'s heuristic and the strategies' metric.
+ * on the map: the exact obstacle-only distance is both A*'s heuristic and the strategies' metric. It also
+ * owns a thread-safe pool of per-cell scratch arrays ({@link #scratch()}) that runs borrow and give back,
+ * so that a run on a large map does not allocate O(cells) each time. Neither changes what a map is: both
+ * hold only values derived from its passability or state restored after use.
  */
 public final class GridMap {
     private final String name;
