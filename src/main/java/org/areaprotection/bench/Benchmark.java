@@ -256,6 +256,9 @@ public final class Benchmark {
             int warmRuns = agents >= 20_000 ? (tiled ? 1 : 0) : agents >= 2_000 ? 2 : 10;
             if (!tiled && agents >= 20_000) {
                 moverRounds = 1; // minutes per run: long trips through a dense crowd; its team fields are cheap
+            } else if (!tiled && agents >= 2_000 && quick) {
+                moverRounds = 1; // seconds per run; keeps --quick under a minute
+                warmRuns = 1;
             }
             double[] ms = new double[moverRounds];
             long expansions = 0;
