@@ -291,12 +291,8 @@ public final class Benchmark {
     }
 
     private static String heuristicName(Instance inst, Params params) {
-        int[] goals = new int[inst.attackers()];
-        for (int a = 0; a < goals.length; a++) {
-            goals[a] = inst.attackerTarget(a);
-        }
-        // defenders' goals are attackers' targets in both layouts, so the attackers' count them all
-        return org.areaprotection.move.LraStarMover.usesFullFields(inst.map(), goals.length)
+        // defenders' goals are attackers' targets in both layouts, so the distinct goals are the attackers'
+        return org.areaprotection.move.LraStarMover.usesFullFields(inst.map(), inst.attackers())
                 ? "BFS field per goal" : params.getBoolean(Simulation.LAZY_EXACT, false) ? "exact, computed lazily" : "team field + Manhattan";
     }
 

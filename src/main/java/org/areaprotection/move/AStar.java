@@ -74,7 +74,7 @@ final class AStar {
         this.slot = slot;
         this.gx = goal % map.width();
         this.gy = goal / map.width();
-        int h0 = h(start);
+        int h0 = h(start, Math.abs(start % map.width() - gx) + Math.abs(start / map.width() - gy));
         if (h0 == DistanceFields.UNREACHABLE || isBlocked(goal, occupant, blockLo, blockHi, extra, extraStamp, settled)) {
             return -1;
         }
@@ -113,8 +113,8 @@ final class AStar {
             }
             int gc = rec[3 * c + 1] + 1;
             // the four neighbours in the fixed order up, left, right, down; blocked cells need no test of
-            // their own, since every heuristic field here marks them UNREACHABLE
-            // the neighbours' Manhattan distances follow from the cell's by one step: no division per neighbour
+            // their own, since every heuristic marks them UNREACHABLE; the neighbours' Manhattan distances
+            // follow from the cell's by one step, with no division per neighbour
             int y = c / w;
             int x = c - y * w;
             int dx = Math.abs(x - gx);
@@ -149,14 +149,14 @@ final class AStar {
     private int extraStamp;
     private boolean[] settled;
 
-    private int h(int v) {
+    /** The heuristic of cell {@code v}, whose Manhattan distance to the goal is {@code manhattan}. */
+    private int h(int v, int manhattan) {
         if (field == null) {
             return lazy.distance(slot, v);
         }
         int hv = field[v];
-        if (withManhattan && hv != DistanceFields.UNREACHABLE) {
-            int w = map.width();
-            hv = Math.max(hv, Math.abs(v % w - gx) + Math.abs(v / w - gy));
+        if (withManhattan && hv != DistanceFields.UNREACHABLE && manhattan > hv) {
+            hv = manhattan;
         }
         return hv;
     }
@@ -170,15 +170,7 @@ final class AStar {
         if (isBlocked(v, occupant, blockLo, blockHi, extra, extraStamp, settled)) {
             return;
         }
-        int hv;
-        if (field == null) {
-            hv = lazy.distance(slot, v);
-        } else {
-            hv = field[v];
-            if (withManhattan && hv != DistanceFields.UNREACHABLE && manhattan > hv) {
-                hv = manhattan;
-            }
-        }
+        int hv = h(v, manhattan);
         if (hv == DistanceFields.UNREACHABLE) {
             return;
         }
@@ -202,6 +194,7 @@ final class AStar {
     private static final int SEAL_CHECK_MIN = 64;
     private int[] sealMark;
     private int[] sealQueue;
+    private final int[] sealNeighbours = new int[4];
     private int sealStamp;
 
     /** True when the cells open from {@code goal} close off, within {@code limit} cells, without reaching {@code start}. */
@@ -215,8 +208,6 @@ final class AStar {
             sealStamp = 1;
         }
         int stamp = sealStamp;
-        int w = map.width();
-        int cells = map.cells();
         int head = 0;
         int tail = 0;
         sealMark[goal] = stamp;
@@ -226,34 +217,13 @@ final class AStar {
                 return false; // the goal's side is not small: let the forward search go on
             }
             int c = sealQueue[head++];
-            int x = c % w;
-            int n;
-            for (int k = 0; k < 4; k++) {
-                if (k == 0) {
-                    if (c < w) {
-                        continue;
-                    }
-                    n = c - w;
-                } else if (k == 1) {
-                    if (x == 0) {
-                        continue;
-                    }
-                    n = c - 1;
-                } else if (k == 2) {
-                    if (x == w - 1) {
-                        continue;
-                    }
-                    n = c + 1;
-                } else {
-                    if (c + w >= cells) {
-                        continue;
-                    }
-                    n = c + w;
-                }
+            int k = map.neighbours(c, sealNeighbours); // passable ones; the start always is
+            for (int i = 0; i < k; i++) {
+                int n = sealNeighbours[i];
                 if (n == start) {
                     return false;
                 }
-                if (sealMark[n] != stamp && map.isPassable(n) && !isBlocked(n, occupant, blockLo, blockHi, extra, extraStamp, settled)) {
+                if (sealMark[n] != stamp && !isBlocked(n, occupant, blockLo, blockHi, extra, extraStamp, settled)) {
                     sealMark[n] = stamp;
                     sealQueue[tail++] = n;
                 }

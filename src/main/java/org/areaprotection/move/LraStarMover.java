@@ -209,7 +209,7 @@ public final class LraStarMover {
         if (fieldBudget < 0) {
             throw new IllegalArgumentException("fieldBudget must not be negative, got " + fieldBudget);
         }
-        this.fullFields = (long) distinct(goals) * map.cells() <= fieldBudget;
+        this.fullFields = fitsFields(map, distinct(goals), fieldBudget);
         this.goalSlot = new int[agents];
         if (!fullFields && lazyExact) {
             Arrays.fill(goalSlot, -1);
@@ -277,7 +277,11 @@ public final class LraStarMover {
      * (goals times cells at most {@link #EXACT_FIELD_BUDGET}).
      */
     public static boolean usesFullFields(GridMap map, int distinctGoals) {
-        return (long) distinctGoals * map.cells() <= EXACT_FIELD_BUDGET;
+        return fitsFields(map, distinctGoals, EXACT_FIELD_BUDGET);
+    }
+
+    private static boolean fitsFields(GridMap map, int distinctGoals, long budget) {
+        return (long) distinctGoals * map.cells() <= budget;
     }
 
     /** True when A* reads a BFS field per goal (false: the team field and Manhattan, or lazy exact distances). */
