@@ -5,15 +5,12 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
-import java.io.ByteArrayOutputStream;
-import java.io.PrintStream;
-import java.nio.charset.StandardCharsets;
 import java.util.HashSet;
 import java.util.Set;
-import org.areaprotection.cli.Main;
 import org.areaprotection.grid.GridMap;
 import org.areaprotection.sim.Instance;
 import org.junit.jupiter.api.Test;
+import org.areaprotection.testing.Cli;
 
 /** The mover bench's tiled layout (no timing here: speed is measured by the {@code bench} command). */
 class BenchmarkLayoutTest {
@@ -53,15 +50,11 @@ class BenchmarkLayoutTest {
 
     @Test
     void anUnknownPartIsRefusedWithOneLine() {
-        ByteArrayOutputStream out = new ByteArrayOutputStream();
-        ByteArrayOutputStream err = new ByteArrayOutputStream();
-        int code = Main.run(new String[] {"bench", "--only", "floor"}, new PrintStream(out, true, StandardCharsets.UTF_8),
-                new PrintStream(err, true, StandardCharsets.UTF_8));
-        assertEquals(2, code);
-        String e = err.toString(StandardCharsets.UTF_8);
-        assertEquals(1, e.lines().count(), e);
-        assertTrue(e.contains("--only"), e);
-        assertEquals("", out.toString(StandardCharsets.UTF_8));
+        Cli.Outcome o = Cli.run("bench", "--only", "floor");
+        assertEquals(2, o.code());
+        assertEquals(1, o.errLines().size(), o.err());
+        assertTrue(o.err().contains("--only"), o.err());
+        assertEquals("", o.out());
     }
 
     private static int tileOf(int cell) {

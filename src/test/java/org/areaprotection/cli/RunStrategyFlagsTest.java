@@ -3,10 +3,7 @@ package org.areaprotection.cli;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
-import java.io.ByteArrayOutputStream;
 import java.io.IOException;
-import java.io.PrintStream;
-import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
@@ -14,6 +11,8 @@ import java.util.List;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
+import org.areaprotection.testing.Cli;
+import org.areaprotection.testing.Cli.Outcome;
 
 /** {@code run --strategy}, {@code --param} and {@code --explain} from the command line. */
 class RunStrategyFlagsTest {
@@ -31,21 +30,11 @@ class RunStrategyFlagsTest {
         Files.writeString(map, sb.toString());
     }
 
-    private record Outcome(int code, String out, String err) {
-        List<String> outLines() {
-            return out.lines().toList();
-        }
-    }
-
     private static Outcome run(String... extra) {
         List<String> args = new ArrayList<>(List.of("run", "--map", map.toString(), "--attackers", "10", "--defenders", "4",
                 "--attacker-area", "0,0,14,1", "--defender-area", "6,6,7,7", "--target-area", "0,9,14,10", "--steps", "40"));
         args.addAll(List.of(extra));
-        ByteArrayOutputStream out = new ByteArrayOutputStream();
-        ByteArrayOutputStream err = new ByteArrayOutputStream();
-        int code = Main.run(args.toArray(String[]::new), new PrintStream(out, true, StandardCharsets.UTF_8),
-                new PrintStream(err, true, StandardCharsets.UTF_8));
-        return new Outcome(code, out.toString(StandardCharsets.UTF_8), err.toString(StandardCharsets.UTF_8));
+        return Cli.run(args);
     }
 
     @Test

@@ -5,10 +5,7 @@ import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.awt.image.BufferedImage;
-import java.io.ByteArrayOutputStream;
 import java.io.IOException;
-import java.io.PrintStream;
-import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
@@ -16,19 +13,11 @@ import javax.imageio.ImageIO;
 import org.areaprotection.render.MapPicture;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
+import org.areaprotection.testing.Cli;
+import org.areaprotection.testing.Cli.Outcome;
 
 /** {@code run --scenario} and {@code render} from the command line, including exit code 2 on bad input. */
 class ScenarioCommandsTest {
-    record Result(int code, String out, String err) {
-    }
-
-    static Result main(String... args) {
-        ByteArrayOutputStream out = new ByteArrayOutputStream();
-        ByteArrayOutputStream err = new ByteArrayOutputStream();
-        int code = Main.run(args, new PrintStream(out, true, StandardCharsets.UTF_8), new PrintStream(err, true, StandardCharsets.UTF_8));
-        return new Result(code, out.toString(StandardCharsets.UTF_8), err.toString(StandardCharsets.UTF_8));
-    }
-
     static String lastLine(String s) {
         List<String> lines = s.lines().toList();
         return lines.get(lines.size() - 1);
@@ -36,11 +25,11 @@ class ScenarioCommandsTest {
 
     @Test
     void runOfAScenarioCellEqualsRunWithTheSameRectanglesAsFlags() {
-        Result cell = main("run", "--scenario", "scenarios/paper.scenario", "--map-name", "dark-forest", "--placement", "separated",
+        Outcome cell = Cli.run("run", "--scenario", "scenarios/paper.scenario", "--map-name", "dark-forest", "--placement", "separated",
                 "--ratio", "1:10", "--seed", "4");
         assertEquals(0, cell.code(), cell.err());
         assertTrue(cell.out().startsWith("cell dark-forest separated 1:10 (100 attackers, 10 defenders, 150 steps)\n"), cell.out());
-        Result flags = main("run", "--map", "maps/dark-forest.map", "--attackers", "100", "--defenders", "10",
+        Outcome flags = Cli.run("run", "--map", "maps/dark-forest.map", "--attackers", "100", "--defenders", "10",
                 "--attacker-area", "70,55,89,74", "--defender-area", "10,8,29,27", "--target-area", "1,60,20,79",
                 "--steps", "150", "--seed", "4");
         assertEquals(0, flags.code(), flags.err());
@@ -50,25 +39,25 @@ class ScenarioCommandsTest {
 
     @Test
     void aScenarioWithOneChoicePerFlagNeedsNoFlags() {
-        Result r = main("run", "--scenario", "scenarios/single-orthogonal-rooms.scenario");
+        Outcome r = Cli.run("run", "--scenario", "scenarios/single-orthogonal-rooms.scenario");
         assertEquals(0, r.code(), r.err());
         assertTrue(r.out().startsWith("cell orthogonal-rooms overlap 1:1 (100 attackers, 100 defenders, 150 steps)"), r.out());
-        Result sweep = main("run", "--scenario", "scenarios/empty-opposite.scenario", "--placement", "opposite@50", "--seed", "2");
+        Outcome sweep = Cli.run("run", "--scenario", "scenarios/empty-opposite.scenario", "--placement", "opposite@50", "--seed", "2");
         assertEquals(0, sweep.code(), sweep.err());
         assertTrue(sweep.out().startsWith("cell empty opposite@50 1:1"), sweep.out());
     }
 
     @Test
     void badChoicesAndFlagMixesExitWithCodeTwo() {
-        assertOneLineError(main("run", "--scenario", "scenarios/paper.scenario", "--map-name", "ruins", "--ratio", "1:2"),
+        assertOneLineError(Cli.run("run", "--scenario", "scenarios/paper.scenario", "--map-name", "ruins", "--ratio", "1:2"),
                 "area-protection run: missing --placement: scenarios/paper.scenario offers overlap, separated");
-        assertOneLineError(main("run", "--scenario", "scenarios/paper.scenario", "--map-name", "nowhere", "--placement", "overlap",
+        assertOneLineError(Cli.run("run", "--scenario", "scenarios/paper.scenario", "--map-name", "nowhere", "--placement", "overlap",
                 "--ratio", "1:2"), "area-protection run: scenarios/paper.scenario: no map 'nowhere' (maps: orthogonal-rooms, ruins, waterfront, dark-forest)");
-        assertOneLineError(main("run", "--scenario", "scenarios/paper.scenario", "--map-name", "ruins", "--placement", "overlap",
+        assertOneLineError(Cli.run("run", "--scenario", "scenarios/paper.scenario", "--map-name", "ruins", "--placement", "overlap",
                 "--ratio", "1:3"), "area-protection run: scenarios/paper.scenario: no ratio 1:3 (ratios: 1:1, 1:2, 1:10)");
-        assertOneLineError(main("run", "--scenario", "scenarios/single-orthogonal-rooms.scenario", "--attackers", "5"),
+        assertOneLineError(Cli.run("run", "--scenario", "scenarios/single-orthogonal-rooms.scenario", "--attackers", "5"),
                 "area-protection run: --attackers cannot be combined with --scenario (the scenario cell defines it)");
-        assertOneLineError(main("run", "--map", "maps/empty.map", "--ratio", "1:2"), "area-protection run: --ratio needs --scenario FILE");
+        assertOneLineError(Cli.run("run", "--map", "maps/empty.map", "--ratio", "1:2"), "area-protection run: --ratio needs --scenario FILE");
     }
 
     @Test
@@ -94,8 +83,8 @@ class ScenarioCommandsTest {
             Path f = scenarios.resolve("bad.scenario");
             Files.writeString(f, good.replace(c[0], c[1]));
             for (String command : List.of("run", "render")) {
-                Result r = command.equals("run") ? main("run", "--scenario", f.toString())
-                        : main("render", "--scenario", f.toString(), "--png", dir.resolve("x.png").toString());
+                Outcome r = command.equals("run") ? Cli.run("run", "--scenario", f.toString())
+                        : Cli.run("render", "--scenario", f.toString(), "--png", dir.resolve("x.png").toString());
                 assertOneLineError(r, "area-protection " + command + ": " + f + c[2]);
             }
         }
@@ -105,7 +94,7 @@ class ScenarioCommandsTest {
     @Test
     void renderWritesAPictureWithTheRectanglesWhereTheyBelong(@TempDir Path dir) throws IOException {
         Path png = dir.resolve("rooms.png");
-        Result r = main("render", "--scenario", "scenarios/paper.scenario", "--map-name", "orthogonal-rooms", "--placement", "overlap",
+        Outcome r = Cli.run("render", "--scenario", "scenarios/paper.scenario", "--map-name", "orthogonal-rooms", "--placement", "overlap",
                 "--scale", "8", "--png", png.toString());
         assertEquals(0, r.code(), r.err());
         BufferedImage img = ImageIO.read(png.toFile());
@@ -122,9 +111,9 @@ class ScenarioCommandsTest {
         assertEquals(MapPicture.Role.TARGETS.color().getRGB() & 0xFFFFFF, rgb(img, left + 70 * s - 1, top + 50 * s));
         assertEquals(71 * s + 16, img.getWidth());
 
-        assertOneLineError(main("render", "--map", "maps/empty.map", "--target-area", "0,0,150,5", "--png", png.toString()),
+        assertOneLineError(Cli.run("render", "--map", "maps/empty.map", "--target-area", "0,0,150,5", "--png", png.toString()),
                 "area-protection render: --target-area 0,0,150,5 is off the map (150 x 50: x in 0..149, y in 0..49)");
-        assertOneLineError(main("render", "--map", "maps/empty.map", "--bogus", "--png", png.toString()),
+        assertOneLineError(Cli.run("render", "--map", "maps/empty.map", "--bogus", "--png", png.toString()),
                 "area-protection render: unknown flag --bogus for 'render' (see: render --help)");
     }
 
@@ -142,7 +131,7 @@ class ScenarioCommandsTest {
         throw new AssertionError(prefix);
     }
 
-    private static void assertOneLineError(Result r, String expectedStart) {
+    private static void assertOneLineError(Outcome r, String expectedStart) {
         assertEquals(2, r.code(), r.out() + r.err());
         assertEquals(1, r.err().lines().count(), r.err());
         assertTrue(r.err().startsWith(expectedStart), "expected '" + expectedStart + "...' but got '" + r.err().strip() + "'");

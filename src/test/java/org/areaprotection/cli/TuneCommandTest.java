@@ -16,6 +16,8 @@ import java.util.regex.Pattern;
 import org.areaprotection.experiment.ResultsCsv;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
+import org.areaprotection.testing.Cli;
+import org.areaprotection.testing.Cli.Outcome;
 
 /**
  * {@code tune} end to end on two rooms joined by two 3-cell doors: 2 cells x 3 training seeds x 5 settings.
@@ -59,11 +61,11 @@ class TuneCommandTest {
         return s;
     }
 
-    private static RunCommandTest.Outcome tune(Path scenario, Path out, String... more) {
+    private static Outcome tune(Path scenario, Path out, String... more) {
         List<String> args = new ArrayList<>(List.of("tune", scenario.toString(), "--out", out.toString(), "--train", "1..3",
                 "--test", "4,5", "--threads", "2"));
         args.addAll(List.of(more));
-        return RunCommandTest.cli(args.toArray(String[]::new));
+        return Cli.run(args);
     }
 
     /** Sum of arrivals per strategy column, in first-seen order, with the run counts. */
@@ -125,7 +127,7 @@ class TuneCommandTest {
     void choosesTheLowestTrainingMeanFirstInGridOrderAndTestsItAgainstTheDefault(@TempDir Path dir) throws Exception {
         Path s = scenario(dir);
         Path out = dir.resolve("a");
-        RunCommandTest.Outcome o = tune(s, out, "--grid", "move.repairAfter=1,6", "--grid", "bottleneck.borderBlocked=false,true");
+        Outcome o = tune(s, out, "--grid", "move.repairAfter=1,6", "--grid", "bottleneck.borderBlocked=false,true");
         assertEquals(0, o.code(), o.err());
         List<String> candidates = List.of(DEFAULT, "bottleneck[move.repairAfter=1 borderBlocked=false]",
                 "bottleneck[move.repairAfter=1 borderBlocked=true]", "bottleneck[move.repairAfter=6 borderBlocked=false]",
@@ -170,7 +172,7 @@ class TuneCommandTest {
     void aTieWithTheDefaultKeepsTheDefault(@TempDir Path dir) throws Exception {
         // The one grid point is the registry's default setting, so every run ties with the default's.
         Path out = dir.resolve("t");
-        RunCommandTest.Outcome o = tune(scenario(dir), out, "--grid", "bottleneck.radius=15", "--grid", "bottleneck.rejectFalse=true");
+        Outcome o = tune(scenario(dir), out, "--grid", "bottleneck.radius=15", "--grid", "bottleneck.rejectFalse=true");
         assertEquals(0, o.code(), o.err());
         Map<String, long[]> train = sums(out.resolve("train/runs.csv"));
         assertEquals(train.get(DEFAULT)[0], train.get("bottleneck[radius=15 rejectFalse=true]")[0]);
@@ -195,12 +197,12 @@ class TuneCommandTest {
         assertNotEquals(first, withoutTimings(first), "the timing column was found and masked");
 
         // Without --resume an existing folder is not overwritten; with it nothing is played again.
-        RunCommandTest.Outcome again = tune(s, dir.resolve("a"), grid);
+        Outcome again = tune(s, dir.resolve("a"), grid);
         assertEquals(2, again.code());
         assertTrue(again.err().contains("exists: add --resume"), again.err());
         List<String> resume = new ArrayList<>(List.of(grid));
         resume.add("--resume");
-        RunCommandTest.Outcome resumed = tune(s, dir.resolve("a"), resume.toArray(String[]::new));
+        Outcome resumed = tune(s, dir.resolve("a"), resume.toArray(String[]::new));
         assertEquals(0, resumed.code(), resumed.err());
         assertTrue(resumed.out().contains("30 runs (0 new)"), resumed.out());
         assertEquals(first, Files.readString(dir.resolve("a/tune.md")));
@@ -239,13 +241,13 @@ class TuneCommandTest {
             Path out = dir.resolve("bad" + i++);
             List<String> args = new ArrayList<>(List.of("tune", s.toString(), "--out", out.toString()));
             args.addAll(c.getKey());
-            RunCommandTest.Outcome o = RunCommandTest.cli(args.toArray(String[]::new));
+            Outcome o = Cli.run(args.toArray(String[]::new));
             assertEquals(2, o.code(), c.getKey() + ": " + o.err());
             assertEquals(1, o.err().strip().lines().count(), o.err());
             assertTrue(o.err().startsWith("area-protection tune: " + c.getValue()), c.getKey() + ": " + o.err());
             assertFalse(Files.exists(out), c.getKey() + ": nothing is written for bad input");
         }
-        assertEquals(2, RunCommandTest.cli("tune", "--out", dir.resolve("x").toString()).code());
-        assertEquals(2, RunCommandTest.cli("tune", dir.resolve("none.scenario").toString(), "--out", dir.resolve("x").toString()).code());
+        assertEquals(2, Cli.run("tune", "--out", dir.resolve("x").toString()).code());
+        assertEquals(2, Cli.run("tune", dir.resolve("none.scenario").toString(), "--out", dir.resolve("x").toString()).code());
     }
 }

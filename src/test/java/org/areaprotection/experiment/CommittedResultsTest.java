@@ -4,7 +4,6 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 import static org.junit.jupiter.api.Assertions.fail;
-import static org.junit.jupiter.api.Assumptions.assumeTrue;
 
 import java.nio.file.Files;
 import java.nio.file.Path;
@@ -14,13 +13,14 @@ import java.util.LinkedHashMap;
 import java.util.LinkedHashSet;
 import java.util.List;
 import java.util.Map;
-import java.util.Optional;
 import java.util.Set;
 import org.areaprotection.Params;
 import org.areaprotection.scenario.Scenario;
 import org.junit.jupiter.api.io.TempDir;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.ValueSource;
+import org.areaprotection.testing.RepoFiles;
+import org.areaprotection.testing.Slow;
 
 /**
  * Pins the committed results: reruns a deterministic sample of the rows of {@code results/NAME/runs.csv}
@@ -32,17 +32,17 @@ import org.junit.jupiter.params.provider.ValueSource;
  * <p>The sample is one run of every (map, placement, ratio, strategy) combination of the file, its seed
  * rotating through the scenario's seeds with the combination's position in the file, so every seed and
  * every combination are met (210 runs of the 2,050, about 10 s on 2 cores; two seeds per combination of
- * the paper's matrix took over 20 s). Skipped when run outside a checkout holding {@code results/}.
+ * the paper's matrix took over 20 s).
  */
+@Slow
 class CommittedResultsTest {
 
     @ParameterizedTest(name = "{0}")
     @ValueSource(strings = { "paper", "empty-side-by-side", "empty-opposite", "single-orthogonal-rooms" })
     void sampledRowsRerunToTheCommittedValues(String name, @TempDir Path tmp) throws Exception {
-        Optional<Path> root = repositoryRoot();
-        assumeTrue(root.isPresent(), "no checkout with pom.xml and results/ above the working directory");
-        Path csv = root.get().resolve("results").resolve(name).resolve(ExperimentRunner.RUNS_FILE);
-        Path scenarioFile = root.get().resolve("scenarios").resolve(name + ".scenario");
+        Path root = RepoFiles.root();
+        Path csv = root.resolve("results").resolve(name).resolve(ExperimentRunner.RUNS_FILE);
+        Path scenarioFile = root.resolve("scenarios").resolve(name + ".scenario");
         // In a checkout the files must be there: a moved or renamed file fails rather than skips.
         assertTrue(Files.isRegularFile(csv), "no committed results " + csv);
         assertTrue(Files.isRegularFile(scenarioFile), "no scenario " + scenarioFile);
@@ -146,15 +146,4 @@ class CommittedResultsTest {
                 + "', rerun '..." + got.substring(from, Math.min(got.length(), at + 25)) + "'";
     }
 
-    /** The folder holding {@code pom.xml} and {@code results/}, from the working directory upwards. */
-    private static Optional<Path> repositoryRoot() {
-        Path dir = Path.of("").toAbsolutePath();
-        while (dir != null) {
-            if (Files.isRegularFile(dir.resolve("pom.xml")) && Files.isDirectory(dir.resolve("results"))) {
-                return Optional.of(dir);
-            }
-            dir = dir.getParent();
-        }
-        return Optional.empty();
-    }
 }

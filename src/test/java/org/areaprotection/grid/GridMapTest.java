@@ -9,10 +9,9 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import org.areaprotection.InputException;
-import org.areaprotection.SharedFiles;
-import org.junit.jupiter.api.Assumptions;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
+import org.areaprotection.testing.RepoFiles;
 
 class GridMapTest {
     private static final String SMALL = "type octile\nheight 2\nwidth 3\nmap\n.@T\nGSW\n";
@@ -96,16 +95,15 @@ class GridMapTest {
 
     @Test
     void loadsTheMovingAiFilesWithTheirQuirks() throws Exception {
-        Path berlin = SharedFiles.movingAi("Berlin_1_256.map").orElse(null);
-        Assumptions.assumeTrue(berlin != null, "shared MovingAI maps not present");
+        Path berlin = RepoFiles.movingAi("Berlin_1_256.map");
         GridMap b = GridMap.load(berlin); // no final newline
         assertEquals(256, b.width());
         assertEquals(47540, b.freeCells());
-        GridMap df = GridMap.load(SharedFiles.movingAi("darkforest.map").orElseThrow());
+        GridMap df = GridMap.load(RepoFiles.movingAi("darkforest.map"));
         assertEquals(512, df.width());
         assertEquals(99759, df.freeCells());
-        String crlf = Files.readString(SharedFiles.movingAi("den312d.map").orElseThrow()).replace("\n", "\r\n");
-        assertEquals(GridMap.load(SharedFiles.movingAi("den312d.map").orElseThrow()).freeCells(), GridMap.parse("den", crlf).freeCells());
+        String crlf = Files.readString(RepoFiles.movingAi("den312d.map")).replace("\n", "\r\n");
+        assertEquals(GridMap.load(RepoFiles.movingAi("den312d.map")).freeCells(), GridMap.parse("den", crlf).freeCells());
     }
 
     @Test

@@ -18,9 +18,9 @@ import org.areaprotection.sim.RunResult;
 import org.areaprotection.sim.RunValidator;
 import org.areaprotection.sim.Simulation;
 import org.areaprotection.strategy.Strategies;
-import org.junit.jupiter.api.Assumptions;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
+import org.areaprotection.testing.RepoFiles;
 
 class ScenFileTest {
     // 5 columns (width) x 3 rows (height); (1,1) is an obstacle
@@ -96,9 +96,7 @@ class ScenFileTest {
 
     @Test
     void movingAiScenarioRunsAndItsPlanValidates() {
-        Path folder = SharedFolder.movingAi().orElse(null);
-        Assumptions.assumeTrue(folder != null, "shared/maps/movingai not found above the working directory");
-        Path scenPath = folder.resolve("den312d-random-1.scen");
+        Path scenPath = RepoFiles.movingAi("den312d-random-1.scen");
         ScenFile scen = ScenFile.read(scenPath);
         assertEquals("1", scen.version());
         GridMap map = GridMap.load(scen.mapFile());
@@ -117,9 +115,7 @@ class ScenFileTest {
 
     @Test
     void version10SpaceSeparatedDarkForestScenarioRuns() {
-        Path folder = SharedFolder.movingAi().orElse(null);
-        Assumptions.assumeTrue(folder != null, "shared/maps/movingai not found above the working directory");
-        ScenFile scen = ScenFile.read(folder.resolve("darkforest.map.scen"));
+        ScenFile scen = ScenFile.read(RepoFiles.movingAi("darkforest.map.scen"));
         assertEquals("1.0", scen.version());
         assertEquals("maps/wc3maps/darkforest.map", scen.entries().get(0).map());
         Path mapFile = scen.mapFile();

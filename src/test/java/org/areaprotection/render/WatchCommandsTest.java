@@ -5,44 +5,24 @@ import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.awt.image.BufferedImage;
-import java.io.ByteArrayOutputStream;
 import java.io.IOException;
-import java.io.PrintStream;
-import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
 import javax.imageio.ImageIO;
-import org.areaprotection.cli.Main;
 import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
+import org.areaprotection.testing.Cli;
+import org.areaprotection.testing.Cli.Outcome;
 
 /** {@code run --gif/--png/--ascii} and {@code replay} through the command line, as a user calls them. */
 class WatchCommandsTest {
     @TempDir
     Path dir;
     Path map;
-
-    record Outcome(int code, String out, String err) {
-        List<String> errLines() {
-            return err.isEmpty() ? List.of() : List.of(err.split("\n"));
-        }
-
-        String lastOutLine() {
-            String[] lines = out.split("\n");
-            return lines[lines.length - 1];
-        }
-    }
-
-    static Outcome cli(String... args) {
-        ByteArrayOutputStream out = new ByteArrayOutputStream();
-        ByteArrayOutputStream err = new ByteArrayOutputStream();
-        int code = Main.run(args, new PrintStream(out, true, StandardCharsets.UTF_8), new PrintStream(err, true, StandardCharsets.UTF_8));
-        return new Outcome(code, out.toString(StandardCharsets.UTF_8), err.toString(StandardCharsets.UTF_8));
-    }
 
     @BeforeEach
     void writeMap() throws IOException {
@@ -62,27 +42,27 @@ class WatchCommandsTest {
         Path plan = dir.resolve("cut.plan");
         Path g1 = dir.resolve("cut-run.gif");
         Path g2 = dir.resolve("cut-replay.gif");
-        Outcome r = cli(run("--strategy", "min-cut", "--plan-out", plan.toString(), "--gif", g1.toString()));
+        Outcome r = Cli.run(run("--strategy", "min-cut", "--plan-out", plan.toString(), "--gif", g1.toString()));
         assertEquals(0, r.code(), r.err());
         Path groups = org.areaprotection.sim.PlanFile.groupsFile(plan);
         assertTrue(Files.exists(groups), "min-cut reports its cut cells, written beside the plan");
         assertTrue(Files.readString(groups).startsWith("group=("), Files.readString(groups));
-        Outcome p = cli("replay", "--map", map.toString(), "--plan", plan.toString(), "--gif", g2.toString());
+        Outcome p = Cli.run("replay", "--map", map.toString(), "--plan", plan.toString(), "--gif", g2.toString());
         assertEquals(0, p.code(), p.err());
         assertEquals(-1L, Files.mismatch(g1, g2), "replay draws the cut cells as run did");
         // without the groups file the picture lacks the outlines
         Files.delete(groups);
         Path g3 = dir.resolve("cut-replay-bare.gif");
-        assertEquals(0, cli("replay", "--map", map.toString(), "--plan", plan.toString(), "--gif", g3.toString()).code());
+        assertEquals(0, Cli.run("replay", "--map", map.toString(), "--plan", plan.toString(), "--gif", g3.toString()).code());
         assertTrue(Files.mismatch(g1, g3) >= 0, "no groups file: no outlines");
         // a strategy without groups leaves no stale groups file behind
         Files.writeString(groups, "group=(0,0),\n");
-        assertEquals(0, cli(run("--strategy", "greedy", "--plan-out", plan.toString())).code());
+        assertEquals(0, Cli.run(run("--strategy", "greedy", "--plan-out", plan.toString())).code());
         assertTrue(!Files.exists(groups));
         // a malformed groups file is bad input naming its line
-        assertEquals(0, cli(run("--strategy", "min-cut", "--plan-out", plan.toString())).code());
+        assertEquals(0, Cli.run(run("--strategy", "min-cut", "--plan-out", plan.toString())).code());
         Files.writeString(groups, "group=(0,0)\ngroups=(1,1)\n");
-        Outcome bad = cli("replay", "--map", map.toString(), "--plan", plan.toString(), "--gif", g2.toString());
+        Outcome bad = Cli.run("replay", "--map", map.toString(), "--plan", plan.toString(), "--gif", g2.toString());
         assertEquals(2, bad.code());
         assertTrue(bad.err().strip().endsWith("cut.plan.groups:2:1: expected 'group=(x,y),...'"), bad.err());
     }
@@ -95,25 +75,25 @@ class WatchCommandsTest {
             Path g2 = dir.resolve("replay.gif");
             List<String> runArgs = new ArrayList<>(List.of(run("--plan-out", plan.toString(), "--gif", g1.toString())));
             runArgs.addAll(List.of(flags));
-            Outcome r = cli(runArgs.toArray(new String[0]));
+            Outcome r = Cli.run(runArgs.toArray(new String[0]));
             assertEquals(0, r.code(), r.err());
-            assertTrue(r.lastOutLine().startsWith("result arrived="), r.out());
+            assertTrue(r.lastLine().startsWith("result arrived="), r.out());
             List<String> replayArgs = new ArrayList<>(List.of("replay", "--map", map.toString(), "--plan", plan.toString(), "--gif", g2.toString()));
             replayArgs.addAll(List.of(flags));
-            Outcome p = cli(replayArgs.toArray(new String[0]));
+            Outcome p = Cli.run(replayArgs.toArray(new String[0]));
             assertEquals(0, p.code(), p.err());
             assertEquals("", p.err());
             assertTrue(Files.size(g1) > 1000);
             assertEquals(-1L, Files.mismatch(g1, g2), "replay GIF differs from run GIF with flags " + Arrays.toString(flags));
             // both report the same score
-            assertEquals(r.lastOutLine().replace("result", ""), p.lastOutLine().replace("replay", ""));
+            assertEquals(r.lastLine().replace("result", ""), p.lastLine().replace("replay", ""));
         }
     }
 
     @Test
     void gifHasOneFramePerKeptStep() throws IOException {
         Path g = dir.resolve("a.gif");
-        Outcome r = cli(run("--gif", g.toString(), "--gif-every", "7"));
+        Outcome r = Cli.run(run("--gif", g.toString(), "--gif-every", "7"));
         assertEquals(0, r.code(), r.err());
         assertEquals(5, Fixtures.decode(Files.readAllBytes(g)).frames().size()); // steps 0, 7, 14, 21, 25
         assertTrue(r.out().contains("gif " + g + ": 5 frames"), r.out());
@@ -122,12 +102,12 @@ class WatchCommandsTest {
     @Test
     void pngAndAsciiShowTheRequestedStep() throws IOException {
         Path png = dir.resolve("snap.png");
-        Outcome r = cli(run("--png", png.toString(), "--at", "0", "--ascii"));
+        Outcome r = Cli.run(run("--png", png.toString(), "--at", "0", "--ascii"));
         assertEquals(0, r.code(), r.err());
         BufferedImage img = ImageIO.read(png.toFile());
         assertEquals(20 * 12, img.getWidth()); // auto cell size 12 for a 20 x 10 map
         assertTrue(r.out().contains("step 0/25 arrived 0/5\n"), r.out());
-        assertTrue(r.lastOutLine().startsWith("result arrived="), "result stays the last line: " + r.out());
+        assertTrue(r.lastLine().startsWith("result arrived="), "result stays the last line: " + r.out());
         // the terminal view at the start has 5 attackers and 3 defenders
         String view = r.out().substring(r.out().indexOf("step 0/25"));
         long attackers = view.lines().skip(1).limit(10).flatMapToInt(String::chars).filter(c -> c == 'a').count();
@@ -135,13 +115,13 @@ class WatchCommandsTest {
         assertEquals(5, attackers);
         assertEquals(3, defenders);
 
-        Outcome end = cli(run("--ascii"));
+        Outcome end = Cli.run(run("--ascii"));
         assertTrue(end.out().contains("step 25/25 arrived "), end.out());
     }
 
     private Path validPlan() {
         Path plan = dir.resolve("valid.plan");
-        Outcome r = cli(run("--plan-out", plan.toString()));
+        Outcome r = Cli.run(run("--plan-out", plan.toString()));
         assertEquals(0, r.code(), r.err());
         return plan;
     }
@@ -152,7 +132,7 @@ class WatchCommandsTest {
         lines.set(lineNo - 1, edit.apply(lines.get(lineNo - 1)));
         Path bad = dir.resolve("bad.plan");
         Files.write(bad, lines);
-        return cli("replay", "--map", map.toString(), "--plan", bad.toString(), "--gif", dir.resolve("bad.gif").toString());
+        return Cli.run("replay", "--map", map.toString(), "--plan", bad.toString(), "--gif", dir.resolve("bad.gif").toString());
     }
 
     private void assertRefused(Outcome o, int line, String what) {
@@ -178,7 +158,7 @@ class WatchCommandsTest {
         lines.remove(13);
         Path bad = dir.resolve("bad.plan");
         Files.write(bad, lines);
-        assertRefused(cli("replay", "--map", map.toString(), "--plan", bad.toString(), "--gif", dir.resolve("bad.gif").toString()),
+        assertRefused(Cli.run("replay", "--map", map.toString(), "--plan", bad.toString(), "--gif", dir.resolve("bad.gif").toString()),
                 14, "missing line");
         // agents= disagreeing with attackers + defenders (line 2)
         assertRefused(replayWith(valid, 2, l -> "agents=9"), 2, "agent count");
@@ -201,7 +181,7 @@ class WatchCommandsTest {
                 run("--gif", gif, "--gif-delay", "5"),
                 new String[] {"replay", "--map", map.toString(), "--plan", dir.resolve("nope.plan").toString(), "--gif", gif},
                 new String[] {"replay", "--map", map.toString(), "--plan", dir.resolve("nope.plan").toString()})) {
-            Outcome o = cli(args);
+            Outcome o = Cli.run(args);
             assertEquals(2, o.code(), Arrays.toString(args) + ": " + o.err());
             assertEquals(1, o.errLines().size(), Arrays.toString(args) + ": " + o.err());
             assertFalse(Files.exists(Path.of(gif)));
@@ -213,7 +193,7 @@ class WatchCommandsTest {
         Path wide = dir.resolve("wide.map");
         String row = ".".repeat(AsciiView.MAX_WIDTH + 1);
         Files.writeString(wide, "type octile\nheight 2\nwidth " + row.length() + "\nmap\n" + row + "\n" + row + "\n");
-        Outcome o = cli("run", "--map", wide.toString(), "--attackers", "1", "--defenders", "1", "--steps", "2", "--ascii");
+        Outcome o = Cli.run("run", "--map", wide.toString(), "--attackers", "1", "--defenders", "1", "--steps", "2", "--ascii");
         assertEquals(2, o.code(), o.err());
         assertTrue(o.err().contains("--ascii"), o.err());
     }

@@ -1,9 +1,7 @@
 package org.areaprotection.scenario;
 
-import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
-import static org.junit.jupiter.api.Assumptions.assumeTrue;
 
 import java.io.IOException;
 import java.nio.charset.StandardCharsets;
@@ -13,6 +11,11 @@ import java.security.MessageDigest;
 import java.security.NoSuchAlgorithmException;
 import java.util.HexFormat;
 import java.util.List;
+import java.util.Map;
+import java.util.Set;
+import java.util.TreeMap;
+import java.util.TreeSet;
+import java.util.stream.Stream;
 import org.areaprotection.grid.DistanceFields;
 import org.areaprotection.grid.GridMap;
 import org.junit.jupiter.api.Test;
@@ -46,13 +49,29 @@ class MapsTest {
 
     @Test
     void wholeMovingAiFilesAreUnmodifiedCopies() throws IOException, NoSuchAlgorithmException {
-        // full SHA-256 of the hog2 files (maps/movingai/PROVENANCE.md)
+        // full SHA-256 of the hog2 files, as the provenance table states them
         assertEquals("687b8df96b8e63f4854384d697afae906ec2b86c7ada8a73d1d123dc334296dd", sha256(MAPS.resolve("movingai/darkforest.map")));
         assertEquals("e07dd52189e51853b51791f7e51252ad76494843bc7d83e88046c77371662696", sha256(MAPS.resolve("movingai/mysticisles.map")));
-        Path shared = SharedFolder.find();
-        assumeTrue(shared != null, "no shared/ folder above the working directory");
-        for (String f : List.of("darkforest.map", "mysticisles.map")) {
-            assertArrayEquals(Files.readAllBytes(shared.resolve("maps/movingai").resolve(f)), Files.readAllBytes(MAPS.resolve("movingai").resolve(f)));
+    }
+
+    /** Every file of maps/movingai/ has a row in its PROVENANCE.md with the right SHA-256, and every row a file. */
+    @Test
+    void everyMovingAiFileIsListedInItsProvenanceWithItsHash() throws IOException, NoSuchAlgorithmException {
+        Path folder = MAPS.resolve("movingai");
+        Map<String, String> listed = new TreeMap<>();
+        for (String line : Files.readAllLines(folder.resolve("PROVENANCE.md"))) {
+            String[] cells = line.split("\\|");
+            if (cells.length > 6 && cells[1].strip().matches("[\\w.-]+\\.(map|scen)")) {
+                listed.put(cells[1].strip(), cells[6].strip());
+            }
+        }
+        Set<String> present = new TreeSet<>();
+        try (Stream<Path> files = Files.list(folder)) {
+            files.map(f -> f.getFileName().toString()).filter(n -> !n.equals("PROVENANCE.md")).forEach(present::add);
+        }
+        assertEquals(present, listed.keySet(), "files in maps/movingai/ against the rows of its PROVENANCE.md");
+        for (Map.Entry<String, String> e : listed.entrySet()) {
+            assertEquals(e.getValue(), sha256(folder.resolve(e.getKey())), e.getKey());
         }
     }
 

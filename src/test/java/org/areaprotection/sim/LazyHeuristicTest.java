@@ -11,12 +11,14 @@ import org.areaprotection.grid.GridMap;
 import org.areaprotection.grid.Rect;
 import org.areaprotection.strategy.Strategies;
 import org.junit.jupiter.api.Test;
+import org.areaprotection.testing.Slow;
 
 /**
  * The mover's heuristic comes from a BFS field per goal on small runs and, with {@code move.lazyExact},
  * from lazily computed distances on large ones ({@code move.fieldBudget}). Both are the exact distances,
  * so every plan must be the same byte for byte whichever is used.
  */
+@Slow
 class LazyHeuristicTest {
 
     private static String plan(Instance inst, String strategy, long seed, Params params) {

@@ -11,12 +11,14 @@ import org.areaprotection.grid.Rect;
 import org.areaprotection.strategy.Strategies;
 import org.areaprotection.strategy.Strategy;
 import org.junit.jupiter.api.Test;
+import org.areaprotection.testing.Slow;
 
 /**
  * Hundreds of random instances, each run recorded and checked twice: by the library's validator and by
  * an independent checker of the plan text. Covers random obstacle maps, crowded rectangles and teams
  * crossing each other's way.
  */
+@Slow
 class RandomRunsTest {
 
     private static String[] randomRows(SplittableRandom rng, int w, int h, double obstacles) {

@@ -5,13 +5,14 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.util.List;
 import org.junit.jupiter.api.Test;
+import org.areaprotection.testing.Drawing;
 
 /** The validator must catch each kind of broken run. */
 class RunValidatorTest {
     // attacker 0 at (0,0) aims at (3,0); defender 0 at (0,1)
-    private final Instance inst = Scene.of(2,
+    private final Instance inst = Drawing.of(
             "a..t",
-            "d...");
+            "d...").instance(2);
     private final int w = 4;
 
     private Trajectory of(int[]... frames) {
@@ -42,7 +43,7 @@ class RunValidatorTest {
         assertTrue(RunValidator.check(inst, of(start, new int[] {w, w})).get(0).contains("two agents on (0,1)"));
         assertTrue(only(RunValidator.check(inst, of(new int[] {1, w}))).contains("frame 0: agent 0"));
         // a swap needs two agents of one team: two attackers side by side
-        Instance pair = Scene.of(1, "aa", "tt");
+        Instance pair = Drawing.of("aa", "tt").instance(1);
         Trajectory swap = new Trajectory(2, 2, 2);
         swap.add(new int[] {0, 1});
         swap.add(new int[] {1, 0});
@@ -52,7 +53,7 @@ class RunValidatorTest {
                 new int[] {3, w}, new int[] {3, w}, new int[] {2, w});
         assertTrue(RunValidator.check(inst.withSteps(3), leave).stream().anyMatch(p -> p.contains("left its target")));
         // onto an obstacle
-        Instance walled = Scene.of(1, "a@t", "d..");
+        Instance walled = Drawing.of("a@t", "d..").instance(1);
         assertTrue(RunValidator.check(walled, of(new int[] {0, 3}, new int[] {1, 3})).stream().anyMatch(p -> p.contains("obstacle")));
     }
 }

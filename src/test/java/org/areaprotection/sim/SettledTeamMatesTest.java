@@ -9,6 +9,7 @@ import org.areaprotection.Params;
 import org.areaprotection.grid.GridMap;
 import org.areaprotection.grid.Rect;
 import org.junit.jupiter.api.Test;
+import org.areaprotection.testing.Drawing;
 
 /** Planning around team-mates that stand on their goals (move.avoidSettled). */
 class SettledTeamMatesTest {
@@ -16,7 +17,7 @@ class SettledTeamMatesTest {
     void anAttackerRoutesAroundAnArrivedTeamMateAtOnce() {
         // Attacker 0 arrives on (3,1) in step 1, sitting in the short way of attacker 1, which starts at
         // (1,1) and aims at (5,1). Planning around it, attacker 1 takes the long way without waiting.
-        Instance base = Scene.of(1, "@@@@@@@", "@.....@", "@.@@@.@", "@.....@", "@@@@@@@");
+        Instance base = Drawing.of("@@@@@@@", "@.....@", "@.@@@.@", "@.....@", "@@@@@@@").instance(1);
         GridMap map = base.map();
         Instance inst = new Instance(map, new int[] {map.cell(2, 1), map.cell(1, 1)},
                 new int[] {map.cell(3, 1), map.cell(5, 1)}, new int[0], 30);

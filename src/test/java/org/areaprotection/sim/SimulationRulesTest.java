@@ -2,10 +2,10 @@ package org.areaprotection.sim;
 
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
-import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.util.List;
 import org.junit.jupiter.api.Test;
+import org.areaprotection.testing.Drawing;
 
 /** The movement rules of SPEC §3 and §4 on hand-drawn cases with known outcomes. */
 class SimulationRulesTest {
@@ -18,12 +18,12 @@ class SimulationRulesTest {
 
     @Test
     void anAttackerNeverPassesADoorHeldByADefender() {
-        Instance inst = Scene.of(60,
+        Instance inst = Drawing.of(
                 "@@@@@@@@@@@",
                 "@a...@...t@",
                 "@....d....@",
                 "@....@....@",
-                "@@@@@@@@@@@");
+                "@@@@@@@@@@@").instance(60);
         for (long seed = 1; seed <= 5; seed++) {
             RunResult r = play(inst, seed);
             assertEquals(0, r.arrived());
@@ -33,12 +33,12 @@ class SimulationRulesTest {
 
     @Test
     void withTheDoorOpenTheAttackerArrivesOnTheShortestPath() {
-        Instance inst = Scene.of(20,
+        Instance inst = Drawing.of(
                 "@@@@@@@@@@@",
                 "@a...@...t@",
                 "@.........@",
                 "@d...@....@",
-                "@@@@@@@@@@@");
+                "@@@@@@@@@@@").instance(20);
         RunResult r = play(inst, 1);
         assertEquals(1, r.arrived());
         assertEquals(10, r.arrivalStep()[0]); // 8 columns and 2 rows: (1,1) -> (9,1) through (5,2)
@@ -49,8 +49,8 @@ class SimulationRulesTest {
     @Test
     void aTrainOfAttackersMovesTogether() {
         // Four attackers in a corridor, each aiming four cells ahead: all advance every step.
-        Instance inst = Scene.of(4,
-                "aaaatttt");
+        Instance inst = Drawing.of(
+                "aaaatttt").instance(4);
         RunResult r = play(inst, 3);
         assertEquals(4, r.arrived());
         for (int a = 0; a < 4; a++) {
@@ -63,7 +63,7 @@ class SimulationRulesTest {
     @Test
     void twoAgentsFacingInACorridorNeverSwap() {
         // In a 1-wide corridor attacker 0 wants the far right and attacker 1 the far left: they can only swap.
-        Instance base = Scene.of(30, "@@@@@@", "......", "@@@@@@");
+        Instance base = Drawing.of("@@@@@@", "......", "@@@@@@").instance(30);
         var map = base.map();
         Instance two = new Instance(map, new int[] {map.cell(2, 1), map.cell(3, 1)},
                 new int[] {map.cell(5, 1), map.cell(0, 1)}, new int[0], 30);
@@ -74,9 +74,9 @@ class SimulationRulesTest {
 
     @Test
     void arrivedAttackersStayAndTheScoreCountsThem() {
-        Instance inst = Scene.of(10,
+        Instance inst = Drawing.of(
                 "a.t",
-                "a.t");
+                "a.t").instance(10);
         RunResult r = play(inst, 2);
         assertEquals(2, r.arrived());
         for (int f = 4; f < r.trajectory().frames(); f++) {
@@ -90,12 +90,12 @@ class SimulationRulesTest {
     void localRepairFindsTheWayRoundAWaitingTeamMate() {
         // A team-mate (already arrived) sits in the short corridor; the attacker plans through it
         // (own team is ignored), waits, then repairs around the block.
-        Instance inst = Scene.of(40,
+        Instance inst = Drawing.of(
                 "@@@@@@@@",
                 "@a.t...@",
                 "@.@@@@.@",
                 "@......@",
-                "@@@@@@@@");
+                "@@@@@@@@").instance(40);
         // attacker 0 aims at (3,1) and is already next to ... give the second attacker a target behind it
         Instance two = new Instance(inst.map(), new int[] {inst.map().cell(1, 1), inst.map().cell(3, 1)},
                 new int[] {inst.map().cell(5, 1), inst.map().cell(2, 1)}, new int[0], 40);

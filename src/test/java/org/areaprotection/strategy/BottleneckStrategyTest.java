@@ -12,6 +12,7 @@ import java.util.Set;
 import java.util.SplittableRandom;
 import org.areaprotection.Params;
 import org.junit.jupiter.api.Test;
+import org.areaprotection.testing.Drawing;
 
 /**
  * Bottleneck simulation on hand-made maps. Each expected goal is worked out in the comment next to it
@@ -26,7 +27,7 @@ class BottleneckStrategyTest {
     /** Two rooms; the wall in row 5 has a door of the given width starting at column 6. */
     private static Drawing doorOfWidth(int width) {
         String wall = "@@@@@@" + ".".repeat(width) + "@".repeat(9 - width);
-        return new Drawing(
+        return Drawing.of(
                 "...............",
                 ".aaaaaaaaaaaaa.",
                 "...............",
@@ -42,7 +43,7 @@ class BottleneckStrategyTest {
 
     private static void assertLeftoversOnDistinctTargets(Drawing d, int[] goals, int... leftovers) {
         Set<Integer> targets = new HashSet<>();
-        for (int t : d.targets) {
+        for (int t : d.targets()) {
             targets.add(t);
         }
         Set<Integer> seen = new HashSet<>();
@@ -115,7 +116,7 @@ class BottleneckStrategyTest {
         // whose mouth (6,8) no path uses, so it is rejected. Next is (5,7) (tied with (7,7), lower cell);
         // with (6,8) now counted as wall the alley is one obstacle, and at radius 6 the square reaches the
         // wall in column 11: its door (11,7) cuts both paths. d1 (6,5) is 7 from it, d0 (6,4) is 8.
-        Drawing d = new Drawing(
+        Drawing d = Drawing.of(
                 "...........@....",
                 "...........@....",
                 "...........@....",
@@ -151,7 +152,7 @@ class BottleneckStrategyTest {
         // Blocking the first door found lengthens the paths through it (they turn to the other door);
         // blocking the second then cuts every path. Whichever comes first: (5,6) goes to d0 (5,9) at 3
         // (d2 is 14 away, d1 24); (26,6) goes to d1 (21,9) at 8 (d2 is 15 away, d0 24). d2 draws a target.
-        Drawing d = new Drawing(
+        Drawing d = Drawing.of(
                 "...............................",
                 "...............................",
                 "...aaaaa..............aaaaa....",
@@ -179,7 +180,7 @@ class BottleneckStrategyTest {
     @Test
     void aBottleneckWiderThanTheFreeDefendersEndsTheLoop() {
         // the width-3 door needs 3 defenders; with 2 the loop stops and both draw random targets
-        Drawing d = new Drawing(
+        Drawing d = Drawing.of(
                 "...............",
                 ".aaaaaaaaaaaaa.",
                 "...............",
@@ -202,7 +203,7 @@ class BottleneckStrategyTest {
         // Row 0 is a corridor between the map's top edge and the wall in row 1. With the border
         // counted as blocked it is a bottleneck one cell wide; the prototype's clipped square sees one
         // wall and nothing else, and with stopAtFirstMiss it gives up at the first vertex.
-        Drawing d = new Drawing(
+        Drawing d = Drawing.of(
                 "aa...........tt",
                 "@@@@@@@@@@@@@..",
                 "......0........",
@@ -211,7 +212,7 @@ class BottleneckStrategyTest {
         assertEquals(1, blocked.groups().size(), blocked.explanation().toString());
         assertEquals(1, blocked.groups().get(0).length);
         int held = blocked.groups().get(0)[0];
-        assertEquals(0, d.map.y(held), "the bottleneck is a corridor cell");
+        assertEquals(0, d.map().y(held), "the bottleneck is a corridor cell");
         Allocation prototype = allocate(d, Params.empty().with("bottleneck.borderBlocked=false")
                 .with("bottleneck.stopAtFirstMiss=true"), 1);
         assertEquals(0, prototype.groups().size(), prototype.explanation().toString());

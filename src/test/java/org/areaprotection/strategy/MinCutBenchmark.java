@@ -3,7 +3,7 @@ package org.areaprotection.strategy;
 import java.nio.file.Path;
 import java.util.SplittableRandom;
 import org.areaprotection.Params;
-import org.areaprotection.SharedFiles;
+import org.areaprotection.testing.RepoFiles;
 import org.areaprotection.grid.GridMap;
 import org.areaprotection.grid.Rect;
 import org.areaprotection.sim.Instance;
@@ -28,7 +28,7 @@ public final class MinCutBenchmark {
 
     public static void main(String[] args) {
         Path file = args.length > 0 ? Path.of(args[0])
-                : SharedFiles.movingAi("darkforest.map").orElseThrow(() -> new IllegalStateException("no shared darkforest.map; pass a map"));
+                : RepoFiles.movingAi("darkforest.map");
         GridMap probe = GridMap.load(file);
         System.out.println("map " + probe);
         Rect whole = new Rect(0, 0, probe.width() - 1, probe.height() - 1);

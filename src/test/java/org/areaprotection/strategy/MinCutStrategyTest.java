@@ -6,16 +6,12 @@ import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
-import java.io.ByteArrayOutputStream;
-import java.io.PrintStream;
-import java.nio.charset.StandardCharsets;
 import java.util.Arrays;
 import java.util.List;
 import java.util.SplittableRandom;
 import java.util.stream.Collectors;
 import org.areaprotection.InputException;
 import org.areaprotection.Params;
-import org.areaprotection.cli.Main;
 import org.areaprotection.grid.GridMap;
 import org.areaprotection.grid.Rect;
 import org.areaprotection.sim.Instance;
@@ -26,11 +22,13 @@ import org.areaprotection.sim.RunResult;
 import org.areaprotection.sim.RunValidator;
 import org.areaprotection.sim.Simulation;
 import org.junit.jupiter.api.Test;
+import org.areaprotection.testing.Drawing;
+import org.areaprotection.testing.Cli;
 
 /** min-cut on drawn maps with known answers, and whole runs checked by the validator. */
 class MinCutStrategyTest {
 
-    static Allocation allocate(Drawn s, int margin) {
+    static Allocation allocate(Drawing s, int margin) {
         return new MinCutStrategy(margin).allocate(s.view(), new SplittableRandom(1));
     }
 
@@ -46,7 +44,7 @@ class MinCutStrategyTest {
 
     @Test
     void twoOneCellDoorsThatAreTheOnlyCutAreExactlyTheCellsHeld() {
-        Drawn s = Drawn.of(
+        Drawing s = Drawing.of(
                 "@@@@@@@@@@@@@@@",
                 "@a......@.....@",
                 "@a.......d..t.@",
@@ -67,7 +65,7 @@ class MinCutStrategyTest {
 
     @Test
     void aDefenderBeyondTheCutBacksUpATargetInside() {
-        Drawn s = Drawn.of(
+        Drawing s = Drawing.of(
                 "@@@@@@@@@@@@@@@",
                 "@a......@.....@",
                 "@a.......d..t.@",
@@ -97,7 +95,7 @@ class MinCutStrategyTest {
         // The one-cell door (4,2) alone would seal everything, but the attackers are 2 moves from it and
         // the defenders 15: they hold the two-cell door (12,3)-(12,4), which they reach in 6 and 7 moves
         // against the attackers' 11 and 12, rather than the three targets.
-        Drawn s = Drawn.of(RACE);
+        Drawing s = Drawing.of(RACE);
         int doorA = s.cell(4, 2);
         Allocation a = allocate(s, 0);
         assertArrayEquals(sorted(s.cell(12, 3), s.cell(12, 4)), sorted(a.goals()), text(a));
@@ -123,7 +121,7 @@ class MinCutStrategyTest {
 
     @Test
     void withTooFewDefendersForAnyCutItSealsTheTargetsItCanAndSaysSo() {
-        Drawn s = Drawn.of(ROOMS3);
+        Drawing s = Drawing.of(ROOMS3);
         Allocation a = allocate(s, 0);
         // Three rooms behind one-cell doors, two defenders: the two rooms whose targets are nearest
         // (all at 6 moves; lower cells first) are sealed at their doors, the third stays open.
@@ -137,7 +135,7 @@ class MinCutStrategyTest {
     void withOneMoreDefenderAllThreeDoorsAreHeld() {
         String[] rows = ROOMS3.clone();
         rows[5] = "@.....d.....@";
-        Drawn s = Drawn.of(rows);
+        Drawing s = Drawing.of(rows);
         Allocation a = allocate(s, 0);
         assertArrayEquals(sorted(s.cell(2, 3), s.cell(6, 3), s.cell(10, 3)), sorted(a.goals()), text(a));
         assertTrue(text(a).contains("sealing all 6 targets the attackers can reach takes a cut of 3 cells"), text(a));
@@ -147,7 +145,7 @@ class MinCutStrategyTest {
     void matchingMinimisesTheLatestArrival() {
         // Defender 0 is next to the lower door, defender 1 far from both. Greedy in index order would
         // send defender 0 to the nearer door (8,2)... but then defender 1 needs long to the lower one.
-        Drawn s = Drawn.of(
+        Drawing s = Drawing.of(
                 "@@@@@@@@@@@@@@@@@@",
                 "@a......@........@",
                 "@a...............@",
@@ -167,7 +165,7 @@ class MinCutStrategyTest {
     void whenNoMatchingMansEveryCellInTimeTheCutIsStillMannedAsEarlyAsPossible() {
         // Both doors are holdable thanks to defender 0 (2 and 3 moves against the attackers' 5), but
         // defender 1 reaches neither in time (5 and 8); the plan says so and minimises the latest arrival.
-        Drawn s = Drawn.of(
+        Drawing s = Drawing.of(
                 "@@@@@@@@@@@@@@@",
                 "@...a....@....@",
                 "@...a.........@",
@@ -184,14 +182,14 @@ class MinCutStrategyTest {
 
     @Test
     void emptyTeamsAndNoTargetsAreHandled() {
-        Drawn noAttackers = Drawn.of("d..t", "....");
+        Drawing noAttackers = Drawing.of("d..t", "....");
         Allocation a = allocate(noAttackers, 0);
         assertEquals(1, a.goals().length);
         assertTrue(text(a).contains("1 target no attacker can reach"), text(a));
-        Drawn noDefenders = Drawn.of("a..t", "....");
+        Drawing noDefenders = Drawing.of("a..t", "....");
         assertEquals(0, allocate(noDefenders, 0).goals().length);
         assertTrue(text(allocate(noDefenders, 0)).contains("no defenders"));
-        Drawn noTargets = Drawn.of("a..d", "....");
+        Drawing noTargets = Drawing.of("a..d", "....");
         assertArrayEquals(new int[] {noTargets.cell(3, 0)}, allocate(noTargets, 0).goals());
     }
 
@@ -280,22 +278,17 @@ class MinCutStrategyTest {
             java.nio.file.Path file = dir.resolve("rooms.map");
             java.nio.file.Files.writeString(file, sb.toString());
             for (String strategy : List.of("min-cut", "multi-stage")) {
-                ByteArrayOutputStream out = new ByteArrayOutputStream();
-                ByteArrayOutputStream err = new ByteArrayOutputStream();
-                int code = Main.run(new String[] {"run", "--map", file.toString(), "--attackers", "20", "--defenders", "4",
+                Cli.Outcome run = Cli.run("run", "--map", file.toString(), "--attackers", "20", "--defenders", "4",
                         "--attacker-area", "1,1,5,10", "--defender-area", "9,1,12,10", "--target-area", "14,1,24,10",
-                        "--steps", "50", "--strategy", strategy, "--param", strategy + ".race-margin=1"},
-                        new PrintStream(out, true, StandardCharsets.UTF_8), new PrintStream(err, true, StandardCharsets.UTF_8));
-                String o = out.toString(StandardCharsets.UTF_8);
-                assertEquals(0, code, err.toString(StandardCharsets.UTF_8));
+                        "--steps", "50", "--strategy", strategy, "--param", strategy + ".race-margin=1");
+                String o = run.out();
+                assertEquals(0, run.code(), run.err());
                 assertTrue(o.contains("strategy " + strategy), o);
                 assertTrue(o.strip().endsWith("result arrived=0 attackers=20 defenders=4 steps=50"), o);
             }
-            ByteArrayOutputStream err = new ByteArrayOutputStream();
-            int code = Main.run(new String[] {"run", "--map", file.toString(), "--strategy", "min-cut", "--param", "min-cut.margin=1"},
-                    new PrintStream(new ByteArrayOutputStream(), true, StandardCharsets.UTF_8), new PrintStream(err, true, StandardCharsets.UTF_8));
-            assertEquals(2, code);
-            assertTrue(err.toString(StandardCharsets.UTF_8).contains("unknown parameter min-cut.margin"));
+            Cli.Outcome bad = Cli.run("run", "--map", file.toString(), "--strategy", "min-cut", "--param", "min-cut.margin=1");
+            assertEquals(2, bad.code());
+            assertTrue(bad.err().contains("unknown parameter min-cut.margin"), bad.err());
         } finally {
             try (var files = java.nio.file.Files.walk(dir)) {
                 for (java.nio.file.Path p : files.sorted(java.util.Comparator.reverseOrder()).collect(Collectors.toList())) {

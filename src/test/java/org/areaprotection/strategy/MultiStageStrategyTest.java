@@ -20,6 +20,7 @@ import org.areaprotection.sim.RunResult;
 import org.areaprotection.sim.RunValidator;
 import org.areaprotection.sim.Simulation;
 import org.junit.jupiter.api.Test;
+import org.areaprotection.testing.Drawing;
 
 /** multi-stage: when it plans again, what it keeps, what it infers, and whole runs. */
 class MultiStageStrategyTest {
@@ -40,7 +41,7 @@ class MultiStageStrategyTest {
 
     @Test
     void defendersOnAStillUsefulCutKeepIt() {
-        Drawn s = Drawn.of(DOORS);
+        Drawing s = Drawing.of(DOORS);
         MultiStageStrategy ms = new MultiStageStrategy(2, 100, 2, 0);
         DefenderView view = s.view();
         int[] goals = ms.allocate(view, new SplittableRandom(1)).goals();
@@ -60,7 +61,7 @@ class MultiStageStrategyTest {
 
     @Test
     void anAttackerInsideTheSealedAreaTriggersANewPlanThatDealsWithIt() {
-        Drawn s = Drawn.of(DOORS);
+        Drawing s = Drawing.of(DOORS);
         MultiStageStrategy ms = new MultiStageStrategy(0, 100, 2, 0);
         DefenderView view = s.view();
         int[] goals = ms.allocate(view, new SplittableRandom(1)).goals();
@@ -80,7 +81,7 @@ class MultiStageStrategyTest {
 
     @Test
     void aStuckDefenderTriggersANewPlan() {
-        Drawn s = Drawn.of(DOORS);
+        Drawing s = Drawing.of(DOORS);
         MultiStageStrategy ms = new MultiStageStrategy(0, 2, 2, 0);
         DefenderView view = s.view();
         int[] goals = ms.allocate(view, new SplittableRandom(1)).goals();
@@ -97,7 +98,7 @@ class MultiStageStrategyTest {
         // One attacker in a corridor between two targets, one defender in an alcove behind it. At t = 0
         // it can seal only one target and takes the lower cell, (1,1); after the attacker walked right
         // three times only (15,1) is still a likely target, and the plan seals that one.
-        Drawn s = Drawn.of(
+        Drawing s = Drawing.of(
                 "@@@@@@@@@@@@@@@@@",
                 "@t......a......t@",
                 "@@@@@@@@d@@@@@@@@",

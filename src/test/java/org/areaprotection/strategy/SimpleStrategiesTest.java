@@ -10,6 +10,7 @@ import java.util.Set;
 import java.util.SplittableRandom;
 import org.areaprotection.Params;
 import org.junit.jupiter.api.Test;
+import org.areaprotection.testing.Drawing;
 
 /** Random, greedy and strict greedy on hand-made maps with hand-worked goals. */
 class SimpleStrategiesTest {
@@ -18,7 +19,7 @@ class SimpleStrategiesTest {
     }
 
     // The wall makes target (6,0) 6 moves from defender 0 although it is 2 columns away; (0,0) is 4 moves.
-    private static final Drawing GREEDY_VS_STRICT = new Drawing(
+    private static final Drawing GREEDY_VS_STRICT = Drawing.of(
             "t.1.0@t",
             ".....@.",
             ".......");
@@ -40,7 +41,7 @@ class SimpleStrategiesTest {
     @Test
     void greedyTieGoesToTheLowerCell() {
         // d0 (2,0) is 2 from both (0,0) and (4,0): the lower cell (0,0); d1 then takes (4,0)
-        Drawing d = new Drawing(
+        Drawing d = Drawing.of(
                 "t.0.t",
                 ".....",
                 "..1..");
@@ -51,7 +52,7 @@ class SimpleStrategiesTest {
     @Test
     void strictGreedyTieGoesToTheLowerDefender() {
         // (d0,(1,0)) and (d1,(1,0)) are both 1: d0 wins; d1 takes (2,2) at 2
-        Drawing d = new Drawing(
+        Drawing d = Drawing.of(
                 "0t1",
                 "...",
                 "..t");
@@ -63,7 +64,7 @@ class SimpleStrategiesTest {
     @Test
     void defendersBeyondTheTargetsGoNextToTheTargetArea() {
         // one target (3,1); free cells at distance 1 from it in index order: (3,0), (2,1), (4,1), (3,2)
-        Drawing d = new Drawing(
+        Drawing d = Drawing.of(
                 "0.....",
                 "1..t..",
                 "2.....");
@@ -81,9 +82,9 @@ class SimpleStrategiesTest {
         for (int y = 0; y < 10; y++) {
             rows[y] = y == 0 ? "01234567.." : y >= 8 ? "tttttttttt" : "..........";
         }
-        Drawing d = new Drawing(rows);
+        Drawing d = Drawing.of(rows);
         Set<Integer> targets = new HashSet<>();
-        for (int t : d.targets) {
+        for (int t : d.targets()) {
             targets.add(t);
         }
         Set<Integer> everChosen = new HashSet<>();
