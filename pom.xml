@@ -6,10 +6,16 @@
 
   <groupId>org.areaprotection</groupId>
   <artifactId>area-protection</artifactId>
-  <version>0.1.0-SNAPSHOT</version>
+  <version>0.1.0</version>
   <packaging>jar</packaging>
   <name>area-protection</name>
   <description>Simulator for area protection in adversarial multi-agent path finding (Ivanova and Surynek).</description>
+  <licenses>
+    <license>
+      <name>Apache-2.0</name>
+      <url>https://www.apache.org/licenses/LICENSE-2.0.txt</url>
+    </license>
+  </licenses>
 
   <properties>
     <maven.compiler.release>17</maven.compiler.release>
@@ -32,6 +38,17 @@
     <resources>
       <resource>
         <directory>src/main/resources</directory>
+        <excludes>
+          <exclude>org/areaprotection/version.properties</exclude>
+        </excludes>
+      </resource>
+      <!-- the one filtered file: the project's version, for the version command and the reports -->
+      <resource>
+        <directory>src/main/resources</directory>
+        <filtering>true</filtering>
+        <includes>
+          <include>org/areaprotection/version.properties</include>
+        </includes>
       </resource>
       <!-- scenarios and the project's maps ship inside the jar, so `paper` runs from the jar alone -->
       <resource>
@@ -71,9 +88,44 @@
           <archive>
             <manifest>
               <mainClass>org.areaprotection.cli.Main</mainClass>
+              <addDefaultImplementationEntries>true</addDefaultImplementationEntries>
             </manifest>
           </archive>
         </configuration>
+      </plugin>
+      <!-- sources and javadoc jars beside the main jar, for a library user's IDE -->
+      <plugin>
+        <groupId>org.apache.maven.plugins</groupId>
+        <artifactId>maven-source-plugin</artifactId>
+        <version>3.3.1</version>
+        <executions>
+          <execution>
+            <id>attach-sources</id>
+            <goals>
+              <goal>jar-no-fork</goal>
+            </goals>
+          </execution>
+        </executions>
+      </plugin>
+      <plugin>
+        <groupId>org.apache.maven.plugins</groupId>
+        <artifactId>maven-javadoc-plugin</artifactId>
+        <version>3.11.2</version>
+        <configuration>
+          <!-- warnings are reported, never fatal: the build must not fail on a Javadoc nit -->
+          <doclint>all,-missing</doclint>
+          <failOnError>false</failOnError>
+          <failOnWarnings>false</failOnWarnings>
+          <quiet>true</quiet>
+        </configuration>
+        <executions>
+          <execution>
+            <id>attach-javadocs</id>
+            <goals>
+              <goal>jar</goal>
+            </goals>
+          </execution>
+        </executions>
       </plugin>
     </plugins>
   </build>

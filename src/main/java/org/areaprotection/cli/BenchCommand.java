@@ -6,6 +6,7 @@ import java.nio.file.Path;
 import java.util.List;
 import org.areaprotection.InputException;
 import org.areaprotection.bench.Benchmark;
+import org.areaprotection.bench.StrategyBenchmark;
 import org.areaprotection.grid.GridMap;
 import org.areaprotection.grid.Rect;
 import org.areaprotection.sim.Placement;
@@ -26,6 +27,8 @@ final class BenchCommand implements Command {
     public String help() {
         return """
                 usage: bench [--quick] [--only run|mover] [--map FILE]
+                       bench --only allocation [--strategy NAME] [--param KEY=VALUE] [--seeds K] [--map FILE]
+                       bench --only two-rooms
 
                 Prints Markdown: the floor (one BFS distance field times the distinct goals of a run), one
                 paper-size run per placement and strategy on the whole 512 x 512 dark forest split into
@@ -36,26 +39,51 @@ final class BenchCommand implements Command {
 
                   --quick      fewer rounds; leaves out the lazy-exact tiles and the one crowd of 20,000
                                (under a minute)
-                  --only PART  only the floor and run figures (run) or only the mover figures (mover)
+                  --only PART  only the floor and run figures (run) or only the mover figures (mover);
+                               or one of the parts that bench without --only leaves out:
+                               allocation: one strategy's allocation time, cold and warm, for 100
+                               attackers and 100, 50, 10 defenders in three placements on a 512 x 512 map
+                               two-rooms: arrivals of greedy, min-cut and multi-stage on two rooms with a
+                               two-cell door, 10 seeds (about 10 s)
                   --map FILE   the map (default maps/movingai/darkforest.map)
+                  --strategy NAME, --param KEY=VALUE, --seeds K
+                               for allocation: the strategy (default min-cut), its parameters
+                               (repeatable), seeds 1..K per row (default 5)
                 """;
     }
 
     @Override
     public int run(List<String> argList, PrintStream out, PrintStream err) {
-        Args args = new Args("bench").flag("--quick").option("--only").option("--map").parse(argList);
+        Args args = new Args("bench").flag("--quick").option("--only").option("--map")
+                .option("--strategy").option("--param").option("--seeds").parse(argList);
         String only = args.get("--only", "all");
-        if (!List.of("all", "run", "mover").contains(only)) {
-            throw new InputException("--only: expected run or mover, got " + only);
+        if (!List.of("all", "run", "mover", "allocation", "two-rooms").contains(only)) {
+            throw new InputException("--only: expected run, mover, allocation or two-rooms, got " + only);
+        }
+        if (!only.equals("allocation")) {
+            for (String f : List.of("--strategy", "--param", "--seeds")) {
+                if (args.has(f)) {
+                    throw new InputException(f + " goes with --only allocation");
+                }
+            }
         }
         Path mapFile = Path.of(args.get("--map", "maps/movingai/darkforest.map"));
         if (!Files.exists(mapFile) && !args.has("--map")) {
-            Path shared = Path.of("../shared/maps/movingai/darkforest.map");
-            if (Files.exists(shared)) {
-                mapFile = shared;
-            } else {
-                throw new InputException(mapFile + ": no such file (give --map)");
+            throw new InputException(mapFile + ": no such file (run from the repository's root, or give --map)");
+        }
+        if (only.equals("two-rooms")) {
+            new StrategyBenchmark(out).twoRooms();
+            return 0;
+        }
+        if (only.equals("allocation")) {
+            GridMap probe = GridMap.load(mapFile);
+            if (probe.width() < 512 || probe.height() < 512) {
+                throw new InputException("--map " + mapFile + ": the allocation part needs a map of at least 512 x 512, got "
+                        + probe.width() + " x " + probe.height());
             }
+            new StrategyBenchmark(out).allocation(mapFile, args.get("--strategy", "min-cut"), RunCommand.params(args),
+                    args.getInt("--seeds", 5, 1));
+            return 0;
         }
         GridMap map = GridMap.load(mapFile);
         Placement overlap;

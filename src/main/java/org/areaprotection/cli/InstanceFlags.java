@@ -29,7 +29,10 @@ final class InstanceFlags {
               --defender-scen FILE   with --scen: the defenders' starts from this .scen's first --defenders
                                      lines (the lines after the attackers' when it is the --scen file);
                                      otherwise defenders are drawn from --defender-area (default: whole map)
-              --save-instance FILE   write the concrete instance played (README "Instance files")
+              --save-instance FILE   write the concrete instance played (README "Instance files"); also
+                                     with --scenario
+              --instance-format F    what --save-instance writes: instance (default, every agent) or scen
+                                     (the attackers as a MovingAI version 1 .scen; a .scen has no defenders)
             """;
 
     private final Instance instance;
@@ -44,7 +47,8 @@ final class InstanceFlags {
 
     /** Declares the flags on {@code args}. */
     static Args declare(Args args) {
-        return args.option("--instance").option("--scen").option("--defender-scen").option("--save-instance");
+        return args.option("--instance").option("--scen").option("--defender-scen").option("--save-instance")
+                .option("--instance-format");
     }
 
     /** Reads the instance named by {@code --instance} or {@code --scen}; {@link #instance()} is null when neither is given. */
@@ -109,11 +113,29 @@ final class InstanceFlags {
 
     /** Writes {@code --save-instance}, if given, recording the map relative to the instance file. */
     void save(Args args, Instance played) {
+        save(args, played, mapFile);
+    }
+
+    /**
+     * Writes {@code --save-instance}, if given, in the {@code --instance-format} chosen; {@code mapFile} is
+     * the played map's file (null: record the map by its name). Prints nothing; refuses a format flag
+     * without {@code --save-instance}.
+     */
+    static void save(Args args, Instance played, Path mapFile) {
+        String format = args.get("--instance-format", "instance");
+        if (!format.equals("instance") && !format.equals("scen")) {
+            throw new InputException("--instance-format: expected instance or scen, got '" + format + "'");
+        }
         if (!args.has("--save-instance")) {
+            if (args.has("--instance-format")) {
+                throw new InputException("--instance-format needs --save-instance FILE");
+            }
             return;
         }
         Path file = Path.of(args.get("--save-instance", null));
-        if (mapFile != null) {
+        if (format.equals("scen")) {
+            ScenFile.save(played, mapFile != null ? mapFile : Path.of(played.map().name()), file);
+        } else if (mapFile != null) {
             InstanceFile.save(played, mapFile, file);
         } else {
             InstanceFile.save(played, file);

@@ -6,6 +6,7 @@ import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
 import org.areaprotection.InputException;
+import org.areaprotection.Version;
 
 /**
  * Entry point of {@code target/area-protection.jar}: dispatches to the subcommands. Bad input of any
@@ -54,9 +55,15 @@ public final class Main {
             out.print(overview(commands));
             return 0;
         }
+        if (args[0].equals("--version") || args[0].equals("version")) {
+            out.println(PROGRAM + " " + Version.get());
+            return 0;
+        }
         Command c = commands.get(args[0]);
         if (c == null) {
-            err.println(PROGRAM + ": unknown command '" + args[0] + "' (commands: " + String.join(", ", commands.keySet()) + ")");
+            String near = nearest(args[0], commands.keySet());
+            err.println(PROGRAM + ": unknown command '" + args[0] + "'; "
+                    + (near != null ? "did you mean '" + near + "'?" : "commands: " + String.join(", ", commands.keySet())));
             return 2;
         }
         List<String> rest = Arrays.asList(args).subList(1, args.length);
@@ -79,6 +86,44 @@ public final class Main {
         }
     }
 
+    /**
+     * The known name closest to {@code typed} by edit distance (insertions, deletions, substitutions and
+     * swaps of neighbours count one each), if it is at most 2 and at most half the typed length; else null.
+     * Ties go to the name listed first.
+     */
+    static String nearest(String typed, Iterable<String> names) {
+        String best = null;
+        int bestDistance = Math.min(2, Math.max(1, typed.length() / 2));
+        for (String n : names) {
+            int d = editDistance(typed, n);
+            if (d <= bestDistance && (best == null || d < editDistance(typed, best))) {
+                best = n;
+            }
+        }
+        return best;
+    }
+
+    /** Optimal string alignment distance; O(|a| |b|), for the short words of a command line. */
+    static int editDistance(String a, String b) {
+        int[][] d = new int[a.length() + 1][b.length() + 1];
+        for (int i = 0; i <= a.length(); i++) {
+            d[i][0] = i;
+        }
+        for (int j = 0; j <= b.length(); j++) {
+            d[0][j] = j;
+        }
+        for (int i = 1; i <= a.length(); i++) {
+            for (int j = 1; j <= b.length(); j++) {
+                int cost = a.charAt(i - 1) == b.charAt(j - 1) ? 0 : 1;
+                d[i][j] = Math.min(Math.min(d[i - 1][j] + 1, d[i][j - 1] + 1), d[i - 1][j - 1] + cost);
+                if (i > 1 && j > 1 && a.charAt(i - 1) == b.charAt(j - 2) && a.charAt(i - 2) == b.charAt(j - 1)) {
+                    d[i][j] = Math.min(d[i][j], d[i - 2][j - 2] + 1);
+                }
+            }
+        }
+        return d[a.length()][b.length()];
+    }
+
     static String overview(Map<String, Command> commands) {
         StringBuilder sb = new StringBuilder();
         sb.append("area-protection: simulator for area protection in adversarial multi-agent path finding\n\n");
@@ -86,7 +131,7 @@ public final class Main {
         for (Command c : commands.values()) {
             sb.append(String.format("  %-12s %s%n", c.name(), c.summary()));
         }
-        sb.append("\nEach command takes --help. Bad input exits with code 2 and one line on stderr.\n");
+        sb.append("\nEach command takes --help; --version prints the version. Bad input exits with code 2 and one line on stderr.\n");
         return sb.toString();
     }
 }

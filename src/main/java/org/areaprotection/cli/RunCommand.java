@@ -55,10 +55,11 @@ final class RunCommand implements Command {
                   --seed S               seed of the instance, the strategy and the movers (default 1)
                   --strategy NAME        %s (default %s)
                   --param KEY=VALUE      a parameter, repeatable; %s
-                  --plan-out FILE        write the whole run as a plan file (SPEC section 8), and the
+                  --plan-out FILE        write the whole run as a plan file (docs/model.md §7), and the
                                          strategy's bottlenecks or cut cells as FILE.groups
                   --verbose              also print timings: allocation and the simulation itself
                   --explain              print how the strategy chose the defenders' goals
+                A run that takes more than 3 s reports its step on stderr every 5 s.
 
                 or one cell of a scenario file (README, "Maps and scenarios") instead of --map, the counts,
                 the areas and --steps; --seed defaults to the scenario's first seed, and its param lines
@@ -91,7 +92,7 @@ final class RunCommand implements Command {
             throw new InputException("unexpected argument '" + args.positional().get(0) + "' (see: run --help)");
         }
         ScenarioFlags.checkCombination(args, List.of("--map", "--attackers", "--defenders", "--attacker-area",
-                "--defender-area", "--target-area", "--steps", "--instance", "--scen", "--defender-scen", "--save-instance"));
+                "--defender-area", "--target-area", "--steps", "--instance", "--scen", "--defender-scen"));
         Params params = params(args);
         String strategyName = args.get("--strategy", Strategies.defaultName());
         Strategies.create(strategyName, params); // an unknown strategy or parameter fails before any work
@@ -106,6 +107,8 @@ final class RunCommand implements Command {
             params = ScenarioFlags.params(scenario, params);
             out.println("cell " + cell);
             instance = cell.instance(seed);
+            Path scenarioDir = Path.of(args.get(ScenarioFlags.SCENARIO, null)).toAbsolutePath().getParent();
+            InstanceFlags.save(args, instance, scenarioDir.resolve(scenario.mapFile(cell.mapName())).normalize());
         } else {
             seed = args.getLong("--seed", 1);
             InstanceFlags files = InstanceFlags.read(args, seed); // --instance, --scen
@@ -128,7 +131,8 @@ final class RunCommand implements Command {
         Strategy strategy = Strategies.create(strategyName, params);
         boolean watch = Watching.check(args, map, instance.steps());
         boolean record = args.has("--plan-out") || watch;
-        RunResult result = new Simulation(instance, strategy, seed).params(params).recording(record).run();
+        RunResult result = new Simulation(instance, strategy, seed).params(params).recording(record)
+                .afterEachStep(StepProgress.of(err, instance.steps())).run();
         if (args.has("--plan-out")) {
             Path planOut = Path.of(args.get("--plan-out", null));
             PlanFile.write(result, planOut);

@@ -7,7 +7,9 @@ import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Objects;
+import org.areaprotection.AtomicFile;
 import org.areaprotection.InputException;
+import org.areaprotection.grid.DistanceFields;
 import org.areaprotection.grid.GridMap;
 import org.areaprotection.sim.Instance;
 
@@ -168,9 +170,15 @@ public final class ScenFile {
 
     /**
      * Adds the lines {@code from .. from+count-1} (0-based among the problem lines) as attackers: start
-     * to start, goal to target.
+     * to start, goal to target. The attackers are numbered after those already in the builder, in line order.
      *
-     * @throws InputException when there are fewer lines or a used line's map size is not the map's
+     * @param builder the instance being built; its map must have every used line's width and height
+     * @param from    the first problem line to use, 0-based (0 is the line after {@code version})
+     * @param count   how many consecutive lines to use, 0 or more
+     * @return {@code builder}, for chaining
+     * @throws InputException when the file has fewer lines, a used line's map size is not the map's, or a
+     *     cell is off the map, blocked or clashes with another agent (naming the line and column)
+     * @throws IllegalArgumentException when {@code from} or {@code count} is negative
      */
     public InstanceBuilder addAttackers(InstanceBuilder builder, int from, int count) {
         check(builder, from, count, "attackers");
@@ -181,7 +189,18 @@ public final class ScenFile {
         return builder;
     }
 
-    /** Adds the starts of the lines {@code from .. from+count-1} as defenders; see {@link #addAttackers}. */
+    /**
+     * Adds the starts of the lines {@code from .. from+count-1} (0-based) as defenders; their goals are not
+     * read. To take attackers and defenders from one file, give the defenders the lines after the
+     * attackers': {@code addAttackers(b, 0, m)} then {@code addDefenders(b, m, n)}.
+     *
+     * @param builder the instance being built; its map must have every used line's width and height
+     * @param from    the first problem line to use, 0-based
+     * @param count   how many consecutive lines to use, 0 or more
+     * @return {@code builder}, for chaining
+     * @throws InputException as for {@link #addAttackers}
+     * @throws IllegalArgumentException when {@code from} or {@code count} is negative
+     */
     public InstanceBuilder addDefenders(InstanceBuilder builder, int from, int count) {
         check(builder, from, count, "defenders");
         for (int i = from; i < from + count; i++) {
@@ -189,6 +208,52 @@ public final class ScenFile {
             builder.defender(e.startX(), e.startY(), name, e.line(), columns[i][2]);
         }
         return builder;
+    }
+
+    /**
+     * The attackers of an instance as a MovingAI {@code version 1} scenario, tab-separated: one line per
+     * attacker in index order, {@code bucket, mapName, width, height, start x, start y, target x, target y,
+     * length}. A {@code .scen} has no place for defenders, so they are left out. The length column is the
+     * 4-connected shortest-path length on the static map (MovingAI's own files give the octile length; this
+     * project does not read the column), and the bucket is that length divided by 4, as in the MAPF
+     * benchmark files. O(attackers x cells) time for the distances.
+     *
+     * @param mapName the map column, e.g. the map's file name
+     * @throws InputException when an attacker's target cannot be reached from its start
+     */
+    public static String format(Instance instance, String mapName) {
+        Objects.requireNonNull(instance, "instance");
+        Objects.requireNonNull(mapName, "mapName");
+        if (mapName.isEmpty() || mapName.contains("\t") || mapName.contains("\n")) {
+            throw new IllegalArgumentException("map name must be non-empty and hold no tab or line end: '" + mapName + "'");
+        }
+        GridMap map = instance.map();
+        int[] dist = new int[map.cells()];
+        int[] queue = new int[map.cells()];
+        StringBuilder sb = new StringBuilder("version 1\n");
+        for (int a = 0; a < instance.attackers(); a++) {
+            int start = instance.attackerStart(a);
+            int target = instance.attackerTarget(a);
+            int length = DistanceFields.bfs(map, target, dist, queue)[start];
+            if (length == DistanceFields.UNREACHABLE) {
+                throw new InputException("attacker " + a + "'s target " + map.format(target) + " cannot be reached from its start "
+                        + map.format(start) + ": a .scen line needs a path");
+            }
+            sb.append(length / 4).append('\t').append(mapName).append('\t').append(map.width()).append('\t').append(map.height())
+                    .append('\t').append(map.x(start)).append('\t').append(map.y(start))
+                    .append('\t').append(map.x(target)).append('\t').append(map.y(target)).append('\t').append(length).append('\n');
+        }
+        return sb.toString();
+    }
+
+    /**
+     * Writes {@link #format} to {@code file} atomically, naming the map by {@code mapFile}'s file name (the
+     * MAPF benchmark convention; {@link #mapFile()} then finds a map kept beside the scenario).
+     */
+    public static void save(Instance instance, Path mapFile, Path file) {
+        Objects.requireNonNull(file, "file");
+        Path name = Objects.requireNonNull(mapFile, "mapFile").getFileName();
+        AtomicFile.writeText(file, format(instance, name == null ? instance.map().name() : name.toString()));
     }
 
     /** The instance of the first {@code attackers} lines on {@code map}, without defenders. */

@@ -153,6 +153,25 @@ public final class PlanFile {
     }
 
     /**
+     * The {@code map_file} value of a plan (its first line) without reading the rest; {@code run --plan-out}
+     * writes the map's file name there.
+     *
+     * @throws InputException if the file cannot be read or does not start with {@code map_file=}
+     */
+    public static String mapFileOf(Path file) {
+        String first;
+        try (java.io.BufferedReader in = Files.newBufferedReader(file, StandardCharsets.UTF_8)) {
+            first = in.readLine();
+        } catch (NoSuchFileException e) {
+            throw new InputException(file + ": no such file");
+        } catch (IOException | UncheckedIOException e) {
+            throw new InputException(file + ": cannot read (" + e.getMessage() + ")");
+        }
+        List<String> lines = first == null ? List.of() : List.of(first.endsWith("\r") ? first.substring(0, first.length() - 1) : first);
+        return value(file.toString(), lines, 0, "map_file");
+    }
+
+    /**
      * Reads a plan file for the given map.
      *
      * @throws InputException naming the file and line of the first problem

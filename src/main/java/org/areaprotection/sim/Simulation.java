@@ -5,6 +5,7 @@ import java.util.List;
 import java.util.Objects;
 import java.util.Set;
 import java.util.SplittableRandom;
+import java.util.function.IntConsumer;
 import org.areaprotection.Params;
 import org.areaprotection.grid.DistanceFields;
 import org.areaprotection.grid.GridMap;
@@ -53,6 +54,7 @@ public final class Simulation {
     private final long seed;
     private Params params = Params.empty();
     private boolean recording;
+    private IntConsumer afterStep;
 
     public Simulation(Instance instance, Strategy strategy, long seed) {
         this.instance = Objects.requireNonNull(instance, "instance");
@@ -71,6 +73,15 @@ public final class Simulation {
     }
 
     /** Whether to keep every frame in the result (for plan files and pictures). */
+    /**
+     * Calls {@code listener} with t after every step t = 1..T, on the thread that runs; for progress
+     * reports. It sees nothing of the run and cannot change it. Null: no calls (the default).
+     */
+    public Simulation afterEachStep(IntConsumer listener) {
+        this.afterStep = listener;
+        return this;
+    }
+
     public Simulation recording(boolean on) {
         this.recording = on;
         return this;
@@ -146,6 +157,9 @@ public final class Simulation {
             swap = prev;
             prev = next;
             next = swap;
+            if (afterStep != null) {
+                afterStep.accept(t);
+            }
         }
         long simulationNanos = System.nanoTime() - t1;
 
