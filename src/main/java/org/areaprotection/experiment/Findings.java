@@ -8,7 +8,7 @@ import java.util.Optional;
 import java.util.TreeMap;
 
 /**
- * Checks the paper's qualitative findings (SPEC §7) against our numbers and writes the verdicts, with
+ * Checks the paper's qualitative findings against our numbers and writes the verdicts, with
  * the figures behind each and, where a finding does not hold, the likely reasons.
  */
 final class Findings {
@@ -48,7 +48,7 @@ final class Findings {
     static String markdown(Map<String, CellStats> stats, List<ResultsCsv.Row> side, List<ResultsCsv.Row> opposite, PaperTables paper,
             List<String> strategies) {
         StringBuilder sb = new StringBuilder("## Agreement with the paper's findings\n\n");
-        sb.append("Each finding of the paper (SPEC §7), checked on our numbers by the `paper` command itself.\n\n");
+        sb.append("Each qualitative finding of the paper, checked on our numbers by the `paper` command itself.\n\n");
 
         // 1 and 2: the empty map
         int randomWorst = 0;
@@ -205,7 +205,7 @@ final class Findings {
                 - **Rectangles and seeds.** The paper does not give its rectangles (except what its prototype shows) or its
                   random draws; ours are in `scenarios/`. With 10 seeds per cell the standard deviations above show how
                   much a single cell can move.
-                - **Semantics the paper leaves open**, settled in SPEC and in README's model notes: both teams plan with
+                - **Semantics the paper leaves open**, settled in [docs/model.md](../docs/model.md): both teams plan with
                   the other team as obstacles and their own ignored, an attacker with no path waits where it stands,
                   local repair after `move.repairAfter` phases, contested cells by a seeded draw. Small changes here move
                   the numbers of crowded instances by several attackers.

@@ -12,6 +12,7 @@ import java.util.Map;
 import java.util.Objects;
 import java.util.Set;
 import org.areaprotection.AtomicFile;
+import org.areaprotection.Version;
 import org.areaprotection.InputException;
 import org.areaprotection.Params;
 import org.areaprotection.scenario.Scenario;
@@ -106,6 +107,7 @@ public final class PaperReproduction {
 
         StringBuilder readme = new StringBuilder();
         readme.append("# Results: the paper reproduced\n\n");
+        readme.append("Software: area-protection ").append(Version.get()).append(" (`java -jar target/area-protection.jar --version`).\n\n");
         readme.append("Written by `java -jar target/area-protection.jar paper` (do not edit by hand: it is regenerated). ")
                 .append(String.format(Locale.ROOT, "The last full run took **%.1f s** of wall time with %d worker threads on a machine with %d cores (%s, Java %s).%n%n",
                         seconds, threads, Runtime.getRuntime().availableProcessors(), System.getProperty("os.arch"), System.getProperty("java.version")));

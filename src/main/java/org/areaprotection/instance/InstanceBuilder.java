@@ -16,7 +16,7 @@ import org.areaprotection.sim.Instance;
  *         .build();
  * }</pre>
  * Attackers are numbered in the order they are added, and so are defenders. {@link #build} checks
- * every rule of SPEC §2 in the order the agents were added and reports the first broken one: a cell off
+ * every rule of docs/model.md §2 in the order the agents were added and reports the first broken one: a cell off
  * the map or on an obstacle, two agents starting on one cell, two attackers with one target, a start on
  * a target. Agents added by the file loaders of this package carry the place they were read from, and
  * then the problem is an {@link InputException} naming that file, line and column (and the line of the

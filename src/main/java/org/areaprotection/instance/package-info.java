@@ -5,7 +5,7 @@
  * instances in code ({@link org.areaprotection.instance.InstanceBuilder}).
  *
  * <p>Every loader reports bad input as one {@link org.areaprotection.InputException} naming file, line and
- * column; the rules of SPEC §2 (distinct passable starts, distinct targets, no start on a target) are
+ * column; the rules of docs/model.md §2 (distinct passable starts, distinct targets, no start on a target) are
  * checked against the line each agent came from. Coordinates are always x = column, y = row, (0,0) the
  * top-left corner, except in the prototype's block, which is row first (and converted on reading).
  */

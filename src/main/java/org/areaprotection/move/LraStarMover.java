@@ -8,7 +8,7 @@ import org.areaprotection.grid.GridMap;
 import org.areaprotection.grid.LazyDistances;
 
 /**
- * LRA* (local repair A*) for both teams of one run (SPEC §4), and the agents' positions it moves.
+ * LRA* (local repair A*) for both teams of one run (docs/model.md §4), and the agents' positions it moves.
  *
  * <p>Each agent keeps a path to its goal, planned by {@link AStar} with static obstacles and the other
  * team's current cells blocked (its own team is ignored). In its team's phase an agent proposes the next
@@ -89,9 +89,9 @@ public final class LraStarMover {
     private long searches;
 
     /**
-     * Whether agents plan around team-mates that stand on their own goals (settled). SPEC §4 has agents
+     * Whether agents plan around team-mates that stand on their own goals (settled). docs/model.md §4 has agents
      * ignore their own team when planning because team-mates move and make way; a settled team-mate does
-     * not: an arrived attacker never moves again (SPEC §3) and a defender on its goal stays until it is
+     * not: an arrived attacker never moves again (docs/model.md §3) and a defender on its goal stays until it is
      * given a new one. Planning through them leaves agents queueing behind them for good, and local
      * repair, which blocks only the agents next to it, sends them back and forth (on an open map with no
      * defenders about a fifth of the attackers never arrive). {@code move.avoidSettled=false} restores

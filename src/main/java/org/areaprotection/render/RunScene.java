@@ -84,8 +84,8 @@ public final class RunScene {
 
     /**
      * The scene of a plan file read for {@code map}, checked against the rules first: the starts and
-     * targets must make a valid instance (SPEC §2), the defenders' goals must be distinct passable cells,
-     * configuration 0 must be the starts and every phase must obey SPEC §3 ({@link RunValidator}).
+     * targets must make a valid instance (docs/model.md §2), the defenders' goals must be distinct passable cells,
+     * configuration 0 must be the starts and every phase must obey docs/model.md §3 ({@link RunValidator}).
      * Attackers' targets are the first {@code attackers} entries of the goals line, the defenders' goals
      * the rest. {@code groups} are the cell groups to outline ({@link PlanFile#readGroups}), possibly
      * empty.
@@ -156,7 +156,7 @@ public final class RunScene {
             int[] next = tr.frame(f);
             validator.checkPhase(f, prev, next, problems);
             if (!problems.isEmpty()) {
-                throw InputException.at(name, 9 + f, 0, "breaks the rules of SPEC section 3: " + problems.get(0));
+                throw InputException.at(name, 9 + f, 0, "breaks the rules of docs/model.md §3: " + problems.get(0));
             }
             prev = next;
         }
@@ -229,7 +229,7 @@ public final class RunScene {
 
     /**
      * Whether attacker a has arrived by the end of {@code step}: it stands on its target then. Attackers
-     * do not move in the defenders' phase and arrived ones stay (SPEC §3), so this is exactly "stood on
+     * do not move in the defenders' phase and arrived ones stay (docs/model.md §3), so this is exactly "stood on
      * its target after some attackers' phase up to this step".
      */
     public boolean arrived(int step, int attacker) {

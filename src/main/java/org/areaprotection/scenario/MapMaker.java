@@ -12,7 +12,7 @@ import org.areaprotection.InputException;
 import org.areaprotection.sim.PlanFile;
 
 /**
- * Writes the five maps of the experiments into {@code maps/} (SPEC §6): the three this project draws
+ * Writes the five maps of the experiments into {@code maps/} (docs/model.md §6): the three this project draws
  * itself ({@code empty}, {@code orthogonal-rooms}, {@code ruins}) and the two crops of MovingAI maps
  * ({@code dark-forest} from {@code darkforest.map}, {@code waterfront} from {@code mysticisles.map}).
  * The committed files are this class's output; a test checks that they still are, so the drawings can
@@ -22,7 +22,7 @@ import org.areaprotection.sim.PlanFile;
  * <pre>{@code java -cp target/area-protection.jar org.areaprotection.scenario.MapMaker maps}</pre>
  *
  * <p>The house of orthogonal rooms is 71 columns x 61 rows with an outer wall, the size of the authors'
- * prototype map (SPEC §6): eight rooms and a hall, the corner rooms 20 x 20 inside so that they hold
+ * prototype map (docs/model.md §6): eight rooms and a hall, the corner rooms 20 x 20 inside so that they hold
  * 20 x 20 rectangles (the size of the prototype's dark-forest rectangles; its 15 x 15 ones packed 200
  * agents into 225 cells and jammed the doors). Every wall is a straight axis-aligned piece and every door
  * a gap of 3 cells in it. Ruins is the same house after damage: holes, wall pieces shifted out of line by one or two
@@ -32,7 +32,7 @@ public final class MapMaker {
     /** Size of the house maps. */
     static final int HOUSE_WIDTH = 71;
     static final int HOUSE_HEIGHT = 61;
-    /** Size of the empty map: wide enough for the two sweeps of SPEC §6 / the paper's empty-map figures. */
+    /** Size of the empty map: wide enough for the two sweeps of docs/model.md §6 / the paper's empty-map figures. */
     static final int EMPTY_WIDTH = 150;
     static final int EMPTY_HEIGHT = 50;
 

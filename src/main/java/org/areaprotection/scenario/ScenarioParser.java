@@ -440,7 +440,7 @@ final class ScenarioParser {
         return moved;
     }
 
-    /** SPEC §6: overlap means equal team rectangles, separated means disjoint ones. */
+    /** docs/model.md §6: overlap means equal team rectangles, separated means disjoint ones. */
     private void checkPlacementKind(String p, Rect[] rects, Line[] rectLines) {
         if (p.equals("overlap") && !rects[0].equals(rects[1])) {
             throw at(rectLines[1], rectLines[1].valueColumn(), "placement 'overlap' needs the defenders' rectangle equal to the "

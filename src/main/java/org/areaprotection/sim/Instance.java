@@ -4,7 +4,7 @@ import java.util.Objects;
 import org.areaprotection.grid.GridMap;
 
 /**
- * One concrete area-protection instance (SPEC §2): a map, each attacker's start and target, each
+ * One concrete area-protection instance (docs/model.md §2): a map, each attacker's start and target, each
  * defender's start, and the number of steps T. Checked on construction: all starts distinct and
  * passable, targets distinct and passable, no start on a target. Arrays are copied in and out.
  */

@@ -7,7 +7,7 @@ import org.areaprotection.grid.GridMap;
 import org.areaprotection.grid.Rect;
 
 /**
- * Draws instances from a placement (SPEC §6): attacker starts, then defender starts, then targets, each
+ * Draws instances from a placement (docs/model.md §6): attacker starts, then defender starts, then targets, each
  * uniformly without repetition from the passable cells of its rectangle that are still unused, so no two
  * starts coincide and no start lies on a target. Attacker i aims at the i-th target drawn. A pure
  * function of (map, placement, counts, steps, seed).

@@ -4,7 +4,7 @@ import java.util.Objects;
 import org.areaprotection.grid.Rect;
 
 /**
- * Where agents are drawn (SPEC §6): the attackers' start rectangle, the defenders' start rectangle and
+ * Where agents are drawn (docs/model.md §6): the attackers' start rectangle, the defenders' start rectangle and
  * the target rectangle. In the paper's <em>overlap</em> placement the two start rectangles are equal;
  * in <em>separated</em> they are disjoint.
  */

@@ -14,7 +14,7 @@ import org.areaprotection.InputException;
 import org.areaprotection.grid.GridMap;
 
 /**
- * Plan files (SPEC §8): a run's whole course as text in the mapf-visualizer style. Header lines
+ * Plan files (docs/model.md §7): a run's whole course as text in the mapf-visualizer style. Header lines
  * {@code map_file}, {@code agents}, {@code attackers}, {@code defenders}, {@code steps}, {@code starts},
  * {@code goals}, then {@code solution=} and one line per frame {@code k:(x,y),(x,y),...,}.
  *
@@ -88,7 +88,7 @@ public final class PlanFile {
     }
 
     /**
-     * The name of a plan's companion groups file: {@code FILE.groups}. SPEC §8 has no place for the cell
+     * The name of a plan's companion groups file: {@code FILE.groups}. A plan file has no place for the cell
      * groups a strategy held together (bottlenecks, cuts), so {@code run --plan-out} writes them beside
      * the plan, one line {@code group=(x,y),(x,y),...} per group, and {@code replay} reads them back to
      * draw the same picture.

@@ -5,7 +5,7 @@ import org.areaprotection.strategy.Allocation;
 
 /**
  * The outcome of one run. {@code arrivalStep[a]} is the step at which attacker a arrived, or 0 if it
- * never did. The score is {@link #arrived()} (SPEC §3, lower is better for the defenders).
+ * never did. The score is {@link #arrived()} (docs/model.md §3, lower is better for the defenders).
  *
  * @param strategy           the strategy's registry name
  * @param allocation         the defenders' goals chosen at t = 0, with the strategy's explanation

@@ -6,7 +6,7 @@ import java.util.Objects;
 import org.areaprotection.grid.GridMap;
 
 /**
- * Checks a recorded run against every rule of SPEC §3: each frame puts every agent on its own passable
+ * Checks a recorded run against every rule of docs/model.md §3: each frame puts every agent on its own passable
  * cell; between frames an agent stays or moves to a 4-neighbour; no two agents swap; in frame 2t-1 only
  * attackers moved and in frame 2t only defenders; an attacker that stood on its target at the end of a
  * phase never leaves it; frame 0 is the instance's starts.

@@ -17,7 +17,7 @@ import org.areaprotection.strategy.Observation;
 import org.areaprotection.strategy.Strategy;
 
 /**
- * Plays one run (SPEC §3): the strategy allocates at t = 0 from a {@link DefenderView}, then T steps of
+ * Plays one run (docs/model.md §3): the strategy allocates at t = 0 from a {@link DefenderView}, then T steps of
  * the attackers' phase followed by the defenders' phase, both teams moved by LRA*. Attackers standing on
  * their targets after their phase have arrived and stay.
  *
@@ -35,7 +35,7 @@ public final class Simulation {
     /** Parameter: phases an agent waits before a local repair. */
     public static final String REPAIR_AFTER = "move.repairAfter";
     public static final int DEFAULT_REPAIR_AFTER = 3;
-    /** Parameter: whether agents plan around team-mates standing on their goals (true), or through them as SPEC §4 literally says. */
+    /** Parameter: whether agents plan around team-mates standing on their goals (true), or through them as docs/model.md §4 literally says. */
     public static final String AVOID_SETTLED = "move.avoidSettled";
     /**
      * Parameter: distinct goals times map cells up to which the mover keeps a BFS distance field per goal

@@ -3,7 +3,7 @@ package org.areaprotection.sim;
 /**
  * The whole course of a run: the configuration at the start and after every phase. Frame 0 is the
  * start, frame 2t-1 follows the attackers' phase of step t and frame 2t the defenders' phase (the lines
- * of a plan file, SPEC §8). Stored flat, {@code frames * agents} ints.
+ * of a plan file, docs/model.md §7). Stored flat, {@code frames * agents} ints.
  */
 public final class Trajectory {
     private final int agents;

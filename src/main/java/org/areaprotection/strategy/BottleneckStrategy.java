@@ -10,7 +10,7 @@ import org.areaprotection.grid.DistanceFields;
 import org.areaprotection.grid.GridMap;
 
 /**
- * Bottleneck simulation (SPEC §5, the paper's Alg. 1 and its SIM column): find the cells where the
+ * Bottleneck simulation (docs/model.md §5, the paper's Alg. 1 and its SIM column): find the cells where the
  * attackers' likely paths crowd through a narrow gap between obstacles and send defenders to close them.
  *
  * <ol>

@@ -6,7 +6,7 @@ import java.util.SplittableRandom;
 import org.areaprotection.grid.GridMap;
 
 /**
- * Greedy (SPEC §5): defenders in index order each take the nearest still-free target by static-map
+ * Greedy (docs/model.md §5): defenders in index order each take the nearest still-free target by static-map
  * shortest-path distance, ties to the lower cell index. Defenders beyond the number of targets go to the
  * free cells nearest the target area. O(n * m) lookups in cached distance fields.
  */

@@ -7,7 +7,7 @@ import java.util.SplittableRandom;
 import org.areaprotection.grid.GridMap;
 
 /**
- * Random allocation (SPEC §5, the paper's RND): defenders {@code 0..min(n,m)-1} in index order take the
+ * Random allocation (docs/model.md §5, the paper's RND): defenders {@code 0..min(n,m)-1} in index order take the
  * targets in a uniformly random order drawn from the run's generator, so the goals are distinct targets
  * and a pure function of the seed. Defenders beyond the number of targets go to the free cells nearest the
  * target area. O(m) draws and no distance field

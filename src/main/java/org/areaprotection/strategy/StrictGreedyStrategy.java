@@ -7,7 +7,7 @@ import java.util.SplittableRandom;
 import org.areaprotection.grid.GridMap;
 
 /**
- * Strict greedy (SPEC §5): over all (defender, target) pairs, repeatedly take the pair of smallest
+ * Strict greedy (docs/model.md §5): over all (defender, target) pairs, repeatedly take the pair of smallest
  * static-map shortest-path distance and remove that defender and that target; ties go to the lower
  * defender index, then the lower target cell. Unreachable pairs come last
  * ({@link org.areaprotection.grid.DistanceFields#UNREACHABLE} is the largest int). Defenders left over when the
@@ -32,7 +32,7 @@ final class StrictGreedyStrategy implements Strategy {
             throw new IllegalArgumentException("strict greedy supports at most 2^31 (defender, target) pairs, got " + n + " x " + m);
         }
         // key: distance in the high 32 bits, pair index d * m + t below; targets are sorted by cell, so
-        // sorting the keys orders by (distance, defender, target cell) exactly as SPEC asks
+        // sorting the keys orders by (distance, defender, target cell) exactly as the strategy's contract asks
         long[] keys = new long[n * m];
         int k = 0;
         for (int t = 0; t < m; t++) {

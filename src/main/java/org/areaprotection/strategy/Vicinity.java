@@ -3,7 +3,7 @@ package org.areaprotection.strategy;
 import org.areaprotection.grid.GridMap;
 
 /**
- * The bottleneck strategy's search of the vicinity of a busy vertex w (SPEC §5 step 4, the paper's
+ * The bottleneck strategy's search of the vicinity of a busy vertex w (docs/model.md §5 step 4, the paper's
  * searchVicinity): an expanding square of Chebyshev radius r = 1..R around w. The blocked cells seen so
  * far (static obstacles, cells the caller marks as blocked, and, when {@code borderBlocked}, cells off
  * the map) are grouped into 8-connected components with a union-find as each ring is added. At the first

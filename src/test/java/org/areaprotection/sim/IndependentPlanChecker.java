@@ -10,9 +10,9 @@ import java.util.regex.Matcher;
 import java.util.regex.Pattern;
 
 /**
- * A checker of SPEC §8 plan files written from the spec alone, sharing no code with the library: it reads
+ * A checker of docs/model.md §7 plan files written from the spec alone, sharing no code with the library: it reads
  * the text, the map's passability given as rows, and checks the header, the line count and order, and the
- * rules of SPEC §3. Returns the problems found; empty means the plan is valid.
+ * rules of docs/model.md §3. Returns the problems found; empty means the plan is valid.
  */
 public final class IndependentPlanChecker {
     private static final Pattern PAIR = Pattern.compile("\\((-?\\d+),(-?\\d+)\\)");

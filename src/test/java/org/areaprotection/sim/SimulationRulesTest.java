@@ -7,7 +7,7 @@ import java.util.List;
 import org.junit.jupiter.api.Test;
 import org.areaprotection.testing.Drawing;
 
-/** The movement rules of SPEC §3 and §4 on hand-drawn cases with known outcomes. */
+/** The movement rules of docs/model.md §3 and §4 on hand-drawn cases with known outcomes. */
 class SimulationRulesTest {
 
     private static RunResult play(Instance inst, long seed) {

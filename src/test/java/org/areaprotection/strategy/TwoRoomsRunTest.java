@@ -58,7 +58,7 @@ class TwoRoomsRunTest {
 
     /**
      * On average over the seeds most attackers arrive. Single runs can fall short: an attacker whose
-     * target a defender already holds has no path, and by SPEC §4 waits where it stands, even in the
+     * target a defender already holds has no path, and by docs/model.md §4 waits where it stands, even in the
      * door, where it jams the attackers behind it (random, seed 2: 19 arrived).
      */
     @Test
