@@ -14,6 +14,7 @@ import org.areaprotection.sim.Placement;
 import org.areaprotection.sim.RunResult;
 import org.areaprotection.sim.RunValidator;
 import org.areaprotection.sim.Simulation;
+import org.areaprotection.testing.RepoFiles;
 import org.junit.jupiter.api.Test;
 
 /**
@@ -32,6 +33,17 @@ class TwoRoomsRunTest {
             rows[y] = y == 12 ? "@".repeat(14) + ".." + "@".repeat(14) : ".".repeat(30);
         }
         return GridMap.fromRows("two-rooms", rows);
+    }
+
+    /** The README's --explain example plays this map from its file. */
+    @Test
+    void theReadmesExampleFileIsThisMap() {
+        GridMap file = GridMap.load(RepoFiles.file("maps/examples/two-rooms.map"));
+        assertEquals(MAP.width(), file.width());
+        assertEquals(MAP.height(), file.height());
+        for (int c = 0; c < MAP.cells(); c++) {
+            assertEquals(MAP.isPassable(c), file.isPassable(c), MAP.format(c));
+        }
     }
 
     private static RunResult play(String strategy, long seed) {
