@@ -3,6 +3,7 @@ package org.areaprotection.example;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import java.nio.file.Files;
 import java.util.List;
 import org.areaprotection.Params;
 import org.areaprotection.grid.GridMap;
@@ -14,6 +15,7 @@ import org.areaprotection.sim.RunResult;
 import org.areaprotection.sim.RunValidator;
 import org.areaprotection.sim.Simulation;
 import org.areaprotection.strategy.Strategies;
+import org.areaprotection.testing.RepoFiles;
 import org.junit.jupiter.api.Test;
 
 /** The README's library example, compiled and run as it stands there (only the public API is used). */
@@ -41,5 +43,23 @@ class LibraryExampleTest {
         assertEquals(List.of(), RunValidator.check(instance, result.trajectory()));
         assertTrue(result.arrived() >= 0 && result.arrived() <= 5);
         assertEquals(result.summaryLine(), "result arrived=" + result.arrived() + " attackers=5 defenders=3 steps=40");
+    }
+
+    /** The lines between the markers above are the body of the README's example, which .ci/readme-commands compiles. */
+    @Test
+    void readmeShowsThisCode() throws Exception {
+        String test = Files.readString(RepoFiles.file("src/test/java/org/areaprotection/example/LibraryExampleTest.java"));
+        String begin = "// --- README example begins ---\n";
+        String here = test.substring(test.indexOf(begin) + begin.length(), test.indexOf("        // --- README example ends ---"));
+        String readme = Files.readString(RepoFiles.file("README.md"));
+        int open = readme.indexOf("```java\nimport org.areaprotection.Params;");
+        assertTrue(open >= 0, "README has no library example starting with its imports");
+        String block = readme.substring(open, readme.indexOf("```\n", open + 7));
+        assertTrue(block.contains("public class TwoRooms {\n    public static void main(String[] args) {\n" + here + "    }\n}\n"),
+                "README's example differs from this test's:\n" + here);
+        for (String type : List.of("Params", "GridMap", "Rect", "Instance", "InstanceGenerator", "Placement", "RunResult", "Simulation", "Strategies")) {
+            assertTrue(block.contains("import org.areaprotection.") && block.matches("(?s).*import org\\.areaprotection\\.([a-z]+\\.)?" + type + ";.*"),
+                    "README's example does not import " + type);
+        }
     }
 }
