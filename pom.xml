@@ -32,6 +32,13 @@
     <resources>
       <resource>
         <directory>src/main/resources</directory>
+        <excludes><exclude>org/areaprotection/version.txt</exclude></excludes>
+      </resource>
+      <!-- the version, for the batch records beside results files -->
+      <resource>
+        <directory>src/main/resources</directory>
+        <filtering>true</filtering>
+        <includes><include>org/areaprotection/version.txt</include></includes>
       </resource>
       <!-- scenarios and the project's maps ship inside the jar, so `paper` runs from the jar alone -->
       <resource>

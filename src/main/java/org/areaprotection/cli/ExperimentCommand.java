@@ -29,13 +29,15 @@ final class ExperimentCommand implements Command {
                 usage: experiment SCENARIO --out DIR [--threads N] [--resume] [--shard i/n] [--strategy A,B] [--param K=V]
 
                 Runs every cell (map x placement x ratio, sweeps expanded) x seed x strategy of the scenario
-                file and appends one row per finished run to DIR/runs.csv (header in README.md, "Experiments").
-                When all runs are done the file is rewritten sorted, so it is the same for any --threads and
-                --shard split, except for the two timing columns.
+                file and appends one row per finished run to DIR/runs.csv (header in README.md, "Experiments")
+                and its wall times to DIR/timings.csv. When all runs are done the files are rewritten sorted, so
+                runs.csv is the same for any --threads and --shard split. DIR/batch.txt records what defines the
+                batch (version, scenario digest, strategies, parameters, shard); --resume and merge check it.
 
                   --out DIR          output folder (required); an existing runs.csv needs --resume
                   --threads N        worker threads (default: all cores)
-                  --resume           keep the finished rows of DIR/runs.csv and run only what is missing
+                  --resume           keep the finished rows of DIR/runs.csv and run only what is missing;
+                                     refused (nothing changed) if DIR holds another batch
                   --shard i/n        run only the i-th of n deterministic parts (1 <= i <= n); join with merge
                   --strategy A,B     run these strategies instead of the scenario's list
                   --param K=V        a parameter on top of the scenario's (repeatable)
@@ -59,7 +61,7 @@ final class ExperimentCommand implements Command {
         int mine = ExperimentRunner.shard(jobs, shard[0], shard[1]).size();
         Progress progress = new Progress(scenario.name(), mine, err, Progress.stderrIsTerminal());
         long t0 = System.nanoTime();
-        ExperimentRunner.Summary s = ExperimentRunner.run(jobs, outDir, options, progress);
+        ExperimentRunner.Summary s = ExperimentRunner.run(jobs, outDir, options, progress, ScenarioJobs.origin(scenario));
         out.printf(java.util.Locale.ROOT, "%s: %d runs (%d new, %d already done) in %.1f s -> %s%n", scenario.name(), s.jobs(), s.ran(),
                 s.skipped(), (System.nanoTime() - t0) / 1e9, s.file());
         return 0;

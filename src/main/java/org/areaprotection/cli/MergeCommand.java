@@ -22,20 +22,25 @@ final class MergeCommand implements Command {
     @Override
     public String help() {
         return """
-                usage: merge DIR... --out DIR
+                usage: merge DIR... --out DIR [--partial]
 
-                Joins the runs.csv files written by `experiment --shard i/n` into OUT/runs.csv, sorted in the
-                canonical row order, so merged shards equal an unsharded run (timing columns aside). A run that
-                appears in two inputs must have the same results in both.
+                Joins the runs.csv files written by `experiment --shard i/n` into OUT/runs.csv (their
+                timings.csv into OUT/timings.csv), sorted in the canonical row order, so merged shards equal an
+                unsharded run byte for byte. Everything is checked before anything is written: OUT/runs.csv must
+                not exist; each input must be a whole results file (no torn last line, valid fields); the
+                shards' batch.txt must describe one batch; all shards 1..n must be there; a run that appears in
+                two inputs must have the same results in both.
 
                   DIR...        shard output folders (or runs.csv files)
-                  --out DIR     where to write the merged runs.csv
+                  --out DIR     where to write the merged runs.csv (must not hold one yet)
+                  --partial     merge even if shards are missing, and name them; `experiment --resume` into
+                                OUT then runs what they lacked
                 """;
     }
 
     @Override
     public int run(List<String> argList, PrintStream out, PrintStream err) {
-        Args args = new Args("merge").option("--out").parse(argList);
+        Args args = new Args("merge").option("--out").flag("--partial").parse(argList);
         if (args.positional().isEmpty()) {
             throw new InputException("merge needs at least one shard folder (see: merge --help)");
         }
@@ -44,8 +49,14 @@ final class MergeCommand implements Command {
             dirs.add(Path.of(d));
         }
         Path outDir = Path.of(args.require("--out"));
-        int rows = ExperimentRunner.merge(dirs, outDir);
-        out.println("merged " + rows + " runs from " + dirs.size() + " folders into " + outDir.resolve(ExperimentRunner.RUNS_FILE));
+        ExperimentRunner.Merged m = ExperimentRunner.merge(dirs, outDir, args.has("--partial"));
+        out.println("merged " + m.rows() + " runs from " + dirs.size() + " folders into " + m.file());
+        if (!m.missingShards().isEmpty()) {
+            err.println("merge: partial: missing shards " + m.missingShards() + " of " + m.shardCount());
+        }
+        if (!m.recorded()) {
+            err.println("merge: the inputs have no batch records (written by an older version): shards not checked");
+        }
         return 0;
     }
 }

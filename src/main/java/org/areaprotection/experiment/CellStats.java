@@ -37,7 +37,7 @@ public record CellStats(int n, double mean, double sd) {
     public static Map<String, CellStats> byCell(List<ResultsCsv.Row> rows) {
         Map<String, List<Integer>> groups = new LinkedHashMap<>();
         for (ResultsCsv.Row r : rows) {
-            groups.computeIfAbsent(cellKey(r.field(0), r.field(1), r.field(2), r.field(5)), k -> new ArrayList<>()).add(r.arrived());
+            groups.computeIfAbsent(cellKey(r.get(Column.MAP), r.get(Column.PLACEMENT), r.get(Column.RATIO), r.strategy()), k -> new ArrayList<>()).add(r.arrived());
         }
         Map<String, CellStats> out = new LinkedHashMap<>();
         groups.forEach((k, v) -> out.put(k, of(v)));

@@ -33,13 +33,17 @@ import org.areaprotection.strategy.Strategies;
  * <p>Guarantees: each row is written with a single write and forced to disk; {@code resume} drops a torn
  * last line and runs only the jobs whose key is missing, so no row is lost or doubled; when the batch
  * (or shard) completes, the file is rewritten in the canonical row order ({@link ResultsCsv#ORDER})
- * through a temporary file and a rename, so the finished file is the same whatever the number of
- * threads or shards, except for the two timing columns.
+ * through a temporary file and a rename, so the finished file is the same byte for byte whatever the
+ * number of threads or shards; the wall times, which differ between reruns, go to {@code timings.csv}.
  * A shard {@code i/n} takes the jobs whose index in the full list is {@code i-1} modulo n.
  */
 public final class ExperimentRunner {
     /** The file name of the results table inside the output folder. */
     public static final String RUNS_FILE = "runs.csv";
+    /** The file name of the wall times beside it (not committed: they differ between reruns). */
+    public static final String TIMINGS_FILE = "timings.csv";
+    /** The file name of the batch record beside it. */
+    public static final String BATCH_FILE = Batch.FILE;
 
     /** How to run a batch. Shards are 1-based: {@code shardIndex} in 1..shardCount. */
     public record Options(int threads, boolean resume, int shardIndex, int shardCount) {
@@ -76,32 +80,83 @@ public final class ExperimentRunner {
     }
 
     /**
-     * Runs the jobs of the shard that {@code outDir/runs.csv} does not hold yet.
+     * Runs the jobs of the shard that {@code outDir/runs.csv} does not hold yet, with no facts about where
+     * the jobs come from beyond the jobs themselves.
      *
-     * @throws InputException when the file exists and {@code resume} is off, or is not a results file
+     * @see #run(List, Path, Options, Progress, Map)
      */
     public static Summary run(List<Job> allJobs, Path outDir, Options options, Progress progress) throws InterruptedException {
+        return run(allJobs, outDir, options, progress, Map.of());
+    }
+
+    /**
+     * Runs the jobs of the shard that {@code outDir/runs.csv} does not hold yet. Writes the batch record
+     * ({@code batch.txt}: version, {@code origin}, the jobs' digest, the shard), then appends each finished
+     * run to {@code runs.csv} and its wall times to {@code timings.csv}.
+     *
+     * <p>With {@code resume}, everything is checked before anything is changed: the file must be a
+     * results file and its record that of the same batch and shard (a file of layout 1, written before
+     * records existed, is taken as it is and rewritten in the current layout); a refused resume leaves
+     * every file byte for byte as it was.
+     *
+     * @param origin what the jobs come from, recorded and compared, e.g. the scenario's digest
+     * @throws InputException when the file exists and {@code resume} is off, is not a results file, or holds
+     *                        another batch
+     */
+    public static Summary run(List<Job> allJobs, Path outDir, Options options, Progress progress, Map<String, String> origin)
+            throws InterruptedException {
+        return run(allJobs, outDir, options, progress, origin, true);
+    }
+
+    /**
+     * As {@link #run(List, Path, Options, Progress, Map)}, for a batch that may grow: the record pins the
+     * origin and the strategies but not the list of jobs, so a resume may add jobs (a tuning with another
+     * grid). Only for jobs whose labels name everything their parameters add to the origin's.
+     */
+    static Summary runGrowing(List<Job> allJobs, Path outDir, Options options, Progress progress, Map<String, String> origin)
+            throws InterruptedException {
+        return run(allJobs, outDir, options, progress, origin, false);
+    }
+
+    private static Summary run(List<Job> allJobs, Path outDir, Options options, Progress progress, Map<String, String> origin,
+            boolean eachJob) throws InterruptedException {
         Objects.requireNonNull(allJobs, "jobs");
         Objects.requireNonNull(outDir, "outDir");
         List<Job> jobs = shard(allJobs, options.shardIndex(), options.shardCount());
         checkUniqueKeys(jobs);
+        Batch batch = Batch.of(allJobs, origin, options.shardIndex(), options.shardCount(), eachJob);
         Path file = outDir.resolve(RUNS_FILE);
+        Path timings = outDir.resolve(TIMINGS_FILE);
+        Path record = outDir.resolve(Batch.FILE);
         try {
-            Files.createDirectories(outDir);
-            if (Files.exists(file) && !options.resume()) {
-                throw new InputException(file + " exists: add --resume to complete it, or choose another --out");
-            }
-            if (Files.exists(file)) {
-                try (FileChannel ch = FileChannel.open(file, StandardOpenOption.WRITE)) {
-                    ch.truncate(ResultsCsv.completeLength(file)); // drop a torn last line
+            Set<String> done = new HashSet<>();
+            boolean fresh = !Files.exists(file);
+            if (!fresh) {
+                if (!options.resume()) {
+                    throw new InputException(file + " exists: add --resume to complete it, or choose another --out");
+                }
+                ResultsCsv.Contents runs = checkResumable(file, record, batch);
+                ResultsCsv.Contents times = Files.exists(timings) ? ResultsCsv.parse(timings, Column.Role.TIMING) : null;
+                // checked: from here on the files change
+                if (runs.layout1()) {
+                    writeSorted(outDir, runs.rows(), List.of());
+                } else {
+                    truncate(file, runs.complete()); // drop a torn last line
+                    if (times != null) {
+                        truncate(timings, times.complete());
+                    }
+                }
+                for (ResultsCsv.Row row : runs.rows()) {
+                    done.add(row.key());
                 }
             }
-            Set<String> done = new HashSet<>();
-            for (ResultsCsv.Row row : ResultsCsv.read(file)) {
-                done.add(row.key());
-            }
-            if (!Files.exists(file) || Files.size(file) == 0) {
+            Files.createDirectories(outDir);
+            batch.write(record);
+            if (fresh || Files.size(file) == 0) {
                 Files.writeString(file, ResultsCsv.HEADER + "\n", StandardCharsets.UTF_8);
+            }
+            if (fresh || !Files.exists(timings) || Files.size(timings) == 0) {
+                Files.writeString(timings, ResultsCsv.TIMINGS_HEADER + "\n", StandardCharsets.UTF_8);
             }
             List<Job> todo = new ArrayList<>();
             for (Job j : jobs) {
@@ -109,11 +164,40 @@ public final class ExperimentRunner {
                     todo.add(j);
                 }
             }
-            runAll(todo, file, options.threads(), progress);
-            rewriteSorted(file);
+            runAll(todo, file, timings, options.threads(), progress);
+            rewriteSorted(outDir);
             return new Summary(file, jobs.size(), todo.size(), jobs.size() - todo.size());
         } catch (IOException e) {
             throw new InputException(file + ": " + e.getMessage());
+        }
+    }
+
+    /** The contents of a file to resume, after checking it is a results file of this batch; changes nothing. */
+    private static ResultsCsv.Contents checkResumable(Path file, Path record, Batch batch) {
+        ResultsCsv.Contents runs = ResultsCsv.parse(file, Column.Role.RESULT);
+        if (!runs.unknown().isEmpty()) {
+            throw new InputException(file + ": written by a newer version (columns " + String.join(", ", runs.unknown())
+                    + "); resume it with that version");
+        }
+        Batch recorded = Batch.read(record);
+        if (recorded == null) {
+            if (runs.hasHeader() && !runs.layout1()) {
+                throw new InputException(file + ": no batch record " + record.getFileName()
+                        + " beside it, so it cannot be checked to hold this batch; choose another --out");
+            }
+            return runs; // layout 1 (before records) or not even a header: nothing to compare
+        }
+        String diff = recorded.difference(batch, false);
+        if (diff != null) {
+            throw new InputException(file + " holds another batch (" + diff + "); resume with the same scenario, strategies, "
+                    + "parameters and shard, or choose another --out");
+        }
+        return runs;
+    }
+
+    private static void truncate(Path file, long length) throws IOException {
+        try (FileChannel ch = FileChannel.open(file, StandardOpenOption.WRITE)) {
+            ch.truncate(length);
         }
     }
 
@@ -133,7 +217,8 @@ public final class ExperimentRunner {
                 .run();
     }
 
-    private static void runAll(List<Job> todo, Path file, int threads, Progress progress) throws IOException, InterruptedException {
+    private static void runAll(List<Job> todo, Path file, Path timings, int threads, Progress progress)
+            throws IOException, InterruptedException {
         if (todo.isEmpty()) {
             return;
         }
@@ -142,14 +227,15 @@ public final class ExperimentRunner {
             t.setDaemon(true);
             return t;
         });
-        try (FileChannel out = FileChannel.open(file, StandardOpenOption.WRITE, StandardOpenOption.APPEND)) {
-            ExecutorCompletionService<String> done = new ExecutorCompletionService<>(pool);
+        try (FileChannel out = FileChannel.open(file, StandardOpenOption.WRITE, StandardOpenOption.APPEND);
+                FileChannel times = FileChannel.open(timings, StandardOpenOption.WRITE, StandardOpenOption.APPEND)) {
+            ExecutorCompletionService<ResultsCsv.Row> done = new ExecutorCompletionService<>(pool);
             for (Job j : todo) {
-                done.submit(() -> ResultsCsv.format(j, play(j)));
+                done.submit(() -> ResultsCsv.Row.of(j, play(j)));
             }
             for (int i = 0; i < todo.size(); i++) {
-                Future<String> f = done.take();
-                String row;
+                Future<ResultsCsv.Row> f = done.take();
+                ResultsCsv.Row row;
                 try {
                     row = f.get();
                 } catch (ExecutionException e) {
@@ -159,11 +245,9 @@ public final class ExperimentRunner {
                     }
                     throw new IllegalStateException(cause);
                 }
-                ByteBuffer bytes = ByteBuffer.wrap((row + "\n").getBytes(StandardCharsets.UTF_8));
-                while (bytes.hasRemaining()) {
-                    out.write(bytes);
-                }
+                append(out, row.text());
                 out.force(false);
+                append(times, row.timingsText()); // wall times are not worth a sync of their own
                 if (progress != null) {
                     progress.advance();
                 }
@@ -176,51 +260,156 @@ public final class ExperimentRunner {
         }
     }
 
-    /** Rewrites the file in the canonical row order, dropping repeated keys. */
-    private static void rewriteSorted(Path file) {
-        writeSorted(file, ResultsCsv.read(file));
+    /** One line in a single write, so a kill leaves at most a torn last line. */
+    private static void append(FileChannel ch, String line) throws IOException {
+        ByteBuffer bytes = ByteBuffer.wrap((line + "\n").getBytes(StandardCharsets.UTF_8));
+        while (bytes.hasRemaining()) {
+            ch.write(bytes);
+        }
     }
 
-    /** Writes the first row of each key atomically, in {@link ResultsCsv#ORDER}. */
-    private static int writeSorted(Path file, List<ResultsCsv.Row> rows) {
+    /** Rewrites runs.csv and timings.csv of a folder in the canonical row order, dropping repeated keys. */
+    private static void rewriteSorted(Path dir) {
+        Path timings = dir.resolve(TIMINGS_FILE);
+        List<ResultsCsv.Row> times = Files.exists(timings) ? ResultsCsv.parse(timings, Column.Role.TIMING).rows() : List.of();
+        writeSorted(dir, ResultsCsv.read(dir.resolve(RUNS_FILE)), times);
+    }
+
+    /**
+     * Writes the first row of each key atomically, in {@link ResultsCsv#ORDER}, into runs.csv and its wall
+     * times (from the row itself, else from {@code timings}) into timings.csv; timings.csv first, so that
+     * runs.csv, the file that counts, is replaced last.
+     */
+    private static int writeSorted(Path dir, List<ResultsCsv.Row> rows, List<ResultsCsv.Row> timings) {
         Map<String, ResultsCsv.Row> byKey = new HashMap<>();
         for (ResultsCsv.Row r : rows) {
             byKey.putIfAbsent(r.key(), r);
         }
-        List<ResultsCsv.Row> unique = new ArrayList<>(byKey.values());
-        unique.sort(ResultsCsv.ORDER);
-        StringBuilder sb = new StringBuilder(ResultsCsv.HEADER).append('\n');
-        for (ResultsCsv.Row r : unique) {
-            sb.append(r.text()).append('\n');
+        Map<String, ResultsCsv.Row> timed = new HashMap<>();
+        for (ResultsCsv.Row t : timings) {
+            timed.putIfAbsent(t.key(), t);
         }
-        AtomicFile.writeText(file, sb.toString());
+        List<ResultsCsv.Row> unique = new ArrayList<>();
+        for (ResultsCsv.Row r : byKey.values()) {
+            ResultsCsv.Row t = timed.get(r.key());
+            unique.add(!r.hasTimings() && t != null ? r.withTimings(t) : r);
+        }
+        unique.sort(ResultsCsv.ORDER);
+        AtomicFile.writeText(dir.resolve(TIMINGS_FILE), ResultsCsv.text(Column.Role.TIMING, unique));
+        AtomicFile.writeText(dir.resolve(RUNS_FILE), ResultsCsv.text(Column.Role.RESULT, unique));
         return unique.size();
     }
 
+    /** What a merge wrote, and the shards it did not find (empty unless merged with {@code partial}). */
+    public record Merged(Path file, int rows, List<Integer> missingShards, int shardCount, boolean recorded) {
+    }
+
     /**
-     * Joins the {@code runs.csv} of several folders (shards) into {@code outDir/runs.csv}, in the
-     * canonical order, so merged shards equal the unsharded result. A run present twice must agree
-     * (timings aside).
+     * Joins the {@code runs.csv} of several folders (shards) into {@code outDir/runs.csv} (and their
+     * {@code timings.csv} into {@code outDir/timings.csv}), in the canonical order, so merged shards equal
+     * the unsharded result. Everything is checked before anything is written: each input must be a
+     * complete results file (a header, no torn last line, valid fields), the shards' batch records must
+     * describe one batch, and every shard {@code 1..n} must be there unless {@code partial}. A run present
+     * twice must agree (timings aside). Inputs of layout 1 (no records) are merged only among themselves,
+     * without the shard check.
      *
-     * @return the number of rows written
+     * @throws InputException when {@code outDir/runs.csv} exists (nothing is replaced), or an input fails a check
      */
-    public static int merge(List<Path> dirs, Path outDir) {
+    public static Merged merge(List<Path> dirs, Path outDir, boolean partial) {
+        Path target = outDir.resolve(RUNS_FILE);
+        if (Files.exists(target)) {
+            throw new InputException(target + " exists: merge writes a new file; remove it or choose another --out");
+        }
         Map<String, ResultsCsv.Row> byKey = new HashMap<>();
         List<ResultsCsv.Row> order = new ArrayList<>();
+        List<ResultsCsv.Row> timings = new ArrayList<>();
+        Batch first = null;
+        Path firstFile = null;
+        Path unrecorded = null;
+        java.util.TreeSet<Integer> shards = new java.util.TreeSet<>();
         for (Path d : dirs) {
             Path f = Files.isDirectory(d) ? d.resolve(RUNS_FILE) : d;
-            if (!Files.exists(f)) {
+            if (!Files.isRegularFile(f)) {
                 throw new InputException(f + ": no such results file");
             }
-            for (ResultsCsv.Row r : ResultsCsv.read(f)) {
+            ResultsCsv.Contents c = ResultsCsv.parse(f, Column.Role.RESULT);
+            if (!c.hasHeader()) {
+                throw new InputException(f + ": " + (c.tornTail().isEmpty() ? "empty" : "only part of a header") + ", not a results file");
+            }
+            if (!c.tornTail().isEmpty()) {
+                throw new InputException(f + ": the last line is cut short (a run killed while writing it?); complete the shard with "
+                        + "experiment --resume before merging");
+            }
+            if (!c.unknown().isEmpty()) {
+                throw new InputException(f + ": written by a newer version (columns " + String.join(", ", c.unknown())
+                        + "); merge it with that version");
+            }
+            Batch b = Batch.read(f.resolveSibling(Batch.FILE));
+            if (b == null) {
+                unrecorded = f;
+            } else if (first == null) {
+                first = b;
+                firstFile = f;
+            } else {
+                String diff = first.difference(b, true);
+                if (diff != null) {
+                    throw new InputException(f + " is of another batch than " + firstFile + " (" + diff + ")");
+                }
+            }
+            if (b != null) {
+                int[] s = b.shard();
+                if (s[1] != first.shard()[1]) {
+                    throw new InputException(f + " is shard " + s[0] + "/" + s[1] + ", " + firstFile + " shard "
+                            + first.shard()[0] + "/" + first.shard()[1]);
+                }
+                shards.add(s[0]);
+            }
+            if (first != null && unrecorded != null) {
+                throw new InputException(unrecorded + " has no batch record (" + Batch.FILE + ") while " + firstFile
+                        + " has one: they cannot be checked to belong together");
+            }
+            for (ResultsCsv.Row r : c.rows()) {
                 ResultsCsv.Row prev = byKey.putIfAbsent(r.key(), r);
                 if (prev == null) {
                     order.add(r);
-                } else if (!prev.withoutTimings().equals(r.withoutTimings())) {
+                } else if (!prev.sameResults(r)) {
                     throw new InputException(f + ": run " + r.key() + " appears in two shards with different results");
                 }
             }
+            Path t = f.resolveSibling(TIMINGS_FILE);
+            if (Files.isRegularFile(t)) {
+                timings.addAll(ResultsCsv.parse(t, Column.Role.TIMING).rows());
+            }
         }
-        return writeSorted(outDir.resolve(RUNS_FILE), order);
+        List<Integer> missing = new ArrayList<>();
+        int count = first == null ? 0 : first.shard()[1];
+        for (int i = 1; i <= count; i++) {
+            if (!shards.contains(i)) {
+                missing.add(i);
+            }
+        }
+        if (!missing.isEmpty() && !partial) {
+            throw new InputException("merge has " + shards.size() + " of " + count + " shards: missing " + list(missing)
+                    + " (add --partial to merge them anyway)");
+        }
+        int rows = writeSorted(outDir, order, timings);
+        if (first != null) {
+            first.shard(1, 1).write(outDir.resolve(Batch.FILE)); // a partial merge resumes into the whole batch
+        }
+        return new Merged(target, rows, List.copyOf(missing), count, first != null);
+    }
+
+    private static String list(List<Integer> shards) {
+        StringBuilder sb = new StringBuilder();
+        for (int i = 0; i < shards.size(); i++) {
+            if (i == 10 && shards.size() > 12) {
+                return sb.append(", ... (").append(shards.size()).append(" in all)").toString();
+            }
+            if (i > 0) {
+                sb.append(", ");
+            }
+            sb.append(shards.get(i));
+        }
+        return sb.toString();
     }
 }

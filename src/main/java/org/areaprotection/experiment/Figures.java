@@ -34,8 +34,8 @@ public final class Figures {
         for (String s : strategies) {
             TreeMap<Integer, List<Integer>> byDistance = new TreeMap<>();
             for (ResultsCsv.Row r : rows) {
-                int d = distanceOf(r.field(1));
-                if (d >= 0 && r.field(5).equals(s)) {
+                int d = distanceOf(r.get(Column.PLACEMENT));
+                if (d >= 0 && r.strategy().equals(s)) {
                     byDistance.computeIfAbsent(d, k -> new ArrayList<>()).add(r.arrived());
                 }
             }
@@ -64,19 +64,19 @@ public final class Figures {
         Map<String, List<ResultsCsv.Row>> byStrategy = new LinkedHashMap<>();
         for (String s : strategies) {
             for (ResultsCsv.Row r : rows) {
-                if (r.field(5).equals(s)) {
+                if (r.strategy().equals(s)) {
                     byStrategy.computeIfAbsent(s, k -> new ArrayList<>()).add(r);
                 }
             }
         }
         int maxAttackers = 1;
         for (Map.Entry<String, List<ResultsCsv.Row>> en : byStrategy.entrySet()) {
-            int steps = Integer.parseInt(en.getValue().get(0).field(7));
+            int steps = (int) en.getValue().get(0).number(Column.STEPS);
             double[] x = new double[steps + 1];
             double[] y = new double[steps + 1];
             for (ResultsCsv.Row r : en.getValue()) {
-                maxAttackers = Math.max(maxAttackers, Integer.parseInt(r.field(3)));
-                String arrivals = r.field(13).trim();
+                maxAttackers = Math.max(maxAttackers, (int) r.number(Column.ATTACKERS));
+                String arrivals = r.get(Column.ARRIVAL_STEPS).trim();
                 int[] count = new int[steps + 2];
                 if (!arrivals.isEmpty()) {
                     for (String a : arrivals.split(" ")) {

@@ -31,9 +31,9 @@ final class Findings {
     private static TreeMap<Integer, Map<String, Double>> sweepMeans(List<ResultsCsv.Row> rows) {
         TreeMap<Integer, Map<String, List<Integer>>> raw = new TreeMap<>();
         for (ResultsCsv.Row r : rows) {
-            int d = Figures.distanceOf(r.field(1));
+            int d = Figures.distanceOf(r.get(Column.PLACEMENT));
             if (d >= 0) {
-                raw.computeIfAbsent(d, k -> new TreeMap<>()).computeIfAbsent(r.field(5), k -> new ArrayList<>()).add(r.arrived());
+                raw.computeIfAbsent(d, k -> new TreeMap<>()).computeIfAbsent(r.strategy(), k -> new ArrayList<>()).add(r.arrived());
             }
         }
         TreeMap<Integer, Map<String, Double>> out = new TreeMap<>();

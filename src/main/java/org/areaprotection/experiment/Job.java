@@ -42,6 +42,6 @@ public record Job(String map, String placement, String ratio, int attackers, int
 
     /** The identifying columns, joined as they appear in a CSV row (the label in the strategy column). */
     public String key() {
-        return ResultsCsv.key(map, placement, ratio, attackers, defenders, label, seed, steps);
+        return ResultsCsv.key(this);
     }
 }

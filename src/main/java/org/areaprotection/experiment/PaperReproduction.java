@@ -30,6 +30,8 @@ public final class PaperReproduction {
     public static final String OPPOSITE = "empty-opposite";
     public static final String SINGLE = "single-orthogonal-rooms";
     public static final List<String> SCENARIOS = List.of(MATRIX, SIDE_BY_SIDE, OPPOSITE, SINGLE);
+    /** The page with the wall time of the last run, beside README.md; ignored by git. */
+    public static final String TIMINGS_PAGE = "timings.md";
     private static final List<String> MAPS = List.of("orthogonal-rooms", "ruins", "waterfront", "dark-forest");
     private static final List<String> STRATEGY_ORDER = List.of("random", "greedy", "strict-greedy", "bottleneck", "min-cut", "multi-stage");
 
@@ -59,16 +61,18 @@ public final class PaperReproduction {
         Progress progress = new Progress("paper", all.size(), log, terminal);
         for (String name : SCENARIOS) {
             Path dir = out.resolve(name);
-            Path csv = dir.resolve(ExperimentRunner.RUNS_FILE);
-            try {
-                if (!resume) {
-                    Files.deleteIfExists(csv);
+            if (!resume) {
+                for (String file : List.of(ExperimentRunner.RUNS_FILE, ExperimentRunner.TIMINGS_FILE, ExperimentRunner.BATCH_FILE)) {
+                    Path p = dir.resolve(file);
+                    try {
+                        Files.deleteIfExists(p);
+                    } catch (IOException e) {
+                        throw new InputException(p + ": cannot replace (" + e.getMessage() + ")");
+                    }
                 }
-            } catch (IOException e) {
-                throw new InputException(csv + ": cannot replace (" + e.getMessage() + ")");
             }
             ExperimentRunner.run(ScenarioJobs.of(scenarios.get(name), List.of(), Params.empty()), dir,
-                    new ExperimentRunner.Options(threads, true, 1, 1), progress);
+                    new ExperimentRunner.Options(threads, true, 1, 1), progress, ScenarioJobs.origin(scenarios.get(name)));
         }
         progress.finish();
         double seconds = (System.nanoTime() - t0) / 1e9;
@@ -106,9 +110,9 @@ public final class PaperReproduction {
 
         StringBuilder readme = new StringBuilder();
         readme.append("# Results: the paper reproduced\n\n");
-        readme.append("Written by `java -jar target/area-protection.jar paper` (do not edit by hand: it is regenerated). ")
-                .append(String.format(Locale.ROOT, "The last full run took **%.1f s** of wall time with %d worker threads on a machine with %d cores (%s, Java %s).%n%n",
-                        seconds, threads, Runtime.getRuntime().availableProcessors(), System.getProperty("os.arch"), System.getProperty("java.version")));
+        readme.append("Written by `java -jar target/area-protection.jar paper` (do not edit by hand: it is regenerated, ")
+                .append("byte for byte the same on every machine). Wall times differ between runs, so they are kept out of the ")
+                .append("committed files: each experiment's `timings.csv` and `timings.md` here, both ignored by git.\n\n");
         readme.append("Maps: our own drawings of *orthogonal rooms* and *ruins*, a crop of MovingAI *darkforest* for *dark forest*, ")
                 .append("and a crop of MovingAI *mysticisles* as a **substitute** for *waterfront*, whose file could not be identified ")
                 .append("(see [maps/README.md](../maps/README.md)). Scenarios: [scenarios/](../scenarios/).\n\n");
@@ -124,13 +128,17 @@ public final class PaperReproduction {
         readme.append(tables.toString().replaceFirst("# The paper's Tables 1-4 beside ours", "## Tables 1-4 beside the paper's").replace("\n## ", "\n### "));
         readme.append(Findings.markdown(stats, side, opposite, paper, matrixStrategies));
         AtomicFile.writeText(out.resolve("README.md"), readme.toString());
+        AtomicFile.writeText(out.resolve(TIMINGS_PAGE), String.format(Locale.ROOT,
+                "# Wall time of the last paper run%n%nThe last run took %.1f s of wall time with %d worker threads on a machine "
+                        + "with %d cores (%s, Java %s). Per-run times: each experiment's timings.csv.%n",
+                seconds, threads, Runtime.getRuntime().availableProcessors(), System.getProperty("os.arch"), System.getProperty("java.version")));
     }
 
     /** Strategies present in the rows, in the project's usual column order. */
     static List<String> ordered(List<ResultsCsv.Row> rows) {
         Set<String> present = new LinkedHashSet<>();
         for (ResultsCsv.Row r : rows) {
-            present.add(r.field(5));
+            present.add(r.strategy());
         }
         List<String> out = new ArrayList<>();
         for (String s : STRATEGY_ORDER) {

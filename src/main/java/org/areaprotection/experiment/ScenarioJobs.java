@@ -13,6 +13,11 @@ public final class ScenarioJobs {
     private ScenarioJobs() {
     }
 
+    /** What a batch of a scenario's jobs comes from, for its record: the scenario's name and digest. */
+    public static java.util.Map<String, String> origin(Scenario scenario) {
+        return java.util.Map.of("scenario", scenario.name() + " " + scenario.digest());
+    }
+
     /**
      * @param strategies the strategies to run; empty means the scenario's own list
      * @param extra      parameters given on the command line, on top of the scenario's

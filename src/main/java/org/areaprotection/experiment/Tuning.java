@@ -327,8 +327,8 @@ public final class Tuning {
         List<Setting> settings = settings(config.strategy(), config.scenario().params(), config.grid());
 
         List<Job> trainJobs = jobs(config.scenario(), config.strategy(), settings, config.train());
-        ExperimentRunner.Summary trainSummary = ExperimentRunner.run(trainJobs, outDir.resolve(TRAIN_DIR), options,
-                progress == null ? null : progress.apply("tune train", trainJobs.size()));
+        ExperimentRunner.Summary trainSummary = ExperimentRunner.runGrowing(trainJobs, outDir.resolve(TRAIN_DIR), options,
+                progress == null ? null : progress.apply("tune train", trainJobs.size()), origin(config));
         List<ResultsCsv.Row> trainRows = rowsOf(trainJobs, trainSummary.file());
         List<Score> training = new ArrayList<>();
         for (Setting s : settings) {
@@ -339,8 +339,8 @@ public final class Tuning {
 
         List<Setting> testSettings = chosen.isDefault() ? List.of(byDefault) : List.of(byDefault, chosen);
         List<Job> testJobs = jobs(config.scenario(), config.strategy(), testSettings, config.test());
-        ExperimentRunner.Summary testSummary = ExperimentRunner.run(testJobs, outDir.resolve(TEST_DIR), options,
-                progress == null ? null : progress.apply("tune test", testJobs.size()));
+        ExperimentRunner.Summary testSummary = ExperimentRunner.runGrowing(testJobs, outDir.resolve(TEST_DIR), options,
+                progress == null ? null : progress.apply("tune test", testJobs.size()), origin(config));
         List<ResultsCsv.Row> testRows = rowsOf(testJobs, testSummary.file());
         Score testDefault = score(byDefault, testRows);
         Score testChosen = chosen.isDefault() ? testDefault : score(chosen, testRows);
@@ -348,11 +348,18 @@ public final class Tuning {
                 paired(trainRows, chosen, byDefault), paired(testRows, chosen, byDefault), trainSummary, testSummary);
     }
 
+    /** What a tuning's batch comes from: the scenario and the parameters its settings start from. */
+    private static Map<String, String> origin(Config config) {
+        Map<String, String> o = new LinkedHashMap<>(ScenarioJobs.origin(config.scenario()));
+        o.put("tuning", config.strategy() + " from " + config.scenario().params());
+        return o;
+    }
+
     /** Compares the rows of two settings that share everything but the strategy column. */
     static Paired paired(List<ResultsCsv.Row> rows, Setting chosen, Setting byDefault) {
         Map<String, Integer> baseline = new java.util.HashMap<>();
         for (ResultsCsv.Row r : rows) {
-            if (r.field(5).equals(byDefault.label())) {
+            if (r.strategy().equals(byDefault.label())) {
                 baseline.put(runKey(r), r.arrived());
             }
         }
@@ -361,7 +368,7 @@ public final class Tuning {
         int equal = 0;
         List<Integer> diffs = new ArrayList<>();
         for (ResultsCsv.Row r : rows) {
-            if (r.field(5).equals(chosen.label())) {
+            if (r.strategy().equals(chosen.label())) {
                 Integer d = baseline.get(runKey(r));
                 if (d == null) {
                     throw new IllegalStateException("no default run for " + r.key());
@@ -383,9 +390,9 @@ public final class Tuning {
     /** The key of a row without its strategy column: the same run for another setting. */
     private static String runKey(ResultsCsv.Row r) {
         StringBuilder sb = new StringBuilder();
-        for (int i = 0; i < ResultsCsv.KEY_COLUMNS; i++) {
-            if (i != 5) {
-                sb.append(r.field(i)).append(',');
+        for (Column c : Column.key()) {
+            if (c != Column.STRATEGY) {
+                sb.append(r.get(c)).append(',');
             }
         }
         return sb.toString();
@@ -398,7 +405,7 @@ public final class Tuning {
             keys.add(j.key());
         }
         List<ResultsCsv.Row> rows = new ArrayList<>();
-        for (ResultsCsv.Row r : ResultsCsv.read(file)) {
+        for (ResultsCsv.Row r : ResultsCsv.readWithTimings(file)) {
             if (keys.remove(r.key())) {
                 rows.add(r);
             }
@@ -414,10 +421,11 @@ public final class Tuning {
         long arrived = 0;
         double allocationMs = 0;
         for (ResultsCsv.Row r : rows) {
-            if (r.field(5).equals(s.label())) {
+            if (r.strategy().equals(s.label())) {
                 n++;
                 arrived += r.arrived();
-                allocationMs += Double.parseDouble(r.field(ResultsCsv.ALLOCATION_MS));
+                String ms = r.get(Column.ALLOCATION_MS);
+                allocationMs += ms == null ? Double.NaN : Double.parseDouble(ms);
             }
         }
         return new Score(s, n, arrived, n == 0 ? Double.NaN : allocationMs / n);

@@ -66,10 +66,11 @@ public final class Scenario {
     private final Map<String, String> mapFiles;
     private final List<String> placements;
     private final List<Cell> cells;
+    private final String digest;
 
     Scenario(String source, String name, String description, int attackers, int steps, long[] seeds, List<Ratio> ratios,
             List<String> strategies, String strategiesWhere, Params params, List<String> mapNames, Map<String, GridMap> maps,
-            Map<String, String> mapFiles, List<String> placements, List<Cell> cells) {
+            Map<String, String> mapFiles, List<String> placements, List<Cell> cells, String digest) {
         this.source = source;
         this.name = name;
         this.description = description;
@@ -85,6 +86,7 @@ public final class Scenario {
         this.mapFiles = Map.copyOf(mapFiles);
         this.placements = List.copyOf(placements);
         this.cells = List.copyOf(cells);
+        this.digest = digest;
     }
 
     /**
@@ -133,6 +135,14 @@ public final class Scenario {
     }
 
     /** The file (or other source) the scenario was read from, as used in messages. */
+    /**
+     * A digest ({@code sha256:HEX}) of what the scenario defines: its settings, whatever their order and
+     * comments, and the terrain of its maps. Equal digests mean the same runs.
+     */
+    public String digest() {
+        return digest;
+    }
+
     public String source() {
         return source;
     }

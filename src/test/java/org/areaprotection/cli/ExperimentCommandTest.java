@@ -39,7 +39,7 @@ class ExperimentCommandTest {
     private static List<String> rows(Path dir) {
         List<String> out = new ArrayList<>();
         for (ResultsCsv.Row r : ResultsCsv.read(dir.resolve("runs.csv"))) {
-            out.add(r.withoutTimings());
+            out.add(r.text());
         }
         return out;
     }

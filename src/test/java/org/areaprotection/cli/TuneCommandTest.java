@@ -13,6 +13,7 @@ import java.util.List;
 import java.util.Map;
 import java.util.regex.Matcher;
 import java.util.regex.Pattern;
+import org.areaprotection.experiment.Column;
 import org.areaprotection.experiment.ResultsCsv;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
@@ -70,7 +71,7 @@ class TuneCommandTest {
     private static Map<String, long[]> sums(Path csv) {
         Map<String, long[]> out = new LinkedHashMap<>();
         for (ResultsCsv.Row r : ResultsCsv.read(csv)) {
-            long[] s = out.computeIfAbsent(r.field(5), k -> new long[2]);
+            long[] s = out.computeIfAbsent(r.strategy(), k -> new long[2]);
             s[0] += r.arrived();
             s[1]++;
         }
@@ -105,10 +106,10 @@ class TuneCommandTest {
         Map<String, Integer> byDefault = new LinkedHashMap<>();
         Map<String, Integer> byChosen = new LinkedHashMap<>();
         for (ResultsCsv.Row r : ResultsCsv.read(csv)) {
-            String run = r.field(0) + "," + r.field(1) + "," + r.field(2) + "," + r.field(6);
-            if (r.field(5).equals(DEFAULT)) {
+            String run = r.get(Column.MAP) + "," + r.get(Column.PLACEMENT) + "," + r.get(Column.RATIO) + "," + r.get(Column.SEED);
+            if (r.strategy().equals(DEFAULT)) {
                 byDefault.put(run, r.arrived());
-            } else if (r.field(5).equals(chosen)) {
+            } else if (r.strategy().equals(chosen)) {
                 byChosen.put(run, r.arrived());
             }
         }

@@ -14,6 +14,7 @@ import java.util.LinkedHashMap;
 import java.util.LinkedHashSet;
 import java.util.List;
 import java.util.Map;
+import java.util.Objects;
 import java.util.Optional;
 import java.util.Set;
 import org.areaprotection.Params;
@@ -66,7 +67,7 @@ class CommittedResultsTest {
         // Group the committed rows by combination, in file order.
         Map<String, List<ResultsCsv.Row>> byCombination = new LinkedHashMap<>();
         for (ResultsCsv.Row r : committed) {
-            byCombination.computeIfAbsent(combination(r.fields()), k -> new ArrayList<>()).add(r);
+            byCombination.computeIfAbsent(combination(r), k -> new ArrayList<>()).add(r);
         }
         assertEquals((long) scenario.cells().size() * scenario.strategies().size(), byCombination.size(),
                 csv + ": combinations of map, placement, ratio and strategy");
@@ -77,7 +78,7 @@ class CommittedResultsTest {
         for (List<ResultsCsv.Row> rows : byCombination.values()) {
             long seed = seeds[index++ % seeds.length];
             for (ResultsCsv.Row r : rows) {
-                if (Long.parseLong(r.field(6)) == seed) {
+                if (r.number(Column.SEED) == seed) {
                     sample.add(r);
                 }
             }
@@ -85,7 +86,7 @@ class CommittedResultsTest {
         assertFalse(sample.isEmpty(), csv + ": empty sample");
         Set<String> covered = new LinkedHashSet<>();
         for (ResultsCsv.Row r : sample) {
-            covered.add(combination(r.fields()));
+            covered.add(combination(r));
         }
         assertEquals(byCombination.keySet(), covered, csv + ": the sample misses combinations");
         assertEquals(byCombination.size(), sample.size(),
@@ -103,7 +104,6 @@ class CommittedResultsTest {
             rerun.put(r.key(), r);
         }
 
-        String[] header = ResultsCsv.HEADER.split(",", -1);
         List<String> problems = new ArrayList<>();
         for (ResultsCsv.Row want : sample) {
             ResultsCsv.Row got = rerun.get(want.key());
@@ -111,14 +111,17 @@ class CommittedResultsTest {
                 problems.add(want.key() + ": no row in the rerun");
                 continue;
             }
-            for (int i = 0; i < header.length; i++) {
-                if (i == ResultsCsv.ALLOCATION_MS || i == ResultsCsv.SIMULATION_MS) {
+            for (Column c : Column.values()) {
+                if (c.role() == Column.Role.TIMING) {
                     continue;
                 }
-                if (!want.field(i).equals(got.field(i))) {
-                    problems.add(want.key() + ": " + header[i] + " " + difference(want.field(i), got.field(i)));
+                if (!Objects.equals(want.get(c), got.get(c))) {
+                    problems.add(want.key() + ": " + c.header() + " " + difference(want.get(c), got.get(c)));
                     break;
                 }
+            }
+            if (!want.text().equals(got.text())) {
+                problems.add(want.key() + ": the line differs");
             }
         }
         if (!problems.isEmpty()) {
@@ -128,8 +131,8 @@ class CommittedResultsTest {
     }
 
     /** map, placement, ratio, strategy: what every seed of a combination shares. */
-    private static String combination(String[] f) {
-        return f[0] + "," + f[1] + "," + f[2] + "," + f[5];
+    private static String combination(ResultsCsv.Row r) {
+        return r.get(Column.MAP) + "," + r.get(Column.PLACEMENT) + "," + r.get(Column.RATIO) + "," + r.strategy();
     }
 
     /** "committed X, rerun Y", long texts (arrival_steps) cut around their first differing character. */

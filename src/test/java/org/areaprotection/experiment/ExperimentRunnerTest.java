@@ -45,7 +45,7 @@ class ExperimentRunnerTest {
     private static List<String> rows(Path dir) {
         List<String> out = new ArrayList<>();
         for (ResultsCsv.Row r : ResultsCsv.read(dir.resolve(ExperimentRunner.RUNS_FILE))) {
-            out.add(r.withoutTimings());
+            out.add(r.text());
         }
         return out;
     }
@@ -75,6 +75,7 @@ class ExperimentRunnerTest {
         }
         partial.append(lines.get(6), 0, lines.get(6).length() / 2);
         Files.writeString(killed.resolve("runs.csv"), partial, StandardCharsets.UTF_8);
+        Files.copy(dir.resolve("full").resolve(ExperimentRunner.BATCH_FILE), killed.resolve(ExperimentRunner.BATCH_FILE));
         assertThrows(InputException.class,
                 () -> ExperimentRunner.run(jobs(), killed, new ExperimentRunner.Options(2, false, 1, 1), null),
                 "an existing file is not overwritten without --resume");
@@ -96,16 +97,18 @@ class ExperimentRunnerTest {
         assertEquals(6, a.jobs());
         assertEquals(6, b.jobs());
         assertTrue(rows(dir.resolve("s1")).stream().noneMatch(rows(dir.resolve("s2"))::contains));
-        assertEquals(12, ExperimentRunner.merge(List.of(dir.resolve("s2"), dir.resolve("s1")), dir.resolve("merged")));
+        assertEquals(12, ExperimentRunner.merge(List.of(dir.resolve("s2"), dir.resolve("s1")), dir.resolve("merged"), false).rows());
         assertEquals(rows(dir.resolve("all")), rows(dir.resolve("merged")));
+        assertEquals(Files.readString(dir.resolve("all").resolve("runs.csv")), Files.readString(dir.resolve("merged").resolve("runs.csv")),
+                "merged shards equal the unsharded file byte for byte");
+        assertEquals(Files.readString(dir.resolve("all").resolve(ExperimentRunner.BATCH_FILE)),
+                Files.readString(dir.resolve("merged").resolve(ExperimentRunner.BATCH_FILE)), "and so does the batch record");
     }
 
     @Test
     void rowsAreSortedCanonically() {
-        String[] a = "m,p,1:2,100,50,greedy,2,150,1,0,0,1.0,1.0,".split(",", -1);
-        String[] b = "m,p,1:10,100,10,greedy,1,150,1,0,0,1.0,1.0,".split(",", -1);
-        ResultsCsv.Row ra = new ResultsCsv.Row("a", a, "");
-        ResultsCsv.Row rb = new ResultsCsv.Row("b", b, "");
+        ResultsCsv.Row ra = RowsForTests.row("m", "p", "1:2", 100, 50, "greedy", 2, 150, 1, "");
+        ResultsCsv.Row rb = RowsForTests.row("m", "p", "1:10", 100, 10, "greedy", 1, 150, 1, "");
         assertTrue(ResultsCsv.ORDER.compare(ra, rb) < 0, "1:2 comes before 1:10");
     }
 }

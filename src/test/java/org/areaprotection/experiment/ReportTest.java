@@ -11,9 +11,7 @@ import org.junit.jupiter.api.Test;
 /** Tables, figures and findings from hand-made rows with known statistics. */
 class ReportTest {
     private static ResultsCsv.Row row(String map, String placement, String ratio, String strategy, long seed, int arrived, String arrivals) {
-        String text = map + "," + placement + "," + ratio + ",100,100," + strategy + "," + seed + ",150," + arrived + ",0,0,1.000,2.000," + arrivals;
-        String[] f = text.split(",", -1);
-        return new ResultsCsv.Row(String.join(",", java.util.Arrays.copyOf(f, 8)), f, text);
+        return RowsForTests.row(map, placement, ratio, 100, 100, strategy, seed, 150, arrived, arrivals);
     }
 
     @Test
