@@ -1,5 +1,6 @@
 package org.areaprotection;
 
+import java.util.Collection;
 import java.util.Collections;
 import java.util.Map;
 import java.util.Objects;
@@ -8,10 +9,10 @@ import java.util.TreeMap;
 import java.util.TreeSet;
 
 /**
- * Named numeric and textual parameters of a run ({@code bottleneck.radius=8}, {@code move.repairAfter=3}).
- * Immutable. Keys are read through typed getters with a default; {@link #requireKnown} rejects keys that
- * no component declared, so that a typo in {@code --param} is an error instead of a silently ignored
- * setting.
+ * Named parameters of a run as typed ({@code bottleneck.radius=8}, {@code move.repairAfter=3}). Immutable.
+ * Values are read through their {@link Parameter} declarations, which own type, default and range;
+ * {@link #check} rejects keys that no component declared and bad values, so that a typo in
+ * {@code --param} is an error instead of a silently ignored setting.
  */
 public final class Params {
     private static final Params EMPTY = new Params(Map.of());
@@ -60,81 +61,54 @@ public final class Params {
         return values.isEmpty();
     }
 
-    public String getString(String key, String def) {
-        return values.getOrDefault(key, def);
+    /**
+     * Checks every key against the declarations: each must be declared and its value valid, whatever
+     * component reads it, so a typo or a bad value for a parameter the run does not use is an error too.
+     * A key that was renamed gets a message naming its new key.
+     *
+     * @throws InputException naming the first unknown key or bad value
+     */
+    public void check(Collection<Parameter> declared) {
+        Map<String, Parameter> byKey = new TreeMap<>();
+        for (Parameter d : declared) {
+            byKey.put(d.key(), d);
+        }
+        for (Map.Entry<String, String> e : values.entrySet()) {
+            Parameter d = byKey.get(e.getKey());
+            if (d == null) {
+                throw new InputException(unknown(e.getKey(), declared));
+            }
+            d.check(e.getValue());
+        }
     }
 
-    public int getInt(String key, int def) {
-        String v = values.get(key);
-        if (v == null) {
-            return def;
-        }
-        try {
-            return Integer.parseInt(v);
-        } catch (NumberFormatException e) {
-            throw new InputException("parameter " + key + "=" + v + ": not an integer");
-        }
-    }
-
-    public int getInt(String key, int def, int min, int max) {
-        int v = getInt(key, def);
-        if (v < min || v > max) {
-            throw new InputException("parameter " + key + "=" + v + ": must be in " + min + ".." + max);
-        }
-        return v;
-    }
-
-    public long getLong(String key, long def, long min, long max) {
-        String v = values.get(key);
-        long n;
-        if (v == null) {
-            n = def;
-        } else {
-            try {
-                n = Long.parseLong(v);
-            } catch (NumberFormatException e) {
-                throw new InputException("parameter " + key + "=" + v + ": not an integer");
+    /** The message for a key no component declares: renamed, or unknown with the known keys. */
+    public static String unknown(String key, Collection<Parameter> declared) {
+        for (Parameter d : declared) {
+            if (key.equals(d.formerKey())) {
+                return "parameter " + key + " is now called " + d.key() + " (one key style: owner.camelCase)";
             }
         }
-        if (n < min || n > max) {
-            throw new InputException("parameter " + key + "=" + n + ": must be in " + min + ".." + max);
-        }
-        return n;
-    }
-
-    public double getDouble(String key, double def) {
-        String v = values.get(key);
-        if (v == null) {
-            return def;
-        }
-        try {
-            return Double.parseDouble(v);
-        } catch (NumberFormatException e) {
-            throw new InputException("parameter " + key + "=" + v + ": not a number");
-        }
-    }
-
-    public boolean getBoolean(String key, boolean def) {
-        String v = values.get(key);
-        if (v == null) {
-            return def;
-        }
-        if (v.equalsIgnoreCase("true")) {
-            return true;
-        }
-        if (v.equalsIgnoreCase("false")) {
-            return false;
-        }
-        throw new InputException("parameter " + key + "=" + v + ": expected true or false");
-    }
-
-    /** Throws for the first key that is not in {@code known}, listing the known ones. */
-    public void requireKnown(Set<String> known) {
-        for (String key : values.keySet()) {
-            if (!known.contains(key)) {
-                throw new InputException("unknown parameter " + key + " (known: " + String.join(", ", new TreeSet<>(known)) + ")");
+        Set<String> known = new TreeSet<>();
+        Set<String> sameOwner = new TreeSet<>();
+        int dot = key.indexOf('.');
+        for (Parameter d : declared) {
+            known.add(d.key());
+            if (dot > 0 && d.owner().equals(key.substring(0, dot))) {
+                sameOwner.add(d.key());
             }
         }
+        return "unknown parameter " + shown(key) + (sameOwner.isEmpty() ? " (known: " + String.join(", ", known) + ")"
+                : " for " + key.substring(0, dot) + " (known: " + String.join(", ", sameOwner) + ")");
+    }
+
+    private static String shown(String s) {
+        StringBuilder sb = new StringBuilder();
+        String t = s.length() > 60 ? s.substring(0, 60) + "..." : s;
+        for (char c : t.toCharArray()) {
+            sb.append(c < 0x20 || c == 0x7f ? '?' : c);
+        }
+        return sb.toString();
     }
 
     @Override

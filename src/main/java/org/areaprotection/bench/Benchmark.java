@@ -13,6 +13,7 @@ import org.areaprotection.Params;
 import org.areaprotection.grid.DistanceFields;
 import org.areaprotection.grid.GridMap;
 import org.areaprotection.grid.Rect;
+import org.areaprotection.move.MoverParameters;
 import org.areaprotection.sim.Instance;
 import org.areaprotection.sim.InstanceGenerator;
 import org.areaprotection.sim.Placement;
@@ -222,7 +223,7 @@ public final class Benchmark {
             out.println("Tiled again with `move.lazyExact=true`: the exact distance, computed lazily, instead of the team"
                     + " field and Manhattan distance (the runs' moves then equal those with a BFS field per goal).");
             out.println();
-            moverTable(big, heap, true, Params.of(java.util.Map.of(Simulation.LAZY_EXACT, "true")), crowdSizes);
+            moverTable(big, heap, true, Params.of(java.util.Map.of(MoverParameters.LAZY_EXACT.key(), "true")), crowdSizes);
         }
         out.println("One crowd: all agents in one square, targets in one square beside it, defenders sent to random"
                 + " targets (the `random` strategy); squares and trips grow with the square root of the crowd."
@@ -293,7 +294,7 @@ public final class Benchmark {
     private static String heuristicName(Instance inst, Params params) {
         // defenders' goals are attackers' targets in both layouts, so the distinct goals are the attackers'
         return org.areaprotection.move.LraStarMover.usesFullFields(inst.map(), inst.attackers())
-                ? "BFS field per goal" : params.getBoolean(Simulation.LAZY_EXACT, false) ? "exact, computed lazily" : "team field + Manhattan";
+                ? "BFS field per goal" : MoverParameters.LAZY_EXACT.booleanValue(params) ? "exact, computed lazily" : "team field + Manhattan";
     }
 
     /**

@@ -2,10 +2,9 @@ package org.areaprotection.cli;
 
 import java.io.PrintStream;
 import java.nio.file.Path;
-import java.util.HashSet;
 import java.util.List;
-import java.util.Set;
 import org.areaprotection.InputException;
+import org.areaprotection.Parameter;
 import org.areaprotection.Params;
 import org.areaprotection.grid.GridMap;
 import org.areaprotection.grid.Rect;
@@ -54,7 +53,8 @@ final class RunCommand implements Command {
                   --steps T              number of steps (default 150)
                   --seed S               seed of the instance, the strategy and the movers (default 1)
                   --strategy NAME        %s (default %s)
-                  --param KEY=VALUE      a parameter, repeatable; %s
+                  --param KEY=VALUE      a parameter, repeatable (listed below); an unknown key or a bad
+                                         value, even for a parameter the strategy does not read, is an error
                   --plan-out FILE        write the whole run as a plan file (SPEC section 8), and the
                                          strategy's bottlenecks or cut cells as FILE.groups
                   --verbose              also print timings: allocation and the simulation itself
@@ -64,19 +64,18 @@ final class RunCommand implements Command {
                 the areas and --steps; --seed defaults to the scenario's first seed, and its param lines
                 apply under any --param:
                   run --scenario FILE [--map-name NAME] [--placement P] [--ratio D:A] [--seed S] ...
-                """.formatted(String.join(", ", Strategies.names()), Strategies.defaultName(), paramHelp())
-                + ScenarioFlags.help(false) + InstanceFlags.HELP + Watching.HELP;
+                """.formatted(String.join(", ", Strategies.names()), Strategies.defaultName())
+                + ScenarioFlags.help(false) + InstanceFlags.HELP + Watching.HELP + paramHelp();
     }
 
-    private static String paramHelp() {
-        Set<String> keys = knownParams();
-        return "known: " + String.join(", ", new java.util.TreeSet<>(keys));
-    }
-
-    static Set<String> knownParams() {
-        Set<String> keys = new HashSet<>(Strategies.allParameters());
-        keys.addAll(Simulation.parameters());
-        return keys;
+    /** The parameters' lines of --help, from their declarations. */
+    static String paramHelp() {
+        StringBuilder sb = new StringBuilder("\nparameters (--param KEY=VALUE; a scenario's param.KEY lines), by owner:\n");
+        for (Parameter p : Strategies.runParameters()) {
+            sb.append(String.format(java.util.Locale.ROOT, "  %-27s %s, default %s%n", p.key(), p.rangeText(), p.defaultText()));
+            sb.append("      ").append(p.help()).append('\n');
+        }
+        return sb.toString();
     }
 
     @Override
@@ -158,7 +157,7 @@ final class RunCommand implements Command {
         for (String kv : args.all("--param")) {
             p = p.with(kv);
         }
-        p.requireKnown(knownParams());
+        p.check(Strategies.runParameters());
         return p;
     }
 

@@ -16,7 +16,7 @@ import org.areaprotection.InputException;
 import org.areaprotection.Params;
 import org.areaprotection.scenario.Cell;
 import org.areaprotection.scenario.Scenario;
-import org.areaprotection.sim.Simulation;
+import org.areaprotection.move.MoverParameters;
 import org.areaprotection.strategy.Strategies;
 
 /**
@@ -160,8 +160,13 @@ public final class Tuning {
         if (e == null) {
             throw new InputException("unknown strategy '" + strategy + "' (known: " + String.join(", ", Strategies.names()) + ")");
         }
-        Set<String> keys = new TreeSet<>(e.parameters());
-        keys.addAll(Simulation.parameters());
+        Set<String> keys = new TreeSet<>();
+        for (org.areaprotection.Parameter p : e.parameters()) {
+            keys.add(p.key());
+        }
+        for (org.areaprotection.Parameter p : MoverParameters.ALL) {
+            keys.add(p.key());
+        }
         return keys;
     }
 

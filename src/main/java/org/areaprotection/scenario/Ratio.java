@@ -50,7 +50,11 @@ public record Ratio(int defenders, int attackers) {
             throw new IllegalArgumentException("ratio " + this + " gives " + product + "/" + attackers
                     + " defenders for " + attackerCount + " attackers, not a whole number");
         }
-        return (int) (product / attackers);
+        long n = product / attackers;
+        if (n > Integer.MAX_VALUE) {
+            throw new IllegalArgumentException("ratio " + this + " gives " + n + " defenders for " + attackerCount + " attackers");
+        }
+        return (int) n;
     }
 
     /** True when {@link #defendersFor} gives a whole number. */

@@ -10,11 +10,11 @@ import java.util.Set;
 import java.util.TreeSet;
 import java.util.regex.Pattern;
 import org.areaprotection.InputException;
+import org.areaprotection.Parameter;
 import org.areaprotection.Params;
 import org.areaprotection.grid.GridMap;
 import org.areaprotection.grid.Rect;
 import org.areaprotection.sim.Placement;
-import org.areaprotection.sim.Simulation;
 import org.areaprotection.strategy.Strategies;
 
 /**
@@ -37,6 +37,8 @@ final class ScenarioParser {
             + "sweep.PLACEMENT.distances|attackers|defenders|targets, param.KEY";
     /** Upper bound on the seeds or distances one line may expand to. */
     private static final int MAX_LIST = 1_000_000;
+    /** Most defenders a ratio may give: a count that fits an int (the map check comes later, per cell). */
+    private static final long MAX_AGENTS = Integer.MAX_VALUE;
 
     /** One {@code key = value} line. */
     private record Line(int number, String key, String value, int valueColumn) {
@@ -364,6 +366,11 @@ final class ScenarioParser {
             if (!r.divides(attackers)) {
                 throw at(l, t.column(), "ratio " + r + " does not give a whole number of defenders for " + attackers + " attackers");
             }
+            long defenders = (long) attackers * r.defenders() / r.attackers();
+            if (defenders > MAX_AGENTS) {
+                throw at(l, t.column(), "ratio " + r + " gives " + defenders + " defenders for " + attackers
+                        + " attackers, more than " + MAX_AGENTS);
+            }
             if (out.contains(r)) {
                 throw at(l, t.column(), "ratio " + r + " listed twice");
             }
@@ -374,16 +381,24 @@ final class ScenarioParser {
 
     private Params params() {
         Map<String, String> values = new LinkedHashMap<>();
-        Set<String> known = new TreeSet<>(Strategies.allParameters());
-        known.addAll(Simulation.parameters());
+        Map<String, Parameter> known = new LinkedHashMap<>();
+        for (Parameter p : Strategies.runParameters()) {
+            known.put(p.key(), p);
+        }
         for (Line l : lines.values()) {
             if (l.key().startsWith("param.")) {
                 String key = l.key().substring(6);
-                if (!known.contains(key)) {
-                    throw at(l, 7, "unknown parameter '" + key + "' (known: " + String.join(", ", known) + ")");
+                Parameter p = known.get(key);
+                if (p == null) {
+                    throw at(l, 7, Params.unknown(key, known.values()));
                 }
                 if (l.value().isEmpty()) {
                     throw at(l, l.valueColumn(), "parameter '" + key + "' needs a value");
+                }
+                try {
+                    p.check(l.value()); // every value, whether or not the strategies run read it
+                } catch (InputException e) {
+                    throw at(l, l.valueColumn(), e.getMessage());
                 }
                 values.put(key, l.value());
             }

@@ -3,16 +3,17 @@ package org.areaprotection.sim;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Objects;
-import java.util.Set;
 import java.util.SplittableRandom;
 import org.areaprotection.Params;
 import org.areaprotection.grid.DistanceFields;
 import org.areaprotection.grid.GridMap;
 import org.areaprotection.move.LraStarMover;
+import org.areaprotection.move.MoverParameters;
 import org.areaprotection.move.Team;
 import org.areaprotection.strategy.Allocation;
 import org.areaprotection.strategy.DefenderView;
 import org.areaprotection.strategy.Observation;
+import org.areaprotection.strategy.Strategies;
 import org.areaprotection.strategy.Strategy;
 
 /**
@@ -31,23 +32,6 @@ import org.areaprotection.strategy.Strategy;
  * }</pre>
  */
 public final class Simulation {
-    /** Parameter: phases an agent waits before a local repair. */
-    public static final String REPAIR_AFTER = "move.repairAfter";
-    public static final int DEFAULT_REPAIR_AFTER = 3;
-    /** Parameter: whether agents plan around team-mates standing on their goals (true), or through them as SPEC §4 literally says. */
-    public static final String AVOID_SETTLED = "move.avoidSettled";
-    /**
-     * Parameter: distinct goals times map cells up to which the mover keeps a BFS distance field per goal
-     * (default 2^26); above it A* uses the team field and Manhattan distance, or with
-     * {@link #LAZY_EXACT} the exact distances computed lazily.
-     */
-    public static final String FIELD_BUDGET = "move.fieldBudget";
-    /**
-     * Parameter: whether runs above the field budget still use the exact distance, computed lazily
-     * (default false). With it, results equal those with a field per goal whatever the budget.
-     */
-    public static final String LAZY_EXACT = "move.lazyExact";
-
     private final Instance instance;
     private final Strategy strategy;
     private final long seed;
@@ -60,13 +44,15 @@ public final class Simulation {
         this.seed = seed;
     }
 
-    /** The parameter keys the simulation itself reads. */
-    public static Set<String> parameters() {
-        return Set.of(REPAIR_AFTER, AVOID_SETTLED, FIELD_BUDGET, LAZY_EXACT);
-    }
-
+    /**
+     * The run's parameters: the mover's ({@link MoverParameters}) and maybe the strategy's (the same
+     * parameters may be given to {@link org.areaprotection.strategy.Strategies#create}).
+     *
+     * @throws org.areaprotection.InputException for a key no component declares or a bad value, before any work
+     */
     public Simulation params(Params p) {
-        this.params = Objects.requireNonNull(p, "params");
+        Objects.requireNonNull(p, "params").check(Strategies.runParameters());
+        this.params = p;
         return this;
     }
 
@@ -82,7 +68,6 @@ public final class Simulation {
         int n = instance.defenders();
         int agents = m + n;
         int steps = instance.steps();
-        int repairAfter = params.getInt(REPAIR_AFTER, DEFAULT_REPAIR_AFTER, 1, 1_000_000);
 
         SplittableRandom root = new SplittableRandom(seed);
         SplittableRandom strategyRng = root.split();
@@ -103,9 +88,10 @@ public final class Simulation {
         for (int d = 0; d < n; d++) {
             goals[m + d] = allocation.goal(d);
         }
-        LraStarMover mover = new LraStarMover(map, m, instance.starts(), goals, repairAfter,
-                params.getBoolean(AVOID_SETTLED, true), params.getLong(FIELD_BUDGET, LraStarMover.EXACT_FIELD_BUDGET, 0, Long.MAX_VALUE),
-                params.getBoolean(LAZY_EXACT, false), moveRng);
+        // the mover's settings, read in this one place
+        LraStarMover mover = new LraStarMover(map, m, instance.starts(), goals, MoverParameters.REPAIR_AFTER.intValue(params),
+                MoverParameters.AVOID_SETTLED.booleanValue(params), MoverParameters.FIELD_BUDGET.longValue(params),
+                MoverParameters.LAZY_EXACT.booleanValue(params), moveRng);
         Trajectory trajectory = recording ? new Trajectory(m, agents, 2 * steps + 1) : null;
         RunValidator validator = new RunValidator(instance);
         List<String> problems = new ArrayList<>();

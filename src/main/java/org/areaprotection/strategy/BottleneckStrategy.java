@@ -3,9 +3,7 @@ package org.areaprotection.strategy;
 import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
-import java.util.Set;
 import java.util.SplittableRandom;
-import org.areaprotection.Params;
 import org.areaprotection.grid.DistanceFields;
 import org.areaprotection.grid.GridMap;
 
@@ -49,37 +47,22 @@ import org.areaprotection.grid.GridMap;
  */
 final class BottleneckStrategy implements Strategy {
     static final String NAME = "bottleneck";
-    static final String RADIUS = "bottleneck.radius";
-    static final String BORDER_BLOCKED = "bottleneck.borderBlocked";
-    static final String STOP_AT_FIRST_MISS = "bottleneck.stopAtFirstMiss";
-    static final String REJECT_FALSE = "bottleneck.rejectFalse";
-    static final int DEFAULT_RADIUS = 15;
-    static final int MAX_RADIUS = 100;
+    private static final String RADIUS = StrategySettings.Bottleneck.RADIUS.key();
+    private static final String BORDER_BLOCKED = StrategySettings.Bottleneck.BORDER_BLOCKED.key();
+    private static final String STOP_AT_FIRST_MISS = StrategySettings.Bottleneck.STOP_AT_FIRST_MISS.key();
+    private static final String REJECT_FALSE = StrategySettings.Bottleneck.REJECT_FALSE.key();
 
     private final int radius;
     private final boolean borderBlocked;
     private final boolean stopAtFirstMiss;
     private final boolean rejectFalse;
 
-    BottleneckStrategy(int radius, boolean borderBlocked, boolean stopAtFirstMiss, boolean rejectFalse) {
-        if (radius < 1 || radius > MAX_RADIUS) {
-            throw new IllegalArgumentException("radius must be in 1.." + MAX_RADIUS + ", got " + radius);
-        }
-        this.radius = radius;
-        this.borderBlocked = borderBlocked;
-        this.stopAtFirstMiss = stopAtFirstMiss;
-        this.rejectFalse = rejectFalse;
-    }
-
-    /** The parameter keys read by {@link #fromParams}. */
-    static Set<String> parameters() {
-        return Set.of(RADIUS, BORDER_BLOCKED, STOP_AT_FIRST_MISS, REJECT_FALSE);
-    }
-
-    /** @throws org.areaprotection.InputException for a value of the wrong type or range */
-    static BottleneckStrategy fromParams(Params p) {
-        return new BottleneckStrategy(p.getInt(RADIUS, DEFAULT_RADIUS, 1, MAX_RADIUS), p.getBoolean(BORDER_BLOCKED, true),
-                p.getBoolean(STOP_AT_FIRST_MISS, false), p.getBoolean(REJECT_FALSE, true));
+    /** A strategy with these settings (their ranges are checked by the record). */
+    BottleneckStrategy(StrategySettings.Bottleneck settings) {
+        this.radius = settings.radius();
+        this.borderBlocked = settings.borderBlocked();
+        this.stopAtFirstMiss = settings.stopAtFirstMiss();
+        this.rejectFalse = settings.rejectFalse();
     }
 
     @Override

@@ -1,7 +1,6 @@
 package org.areaprotection.strategy;
 
 import java.util.SplittableRandom;
-import org.areaprotection.Params;
 
 /**
  * Race-aware minimum cut (beyond the paper): the defenders hold a minimum vertex cut between the
@@ -11,7 +10,7 @@ import org.areaprotection.Params;
  * <p>Race rule at t = 0: in every step the attackers move first, so a defender at distance dD stands
  * on a cell after the defenders' phase of step dD and the nearest attacker, at distance dA, after the
  * attackers' phase of step dA; the cell can be held iff {@code dD + margin < dA}
- * ({@value #RACE_MARGIN}, default {@value #DEFAULT_RACE_MARGIN}; negative values accept cells the
+ * ({@code min-cut.raceMargin}, default 0, {@link StrategySettings.MinCut}; negative values accept cells the
  * defenders reach up to -margin steps late). Among the cheapest cuts the planner takes the narrowest
  * cells, then the cut nearest the targets. When sealing every target needs more cells than there are
  * defenders, it seals as many targets as it can (grown target by target, nearest the defenders first)
@@ -26,17 +25,11 @@ import org.areaprotection.Params;
  */
 final class MinCutStrategy implements Strategy {
     static final String NAME = "min-cut";
-    static final String RACE_MARGIN = "min-cut.race-margin";
-    static final int DEFAULT_RACE_MARGIN = 0;
 
     private final int margin;
 
     MinCutStrategy(int margin) {
         this.margin = margin;
-    }
-
-    static MinCutStrategy from(Params p) {
-        return new MinCutStrategy(p.getInt(RACE_MARGIN, DEFAULT_RACE_MARGIN, -100_000, 100_000));
     }
 
     @Override

@@ -4,7 +4,6 @@ import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
 import java.util.SplittableRandom;
-import org.areaprotection.Params;
 import org.areaprotection.grid.GridMap;
 
 /**
@@ -13,19 +12,19 @@ import org.areaprotection.grid.GridMap;
  *
  * <p>Before every defenders' phase it watches the attackers' moves and, for every attacker and target,
  * counts the moves that did not bring the attacker closer to that target (on a grid every move changes
- * the distance by exactly one). An attacker's likely targets are those within {@value #SLACK} (default
- * {@value #DEFAULT_SLACK}) such moves of its most consistent one. It plans again
+ * the distance by exactly one). An attacker's likely targets are those within {@code multi-stage.slack} (default
+ * 2) such moves of its most consistent one. It plans again
  * <ul>
- * <li>every {@value #EVERY} steps (default {@value #DEFAULT_EVERY}; 0: only on events),</li>
+ * <li>every {@code multi-stage.every} steps (default 10; 0: only on events),</li>
  * <li>when an attacker is inside the sealed area (the cut was bypassed) or stands on a cut cell,</li>
- * <li>when a defender bound for a cut cell has not moved for {@value #STUCK} steps (default
- *     {@value #DEFAULT_STUCK}; then twice as long before it counts again, until it moves), or an
+ * <li>when a defender bound for a cut cell has not moved for {@code multi-stage.stuck} steps (default
+ *     3; then twice as long before it counts again, until it moves), or an
  *     attacker has taken the target a defender was heading for.</li>
  * </ul>
  * A new plan is the min-cut plan from the current cells: the attackers not standing on a target are the
  * sources (one on a target is taken to have arrived), the sinks are the free targets some attacker
  * likely aims at, and the race rule gives the defenders their one-phase head start
- * ({@code dD - 1 + margin < dA}, {@value #RACE_MARGIN}, default {@value #DEFAULT_RACE_MARGIN}). Defenders whose goal
+ * ({@code dD - 1 + margin < dA}, {@code multi-stage.raceMargin}, default 0; all four in {@link StrategySettings.MultiStage}). Defenders whose goal
  * is still a cell of the new plan keep it, so a sealed door stays sealed.
  *
  * <p>Deterministic (the generator is not used), so a run stays a pure function of instance, parameters
@@ -33,14 +32,6 @@ import org.areaprotection.grid.GridMap;
  */
 final class MultiStageStrategy implements Strategy {
     static final String NAME = "multi-stage";
-    static final String EVERY = "multi-stage.every";
-    static final int DEFAULT_EVERY = 10;
-    static final String STUCK = "multi-stage.stuck";
-    static final int DEFAULT_STUCK = 3;
-    static final String SLACK = "multi-stage.slack";
-    static final int DEFAULT_SLACK = 2;
-    static final String RACE_MARGIN = "multi-stage.race-margin";
-    static final int DEFAULT_RACE_MARGIN = 0;
 
     private final int every;
     private final int stuck;
@@ -60,19 +51,12 @@ final class MultiStageStrategy implements Strategy {
     private int plans;
     private List<String> lastNotes = List.of();
 
-    MultiStageStrategy(int every, int stuck, int slack, int margin) {
-        if (every < 0 || stuck < 1 || slack < 0) {
-            throw new IllegalArgumentException("every >= 0, stuck >= 1, slack >= 0 expected, got " + every + ", " + stuck + ", " + slack);
-        }
-        this.every = every;
-        this.stuck = stuck;
-        this.slack = slack;
-        this.margin = margin;
-    }
-
-    static MultiStageStrategy from(Params p) {
-        return new MultiStageStrategy(p.getInt(EVERY, DEFAULT_EVERY, 0, 1_000_000), p.getInt(STUCK, DEFAULT_STUCK, 1, 1_000_000),
-                p.getInt(SLACK, DEFAULT_SLACK, 0, 1_000_000), p.getInt(RACE_MARGIN, DEFAULT_RACE_MARGIN, -100_000, 100_000));
+    /** A strategy with these settings (their ranges are checked by the record). */
+    MultiStageStrategy(StrategySettings.MultiStage settings) {
+        this.every = settings.every();
+        this.stuck = settings.stuck();
+        this.slack = settings.slack();
+        this.margin = settings.raceMargin();
     }
 
     @Override

@@ -1,42 +1,48 @@
 package org.areaprotection.strategy;
 
+import java.util.ArrayList;
 import java.util.Collections;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
 import java.util.Objects;
-import java.util.Set;
-import java.util.TreeSet;
 import java.util.function.Function;
 import org.areaprotection.InputException;
+import org.areaprotection.Parameter;
 import org.areaprotection.Params;
+import org.areaprotection.move.MoverParameters;
 
 /**
- * The registry of strategies by name, used by {@code run}, the experiment runner and library users.
- * {@link #create} makes a fresh instance per run from the parameters; each strategy declares the
- * parameter keys it reads so that a misspelt key is an error.
+ * The registry of strategies by name, used by {@code run}, the experiment runner and library users, and
+ * the catalogue of every run parameter ({@link #runParameters}: the mover's and each strategy's
+ * declarations). {@link #create} makes a fresh instance per run from the parameters; a key no component
+ * declares, or a bad value for any declared key, is an error.
  */
 public final class Strategies {
-    /** A registered strategy: its name, the parameter keys it reads, and a factory. */
-    public record Entry(String name, String summary, Set<String> parameters, Function<Params, Strategy> factory) {
+    /** A registered strategy: its name, the parameters it declares, and a factory. */
+    public record Entry(String name, List<Parameter> parameters, Function<Params, Strategy> factory) {
+        public Entry {
+            Objects.requireNonNull(name, "name");
+            parameters = List.copyOf(parameters);
+            for (Parameter p : parameters) {
+                if (!p.owner().equals(name)) {
+                    throw new IllegalArgumentException(p.key() + " is not a parameter of " + name);
+                }
+            }
+        }
     }
 
     private static final Map<String, Entry> ENTRIES = new LinkedHashMap<>();
 
     static {
-        register(new Entry(RandomStrategy.NAME, "each defender takes a distinct random target",
-                Set.of(), p -> new RandomStrategy()));
-        register(new Entry(GreedyStrategy.NAME, "each defender in turn takes the nearest free target",
-                Set.of(), p -> new GreedyStrategy()));
-        register(new Entry(StrictGreedyStrategy.NAME, "the closest (defender, target) pair first, repeatedly",
-                Set.of(), p -> new StrictGreedyStrategy()));
-        register(new Entry(BottleneckStrategy.NAME, "close the gaps the attackers' estimated paths crowd through (SIM)",
-                BottleneckStrategy.parameters(), BottleneckStrategy::fromParams));
-        register(new Entry(MinCutStrategy.NAME, "defenders hold a minimum vertex cut they can man before the attackers arrive",
-                Set.of(MinCutStrategy.RACE_MARGIN), MinCutStrategy::from));
-        register(new Entry(MultiStageStrategy.NAME, "min-cut, planned again during the run from the attackers' moves",
-                Set.of(MultiStageStrategy.EVERY, MultiStageStrategy.STUCK, MultiStageStrategy.SLACK,
-                        MultiStageStrategy.RACE_MARGIN), MultiStageStrategy::from));
+        register(new Entry(RandomStrategy.NAME, List.of(), p -> new RandomStrategy()));
+        register(new Entry(GreedyStrategy.NAME, List.of(), p -> new GreedyStrategy()));
+        register(new Entry(StrictGreedyStrategy.NAME, List.of(), p -> new StrictGreedyStrategy()));
+        register(new Entry(BottleneckStrategy.NAME, StrategySettings.Bottleneck.PARAMETERS,
+                p -> create(StrategySettings.Bottleneck.from(p))));
+        register(new Entry(MinCutStrategy.NAME, StrategySettings.MinCut.PARAMETERS, p -> create(StrategySettings.MinCut.from(p))));
+        register(new Entry(MultiStageStrategy.NAME, StrategySettings.MultiStage.PARAMETERS,
+                p -> create(StrategySettings.MultiStage.from(p))));
     }
 
     private Strategies() {
@@ -63,10 +69,10 @@ public final class Strategies {
     /**
      * A new strategy for one run.
      *
-     * @param params all run parameters; keys starting with {@code name + "."} belong to this strategy
-     *               and must be among those it declares
-     * @throws InputException for an unknown name, an undeclared key with this strategy's prefix, or a
-     *                        parameter value of the wrong type or range
+     * @param params the run's parameters (its strategy's, the mover's, maybe other strategies'); every key
+     *               must be declared ({@link #runParameters}) and every value valid, whether or not this
+     *               strategy reads it
+     * @throws InputException for an unknown name, an undeclared key or a bad value
      */
     public static Strategy create(String name, Params params) {
         Objects.requireNonNull(name, "name");
@@ -75,21 +81,33 @@ public final class Strategies {
         if (e == null) {
             throw new InputException("unknown strategy '" + name + "' (known: " + String.join(", ", names()) + ")");
         }
-        for (String key : params.asMap().keySet()) {
-            if (key.startsWith(name + ".") && !e.parameters().contains(key)) {
-                throw new InputException("unknown parameter " + key + " for strategy " + name
-                        + (e.parameters().isEmpty() ? " (it takes none)" : " (known: " + String.join(", ", new TreeSet<>(e.parameters())) + ")"));
-            }
-        }
+        params.check(runParameters());
         return e.factory().apply(params);
     }
 
-    /** Every parameter key any registered strategy reads. */
-    public static Set<String> allParameters() {
-        Set<String> keys = new TreeSet<>();
-        for (Entry e : ENTRIES.values()) {
-            keys.addAll(e.parameters());
+    /** A new strategy for one run from typed settings. */
+    public static Strategy create(StrategySettings settings) {
+        Objects.requireNonNull(settings, "settings");
+        if (settings instanceof StrategySettings.Bottleneck b) {
+            return new BottleneckStrategy(b);
+        } else if (settings instanceof StrategySettings.MinCut m) {
+            return new MinCutStrategy(m.raceMargin());
+        } else if (settings instanceof StrategySettings.MultiStage m) {
+            return new MultiStageStrategy(m);
         }
-        return keys;
+        throw new IllegalArgumentException("no strategy for " + settings);
+    }
+
+    /**
+     * Every declared run parameter: the mover's ({@code move.*}), then each strategy's in registration
+     * order. The one list that {@code run --help}, the scenario parser, {@code tune}, the simulation and
+     * the README's tables use.
+     */
+    public static List<Parameter> runParameters() {
+        List<Parameter> all = new ArrayList<>(MoverParameters.ALL);
+        for (Entry e : ENTRIES.values()) {
+            all.addAll(e.parameters());
+        }
+        return List.copyOf(all);
     }
 }

@@ -78,7 +78,7 @@ class RunStrategyFlagsTest {
         String[] expected = {
             "area-protection run: unknown strategy 'nope' (known: random, greedy, strict-greedy, bottleneck, min-cut, multi-stage)",
             "area-protection run: --param bottleneck.radius: expected key=value, e.g. bottleneck.radius=8",
-            "area-protection run: unknown parameter bottleneck.raduis (known: ",
+            "area-protection run: unknown parameter bottleneck.raduis for bottleneck (known: bottleneck.borderBlocked, ",
             "area-protection run: parameter bottleneck.radius=-1: must be in 1..100",
             "area-protection run: parameter bottleneck.stopAtFirstMiss=maybe: expected true or false",
         };

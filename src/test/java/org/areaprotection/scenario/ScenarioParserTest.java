@@ -95,7 +95,7 @@ class ScenarioParserTest {
                 + "sweep.PLACEMENT.distances|attackers|defenders|targets, param.KEY)",
                 error(replace("steps = 40", "stpes = 40")));
         assertTrue(error(GOOD + "map.small.overlap.attacker = 1,1,2,2\n").startsWith("test.scenario:22:1: unknown key"));
-        assertTrue(error(GOOD + "param.no.such = 3\n").startsWith("test.scenario:22:7: unknown parameter 'no.such'"));
+        assertTrue(error(GOOD + "param.no.such = 3\n").startsWith("test.scenario:22:7: unknown parameter no.such (known: bottleneck.borderBlocked, "));
         assertTrue(error(GOOD + "map.big.file = big.map\n").startsWith("test.scenario:22:1: map 'big' is not listed"));
     }
 

@@ -8,6 +8,7 @@ import java.util.Map;
 import java.util.SplittableRandom;
 import org.areaprotection.Params;
 import org.areaprotection.grid.GridMap;
+import org.areaprotection.move.MoverParameters;
 import org.areaprotection.grid.Rect;
 import org.areaprotection.strategy.Strategies;
 import org.junit.jupiter.api.Test;
@@ -26,7 +27,7 @@ class LazyHeuristicTest {
     @Test
     void lazyDistancesGiveTheSamePlansAsFields() {
         SplittableRandom rng = new SplittableRandom(77);
-        Params lazy = Params.of(Map.of(Simulation.FIELD_BUDGET, "0", Simulation.LAZY_EXACT, "true"));
+        Params lazy = Params.of(Map.of(MoverParameters.FIELD_BUDGET.key(), "0", MoverParameters.LAZY_EXACT.key(), "true"));
         int compared = 0;
         for (int i = 0; i < 12; i++) {
             int w = 20 + rng.nextInt(30);
@@ -57,9 +58,9 @@ class LazyHeuristicTest {
     void theBudgetParameterIsChecked() {
         GridMap map = GridMap.fromRows("t", "....", "....");
         Instance inst = new Instance(map, new int[] {0}, new int[] {3}, new int[] {4}, 5);
-        Params bad = Params.of(Map.of(Simulation.FIELD_BUDGET, "-1"));
+        Params bad = Params.of(Map.of(MoverParameters.FIELD_BUDGET.key(), "-1"));
         org.junit.jupiter.api.Assertions.assertThrows(org.areaprotection.InputException.class,
                 () -> new Simulation(inst, Strategies.create("random", Params.empty()), 1).params(bad).run());
-        assertFalse(plan(inst, "random", 1, Params.of(Map.of(Simulation.FIELD_BUDGET, "0"))).isEmpty());
+        assertFalse(plan(inst, "random", 1, Params.of(Map.of(MoverParameters.FIELD_BUDGET.key(), "0"))).isEmpty());
     }
 }

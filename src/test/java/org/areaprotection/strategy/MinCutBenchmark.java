@@ -98,7 +98,7 @@ public final class MinCutBenchmark {
             for (int defenders : new int[] {100, 50, 10}) {
                 for (String strategy : new String[] {"greedy", "min-cut", "multi-stage"}) {
                     for (Params p : strategy.equals("min-cut")
-                            ? new Params[] {Params.empty(), Params.empty().with("min-cut.race-margin", "-10")}
+                            ? new Params[] {Params.empty(), Params.empty().with("min-cut.raceMargin", "-10")}
                             : new Params[] {Params.empty()}) {
                         StringBuilder per = new StringBuilder();
                         int total = 0;

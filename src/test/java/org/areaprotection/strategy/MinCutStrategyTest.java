@@ -258,11 +258,13 @@ class MinCutStrategyTest {
     @Test
     void registeredWithItsParameter() {
         assertTrue(Strategies.names().contains("min-cut"));
-        assertTrue(Strategies.allParameters().contains("min-cut.race-margin"));
+        assertEquals(List.of(StrategySettings.MinCut.RACE_MARGIN), Strategies.entries().get("min-cut").parameters());
         assertEquals("min-cut", Strategies.create("min-cut", Params.empty()).name());
         InputException e = assertThrows(InputException.class,
-                () -> Strategies.create("min-cut", Params.empty().with("min-cut.race-margin", "soon")));
-        assertTrue(e.getMessage().contains("min-cut.race-margin"), e.getMessage());
+                () -> Strategies.create("min-cut", Params.empty().with("min-cut.raceMargin", "soon")));
+        assertEquals("parameter min-cut.raceMargin=soon: not an integer", e.getMessage());
+        e = assertThrows(InputException.class, () -> Strategies.create("min-cut", Params.empty().with("min-cut.race-margin", "2")));
+        assertEquals("parameter min-cut.race-margin is now called min-cut.raceMargin (one key style: owner.camelCase)", e.getMessage());
     }
 
     @Test
@@ -284,7 +286,7 @@ class MinCutStrategyTest {
                 ByteArrayOutputStream err = new ByteArrayOutputStream();
                 int code = Main.run(new String[] {"run", "--map", file.toString(), "--attackers", "20", "--defenders", "4",
                         "--attacker-area", "1,1,5,10", "--defender-area", "9,1,12,10", "--target-area", "14,1,24,10",
-                        "--steps", "50", "--strategy", strategy, "--param", strategy + ".race-margin=1"},
+                        "--steps", "50", "--strategy", strategy, "--param", strategy + ".raceMargin=1"},
                         new PrintStream(out, true, StandardCharsets.UTF_8), new PrintStream(err, true, StandardCharsets.UTF_8));
                 String o = out.toString(StandardCharsets.UTF_8);
                 assertEquals(0, code, err.toString(StandardCharsets.UTF_8));

@@ -41,7 +41,7 @@ class MultiStageStrategyTest {
     @Test
     void defendersOnAStillUsefulCutKeepIt() {
         Drawn s = Drawn.of(DOORS);
-        MultiStageStrategy ms = new MultiStageStrategy(2, 100, 2, 0);
+        MultiStageStrategy ms = new MultiStageStrategy(new StrategySettings.MultiStage(2, 100, 2, 0));
         DefenderView view = s.view();
         int[] goals = ms.allocate(view, new SplittableRandom(1)).goals();
         int[] attackers = s.attackers().clone();
@@ -61,7 +61,7 @@ class MultiStageStrategyTest {
     @Test
     void anAttackerInsideTheSealedAreaTriggersANewPlanThatDealsWithIt() {
         Drawn s = Drawn.of(DOORS);
-        MultiStageStrategy ms = new MultiStageStrategy(0, 100, 2, 0);
+        MultiStageStrategy ms = new MultiStageStrategy(new StrategySettings.MultiStage(0, 100, 2, 0));
         DefenderView view = s.view();
         int[] goals = ms.allocate(view, new SplittableRandom(1)).goals();
         int[] attackers = s.attackers().clone();
@@ -81,7 +81,7 @@ class MultiStageStrategyTest {
     @Test
     void aStuckDefenderTriggersANewPlan() {
         Drawn s = Drawn.of(DOORS);
-        MultiStageStrategy ms = new MultiStageStrategy(0, 2, 2, 0);
+        MultiStageStrategy ms = new MultiStageStrategy(new StrategySettings.MultiStage(0, 2, 2, 0));
         DefenderView view = s.view();
         int[] goals = ms.allocate(view, new SplittableRandom(1)).goals();
         int[] far = {s.cell(13, 6), s.cell(13, 1)}; // both defenders away from their doors, not moving
@@ -102,7 +102,7 @@ class MultiStageStrategyTest {
                 "@t......a......t@",
                 "@@@@@@@@d@@@@@@@@",
                 "@@@@@@@@@@@@@@@@@");
-        MultiStageStrategy ms = new MultiStageStrategy(3, 100, 0, 0);
+        MultiStageStrategy ms = new MultiStageStrategy(new StrategySettings.MultiStage(3, 100, 0, 0));
         DefenderView view = s.view();
         Allocation first = ms.allocate(view, new SplittableRandom(1));
         assertArrayEquals(new int[] {s.cell(1, 1)}, first.goals(), text(first.explanation()));
@@ -125,7 +125,7 @@ class MultiStageStrategyTest {
         GridMap map;
 
         Checked(Params p) {
-            inner = MultiStageStrategy.from(p);
+            inner = new MultiStageStrategy(StrategySettings.MultiStage.from(p));
         }
 
         @Override
@@ -173,7 +173,7 @@ class MultiStageStrategyTest {
         int changes = 0;
         for (long seed = 1; seed <= 4; seed++) {
             Instance inst = overlap(seed);
-            Checked st = new Checked(Params.empty().with(MultiStageStrategy.EVERY, "4"));
+            Checked st = new Checked(Params.empty().with(StrategySettings.MultiStage.EVERY.key(), "4"));
             RunResult r = new Simulation(inst, st, seed).recording(true).run();
             assertEquals(List.of(), RunValidator.check(inst, r.trajectory()), "seed " + seed);
             changes += st.changes.size();
@@ -184,7 +184,7 @@ class MultiStageStrategyTest {
     @Test
     void rerunsAreByteIdentical() {
         Instance inst = overlap(7);
-        Params p = Params.empty().with(MultiStageStrategy.EVERY, "3");
+        Params p = Params.empty().with(StrategySettings.MultiStage.EVERY.key(), "3");
         String a = PlanFile.format(new Simulation(inst, Strategies.create("multi-stage", p), 7).recording(true).run());
         String b = PlanFile.format(new Simulation(inst, Strategies.create("multi-stage", p), 7).recording(true).run());
         assertEquals(a, b);
@@ -203,8 +203,8 @@ class MultiStageStrategyTest {
     @Test
     void registeredWithItsParameters() {
         assertTrue(Strategies.names().contains("multi-stage"));
-        assertTrue(Strategies.allParameters().containsAll(List.of("multi-stage.every", "multi-stage.stuck",
-                "multi-stage.slack", "multi-stage.race-margin")));
+        assertEquals(List.of("multi-stage.every", "multi-stage.stuck", "multi-stage.slack", "multi-stage.raceMargin"),
+                Strategies.entries().get("multi-stage").parameters().stream().map(org.areaprotection.Parameter::key).toList());
         assertTrue(Strategies.create("multi-stage", Params.empty()).reallocates());
     }
 }

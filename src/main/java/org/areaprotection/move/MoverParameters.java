@@ -1,0 +1,33 @@
+package org.areaprotection.move;
+
+import java.util.List;
+import org.areaprotection.Parameter;
+
+/**
+ * The run parameters of the mover ({@code move.*}), declared once: key, type, default, range and help.
+ * The simulation reads them from a run's parameters in one place and hands the values to the mover.
+ */
+public final class MoverParameters {
+    /** Phases an agent waits before a local repair. */
+    public static final Parameter REPAIR_AFTER = Parameter.integer("move.repairAfter", 3, 1, 1_000_000,
+            "phases an agent that has not advanced waits before it replans around the agents in its way");
+    /** Whether agents plan around team-mates standing on their goals, or through them as SPEC §4 literally says. */
+    public static final Parameter AVOID_SETTLED = Parameter.bool("move.avoidSettled", true,
+            "agents plan around team-mates standing on their goals; false plans through them (the literal reading)");
+    /**
+     * Distinct goals times map cells up to which the mover keeps a BFS distance field per goal; above it
+     * A* uses the team field and Manhattan distance, or with {@link #LAZY_EXACT} the exact distances
+     * computed lazily.
+     */
+    public static final Parameter FIELD_BUDGET = Parameter.integer("move.fieldBudget", LraStarMover.EXACT_FIELD_BUDGET, 0,
+            Long.MAX_VALUE, "goals x cells up to which A* reads a BFS field per goal (2^26: 256 MB of fields)");
+    /** Whether runs above the field budget still use the exact distance, computed lazily. */
+    public static final Parameter LAZY_EXACT = Parameter.bool("move.lazyExact", false,
+            "runs above the field budget use exact distances computed lazily instead of team field + Manhattan");
+
+    /** Every mover parameter, in the order of the README's table. */
+    public static final List<Parameter> ALL = List.of(REPAIR_AFTER, AVOID_SETTLED, FIELD_BUDGET, LAZY_EXACT);
+
+    private MoverParameters() {
+    }
+}
