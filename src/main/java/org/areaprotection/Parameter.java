@@ -108,13 +108,13 @@ public final class Parameter {
             if (value.equalsIgnoreCase("false")) {
                 return 0;
             }
-            throw new InputException("parameter " + key + "=" + shown(value) + ": expected true or false");
+            throw new InputException("parameter " + key + "=" + Params.shown(value) + ": expected true or false");
         }
         long n;
         try {
             n = Long.parseLong(value);
         } catch (NumberFormatException e) {
-            throw new InputException("parameter " + key + "=" + shown(value) + ": not an integer");
+            throw new InputException("parameter " + key + "=" + Params.shown(value) + ": not an integer");
         }
         if (n < min || n > max) {
             throw new InputException("parameter " + key + "=" + n + ": must be " + (rangeText().startsWith(">=") ? "" : "in ") + rangeText());
@@ -161,13 +161,4 @@ public final class Parameter {
         return key + " (" + rangeText() + ", default " + defaultText() + ")";
     }
 
-    /** A value echoed in a message: one line, at most 40 characters. */
-    private static String shown(String s) {
-        StringBuilder sb = new StringBuilder();
-        String t = s.length() > 40 ? s.substring(0, 40) + "..." : s;
-        for (char c : t.toCharArray()) {
-            sb.append(c < 0x20 || c == 0x7f ? '?' : c);
-        }
-        return sb.toString();
-    }
 }

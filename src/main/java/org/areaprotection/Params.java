@@ -102,7 +102,8 @@ public final class Params {
                 : " for " + key.substring(0, dot) + " (known: " + String.join(", ", sameOwner) + ")");
     }
 
-    private static String shown(String s) {
+    /** A key or value echoed in a message: one line, at most 60 characters. */
+    static String shown(String s) {
         StringBuilder sb = new StringBuilder();
         String t = s.length() > 60 ? s.substring(0, 60) + "..." : s;
         for (char c : t.toCharArray()) {

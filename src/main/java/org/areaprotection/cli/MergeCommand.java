@@ -5,7 +5,7 @@ import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import org.areaprotection.InputException;
-import org.areaprotection.experiment.ExperimentRunner;
+import org.areaprotection.experiment.ShardMerge;
 
 /** {@code merge DIR... --out DIR}: joins the results of shards into one table. */
 final class MergeCommand implements Command {
@@ -49,7 +49,7 @@ final class MergeCommand implements Command {
             dirs.add(Path.of(d));
         }
         Path outDir = Path.of(args.require("--out"));
-        ExperimentRunner.Merged m = ExperimentRunner.merge(dirs, outDir, args.has("--partial"));
+        ShardMerge.Merged m = ShardMerge.merge(dirs, outDir, args.has("--partial"));
         out.println("merged " + m.rows() + " runs from " + dirs.size() + " folders into " + m.file());
         if (!m.missingShards().isEmpty()) {
             err.println("merge: partial: missing shards " + m.missingShards() + " of " + m.shardCount());

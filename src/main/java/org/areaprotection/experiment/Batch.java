@@ -5,10 +5,7 @@ import java.io.InputStream;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.security.MessageDigest;
-import java.security.NoSuchAlgorithmException;
 import java.util.ArrayList;
-import java.util.HexFormat;
 import java.util.LinkedHashMap;
 import java.util.LinkedHashSet;
 import java.util.List;
@@ -16,6 +13,7 @@ import java.util.Map;
 import java.util.Objects;
 import java.util.Set;
 import org.areaprotection.AtomicFile;
+import org.areaprotection.Digest;
 import org.areaprotection.InputException;
 
 /**
@@ -60,16 +58,16 @@ final class Batch {
         }
         Set<String> strategies = new LinkedHashSet<>();
         Set<String> params = new LinkedHashSet<>();
-        MessageDigest sha = sha256();
+        Digest sha = new Digest();
         for (Job j : allJobs) {
             strategies.add(j.strategy());
             params.add(j.params().toString());
-            sha.update((j.key() + "\t" + j.params() + "\n").getBytes(StandardCharsets.UTF_8));
+            sha.add(j.key() + "\t" + j.params() + "\n");
         }
         f.put("strategies", String.join(",", strategies));
         if (eachJob) {
             f.put("params", params.size() == 1 ? params.iterator().next() : params.size() + " settings");
-            f.put("jobs", allJobs.size() + " sha256:" + HexFormat.of().formatHex(sha.digest()));
+            f.put("jobs", allJobs.size() + " " + sha.text());
         } else {
             f.put("jobs", "any, each labelled by its setting");
         }
@@ -171,19 +169,6 @@ final class Batch {
     @Override
     public int hashCode() {
         return facts.hashCode();
-    }
-
-    /** The digest of a text, as written in records: {@code sha256:HEX}. */
-    static String digest(String text) {
-        return "sha256:" + HexFormat.of().formatHex(sha256().digest(text.getBytes(StandardCharsets.UTF_8)));
-    }
-
-    private static MessageDigest sha256() {
-        try {
-            return MessageDigest.getInstance("SHA-256");
-        } catch (NoSuchAlgorithmException e) {
-            throw new IllegalStateException(e); // every JDK has SHA-256
-        }
     }
 
     /** The project's version, from the resource Maven fills in; {@code unknown} outside a build. */

@@ -11,6 +11,7 @@ import java.util.Collection;
 import java.util.List;
 import java.util.Map;
 import java.util.Objects;
+import org.areaprotection.Digest;
 import org.areaprotection.InputException;
 import org.areaprotection.Params;
 import org.areaprotection.grid.GridMap;
@@ -70,7 +71,7 @@ public final class Scenario {
 
     Scenario(String source, String name, String description, int attackers, int steps, long[] seeds, List<Ratio> ratios,
             List<String> strategies, String strategiesWhere, Params params, List<String> mapNames, Map<String, GridMap> maps,
-            Map<String, String> mapFiles, List<String> placements, List<Cell> cells, String digest) {
+            Map<String, String> mapFiles, List<String> placements, List<Cell> cells, String settings) {
         this.source = source;
         this.name = name;
         this.description = description;
@@ -86,7 +87,11 @@ public final class Scenario {
         this.mapFiles = Map.copyOf(mapFiles);
         this.placements = List.copyOf(placements);
         this.cells = List.copyOf(cells);
-        this.digest = digest;
+        Digest d = new Digest().add(settings);
+        for (String m : this.mapNames) {
+            d.add(m + " " + maps.get(m).width() + "x" + maps.get(m).height() + "\n").add(maps.get(m).passability());
+        }
+        this.digest = d.text();
     }
 
     /**
@@ -136,8 +141,9 @@ public final class Scenario {
 
     /** The file (or other source) the scenario was read from, as used in messages. */
     /**
-     * A digest ({@code sha256:HEX}) of what the scenario defines: its settings, whatever their order and
-     * comments, and the terrain of its maps. Equal digests mean the same runs.
+     * A digest ({@code sha256:HEX}) of what the scenario defines: its key = value lines, whatever their
+     * order and comments, and the passability of its maps, so that a batch record sees another scenario,
+     * or the same scenario on an edited map. Equal digests mean the same runs.
      */
     public String digest() {
         return digest;

@@ -136,39 +136,14 @@ final class ScenarioParser {
         String name = nameLine != null ? nameLine.value() : defaultName();
         Line descLine = lines.get("description");
         return new Scenario(source, name, descLine == null ? "" : descLine.value(), attackers, steps, seeds, ratios,
-                strategies, where(strategyLine), params, mapNames, maps, mapFiles, placements, cells, digest(mapNames, maps));
+                strategies, where(strategyLine), params, mapNames, maps, mapFiles, placements, cells, settingsText());
     }
 
-    /**
-     * A digest of what the scenario defines: its key = value lines (comments, blank lines and their order
-     * aside) and the terrain of its maps, so that a batch record sees another scenario, or the same
-     * scenario on an edited map.
-     */
-    private String digest(List<String> mapNames, Map<String, GridMap> maps) {
-        java.security.MessageDigest sha;
-        try {
-            sha = java.security.MessageDigest.getInstance("SHA-256");
-        } catch (java.security.NoSuchAlgorithmException e) {
-            throw new IllegalStateException(e); // every JDK has SHA-256
-        }
-        List<String> keys = new ArrayList<>(lines.keySet());
-        java.util.Collections.sort(keys);
-        for (String k : keys) {
-            sha.update((k + "=" + lines.get(k).value() + "\n").getBytes(java.nio.charset.StandardCharsets.UTF_8));
-        }
-        for (String name : mapNames) {
-            GridMap m = maps.get(name);
-            sha.update((name + " " + m.width() + "x" + m.height() + "\n").getBytes(java.nio.charset.StandardCharsets.UTF_8));
-            boolean[] passable = m.passability();
-            byte[] bits = new byte[(passable.length + 7) / 8];
-            for (int i = 0; i < passable.length; i++) {
-                if (passable[i]) {
-                    bits[i >> 3] |= (byte) (1 << (i & 7));
-                }
-            }
-            sha.update(bits);
-        }
-        return "sha256:" + java.util.HexFormat.of().formatHex(sha.digest());
+    /** The scenario's key = value lines, sorted, one per line: what it defines, comments and order aside. */
+    private String settingsText() {
+        StringBuilder sb = new StringBuilder();
+        new TreeSet<>(lines.keySet()).forEach(k -> sb.append(k).append('=').append(lines.get(k).value()).append('\n'));
+        return sb.toString();
     }
 
     private void readLines() {

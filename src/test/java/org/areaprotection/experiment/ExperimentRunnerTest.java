@@ -97,7 +97,7 @@ class ExperimentRunnerTest {
         assertEquals(6, a.jobs());
         assertEquals(6, b.jobs());
         assertTrue(rows(dir.resolve("s1")).stream().noneMatch(rows(dir.resolve("s2"))::contains));
-        assertEquals(12, ExperimentRunner.merge(List.of(dir.resolve("s2"), dir.resolve("s1")), dir.resolve("merged"), false).rows());
+        assertEquals(12, ShardMerge.merge(List.of(dir.resolve("s2"), dir.resolve("s1")), dir.resolve("merged"), false).rows());
         assertEquals(rows(dir.resolve("all")), rows(dir.resolve("merged")));
         assertEquals(Files.readString(dir.resolve("all").resolve("runs.csv")), Files.readString(dir.resolve("merged").resolve("runs.csv")),
                 "merged shards equal the unsharded file byte for byte");
