@@ -8,7 +8,7 @@ import java.util.TreeMap;
 import org.areaprotection.render.LineChart;
 
 /** The paper's figures from result rows: the empty-map sweeps and the single-instance curve. */
-public final class Figures {
+final class Figures {
     private Figures() {
     }
 

@@ -12,7 +12,7 @@ import java.util.Optional;
  * jar from the team's copy of {@code paper/tables.csv}. Columns RND, GRD and SIM are our
  * {@code random}, {@code greedy} and {@code bottleneck}.
  */
-public final class PaperTables {
+final class PaperTables {
     private static final String RESOURCE = "paper-tables.csv";
     private static final Map<String, String> COLUMN_OF = Map.of("random", "RND", "greedy", "GRD", "bottleneck", "SIM");
     private final Map<String, Double> values = new HashMap<>();

@@ -10,7 +10,7 @@ import java.util.Optional;
  * strategy with our mean and standard deviation of arrivals over the seeds, and the paper's mean beside
  * it where the paper reported one.
  */
-public final class Tables {
+final class Tables {
     private Tables() {
     }
 

@@ -28,7 +28,7 @@ import org.areaprotection.sim.PlanFile;
  * a gap of 3 cells in it. Ruins is the same house after damage: holes, wall pieces shifted out of line by one or two
  * cells, pieces fallen into the rooms, rubble. Both are drawn from the lists below, not at random.
  */
-public final class MapMaker {
+final class MapMaker {
     /** Size of the house maps. */
     static final int HOUSE_WIDTH = 71;
     static final int HOUSE_HEIGHT = 61;

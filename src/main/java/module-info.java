@@ -1,0 +1,17 @@
+/**
+ * The area-protection simulator (Ivanova and Surynek) as a library: maps, instances, strategies, the
+ * simulation and experiments. The command line ({@code cli}), pictures ({@code render}), benchmarks
+ * ({@code bench}) and the mover's internals ({@code move}) are not exported.
+ */
+module org.areaprotection {
+    requires java.desktop;
+    requires java.management;
+
+    exports org.areaprotection;
+    exports org.areaprotection.experiment;
+    exports org.areaprotection.grid;
+    exports org.areaprotection.instance;
+    exports org.areaprotection.scenario;
+    exports org.areaprotection.sim;
+    exports org.areaprotection.strategy;
+}
