@@ -31,22 +31,7 @@ import org.junit.jupiter.api.io.TempDir;
  * before any output file is created.
  */
 class ParametersTest {
-    private static final String MAP = "type octile\nheight 5\nwidth 11\nmap\n"
-            + "@@@@@@@@@@@\n@.........@\n@....@....@\n@....@....@\n@@@@@@@@@@@\n";
-    private static final String SCENARIO = """
-            name = tiny
-            attackers = 4
-            steps = 20
-            seeds = 1..2
-            ratios = 1:1
-            strategies = random greedy
-            placements = overlap
-            maps = rooms
-            map.rooms.file = rooms.map
-            map.rooms.overlap.attackers = 1,1,4,3
-            map.rooms.overlap.defenders = 1,1,4,3
-            map.rooms.overlap.targets = 6,1,9,3
-            """;
+    private static final String SCENARIO = TinyScenario.text("1..2", "1:1", "random greedy");
 
     @Test
     void theSimulationRefusesAMisspeltMoverKeyNamingIt() {
@@ -152,9 +137,6 @@ class ParametersTest {
     }
 
     private static Path write(Path dir) throws Exception {
-        Files.writeString(dir.resolve("rooms.map"), MAP);
-        Path s = dir.resolve("tiny.scenario");
-        Files.writeString(s, SCENARIO);
-        return s;
+        return TinyScenario.write(dir, SCENARIO);
     }
 }

@@ -18,28 +18,10 @@ import org.junit.jupiter.api.io.TempDir;
  * and leave every file byte for byte as it was; merges check their inputs before writing.
  */
 class ResultsSafetyTest {
-    private static final String MAP = "type octile\nheight 5\nwidth 11\nmap\n"
-            + "@@@@@@@@@@@\n@.........@\n@....@....@\n@....@....@\n@@@@@@@@@@@\n";
-    private static final String SCENARIO = """
-            name = tiny
-            attackers = 4
-            steps = 20
-            seeds = 1..4
-            ratios = 1:1 1:2
-            strategies = random greedy bottleneck
-            placements = overlap
-            maps = rooms
-            map.rooms.file = rooms.map
-            map.rooms.overlap.attackers = 1,1,4,3
-            map.rooms.overlap.defenders = 1,1,4,3
-            map.rooms.overlap.targets = 6,1,9,3
-            """;
+    private static final String SCENARIO = TinyScenario.text("1..4", "1:1 1:2", "random greedy bottleneck");
 
     private static Path scenario(Path dir) throws Exception {
-        Files.writeString(dir.resolve("rooms.map"), MAP);
-        Path s = dir.resolve("tiny.scenario");
-        Files.writeString(s, SCENARIO);
-        return s;
+        return TinyScenario.write(dir, SCENARIO);
     }
 
     private static RunCommandTest.Outcome experiment(Path scenario, Path out, String... more) {
