@@ -27,8 +27,10 @@ import org.junit.jupiter.params.provider.ValueSource;
  * Pins the committed results: reruns a deterministic sample of the rows of {@code results/NAME/runs.csv}
  * through the same code path as the {@code paper} command ({@link Scenario#load} of
  * {@code scenarios/NAME.scenario}, {@link ScenarioJobs#of} with no extra strategies or parameters,
- * {@link ExperimentRunner#run} with several threads) and requires every column but the two timings to be
- * equal to the committed text, so work on the engine's speed cannot change a result unnoticed.
+ * {@link ExperimentRunner#run} with several threads) and requires every column (and the whole line) to be
+ * equal to the committed text, so work on the engine's speed cannot change a result unnoticed; and the
+ * committed {@code batch.txt} beside each file must be the record {@code paper} writes (so that running
+ * {@code paper} leaves the checkout unchanged). The committed files hold no wall times (layout 2).
  *
  * <p>The sample is one run of every (map, placement, ratio, strategy) combination of the file, its seed
  * rotating through the scenario's seeds with the combination's position in the file, so every seed and
@@ -63,6 +65,11 @@ class CommittedResultsTest {
         }
         assertEquals(jobs.size(), committed.size(), csv + ": rows vs jobs of " + scenarioFile);
         assertEquals(jobByKey.keySet(), committedKeys, csv + ": its keys are not the jobs of " + scenarioFile);
+        assertEquals(ResultsCsv.HEADER, Files.readAllLines(csv).get(0), csv + ": not the current layout (no wall times)");
+        // and its batch record is what paper writes now (a new version or scenario text means: run paper, commit)
+        Path record = csv.resolveSibling(ExperimentRunner.BATCH_FILE);
+        assertEquals(Batch.of(jobs, ScenarioJobs.origin(scenario), 1, 1, true), Batch.read(record),
+                record + " is not the record of " + scenarioFile + " at version " + Batch.version());
 
         // Group the committed rows by combination, in file order.
         Map<String, List<ResultsCsv.Row>> byCombination = new LinkedHashMap<>();
