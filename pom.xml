@@ -6,7 +6,7 @@
 
   <groupId>org.areaprotection</groupId>
   <artifactId>area-protection</artifactId>
-  <version>0.1.0</version>
+  <version>0.1.0-SNAPSHOT</version>
   <packaging>jar</packaging>
   <name>area-protection</name>
   <description>Simulator for area protection in adversarial multi-agent path finding (Ivanova and Surynek).</description>
@@ -38,17 +38,13 @@
     <resources>
       <resource>
         <directory>src/main/resources</directory>
-        <excludes>
-          <exclude>org/areaprotection/version.properties</exclude>
-        </excludes>
+        <excludes><exclude>org/areaprotection/version.txt</exclude></excludes>
       </resource>
-      <!-- the one filtered file: the project's version, for the version command and the reports -->
+      <!-- the version, for the batch records beside results files -->
       <resource>
         <directory>src/main/resources</directory>
         <filtering>true</filtering>
-        <includes>
-          <include>org/areaprotection/version.properties</include>
-        </includes>
+        <includes><include>org/areaprotection/version.txt</include></includes>
       </resource>
       <!-- scenarios and the project's maps ship inside the jar, so `paper` runs from the jar alone -->
       <resource>

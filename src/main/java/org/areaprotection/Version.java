@@ -2,31 +2,34 @@ package org.areaprotection;
 
 import java.io.IOException;
 import java.io.InputStream;
-import java.io.UncheckedIOException;
-import java.util.Properties;
+import java.nio.charset.StandardCharsets;
 
-/** The project's version, as Maven wrote it into {@code version.properties} at build time (e.g. {@code 0.1.0}). */
+/**
+ * The project's version, as Maven wrote it into the resource {@code version.txt} at build time (e.g.
+ * {@code 0.1.0-SNAPSHOT}); the same as the jar manifest's {@code Implementation-Version}.
+ */
 public final class Version {
     private static final String VERSION = read();
 
     private Version() {
     }
 
-    /** The version string; the same as the jar manifest's {@code Implementation-Version}. */
+    /** The version string; {@code unknown} outside a Maven build (the resource absent or unfilled). */
     public static String get() {
         return VERSION;
     }
 
     private static String read() {
-        try (InputStream in = Version.class.getResourceAsStream("version.properties")) {
-            if (in == null) {
-                throw new IllegalStateException("version.properties is missing from the build");
+        try (InputStream in = Version.class.getResourceAsStream("/org/areaprotection/version.txt")) {
+            if (in != null) {
+                String v = new String(in.readAllBytes(), StandardCharsets.UTF_8).strip();
+                if (!v.isEmpty() && !v.contains("${") && !v.contains("\n")) {
+                    return v;
+                }
             }
-            Properties p = new Properties();
-            p.load(in);
-            return p.getProperty("version");
         } catch (IOException e) {
-            throw new UncheckedIOException(e);
+            // fall through: no version known
         }
+        return "unknown";
     }
 }

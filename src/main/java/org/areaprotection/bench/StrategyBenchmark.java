@@ -124,7 +124,7 @@ public final class StrategyBenchmark {
             for (int defenders : new int[] {100, 50, 10}) {
                 for (String strategy : List.of("greedy", "min-cut", "multi-stage")) {
                     List<Params> settings = strategy.equals("min-cut")
-                            ? List.of(Params.empty(), Params.empty().with("min-cut.race-margin", "-10")) : List.of(Params.empty());
+                            ? List.of(Params.empty(), Params.empty().with("min-cut.raceMargin", "-10")) : List.of(Params.empty());
                     for (Params p : settings) {
                         StringBuilder per = new StringBuilder();
                         int total = 0;
