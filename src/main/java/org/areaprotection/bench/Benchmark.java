@@ -292,7 +292,7 @@ public final class Benchmark {
 
     private static String heuristicName(Instance inst, Params params) {
         // defenders' goals are attackers' targets in both layouts, so the distinct goals are the attackers'
-        return org.areaprotection.move.LraStarMover.usesFullFields(inst.map(), inst.attackers())
+        return org.areaprotection.move.MoverSettings.DEFAULTS.fieldPerGoal(inst.map(), inst.attackers())
                 ? "BFS field per goal" : params.getBoolean(Simulation.LAZY_EXACT, false) ? "exact, computed lazily" : "team field + Manhattan";
     }
 

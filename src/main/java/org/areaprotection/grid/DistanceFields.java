@@ -15,7 +15,8 @@ import java.util.concurrent.atomic.AtomicReferenceArray;
  * the JVM may drop some, and they are computed again when asked for, identical, so long sweeps over
  * many targets on large maps do not run out of memory and no result depends on what is cached.
  *
- * <p>Fields are never modified after publication; callers must not write into them.
+ * <p>Fields are never modified after publication: callers read them through {@link DistanceField} views,
+ * or get copies from {@link #to}.
  */
 public final class DistanceFields {
     /** Distance of a cell from which the goal cannot be reached (or that is blocked). */
@@ -33,11 +34,25 @@ public final class DistanceFields {
     }
 
     /**
-     * The distance field towards {@code goal}. O(cells) the first time for each goal, O(1) after.
+     * A copy of the distance field towards {@code goal}, the caller's to change: O(cells). Loops that
+     * only read use {@link #field}.
      *
      * @throws IllegalArgumentException if goal is not a cell of the map
      */
     public int[] to(int goal) {
+        return cached(goal).clone();
+    }
+
+    /**
+     * The distance field towards {@code goal}, read-only. O(cells) the first time for each goal, O(1) after.
+     *
+     * @throws IllegalArgumentException if goal is not a cell of the map
+     */
+    public DistanceField field(int goal) {
+        return new DistanceField(cached(goal));
+    }
+
+    private int[] cached(int goal) {
         if (goal < 0 || goal >= map.cells()) {
             throw new IllegalArgumentException("goal " + goal + " is not a cell of " + map.name());
         }
@@ -81,10 +96,10 @@ public final class DistanceFields {
     }
 
     /**
-     * The distance from each cell to the nearest of {@code sources} (multi-source BFS), cached by the
-     * set of sources: runs on the same map with the same goals share it. O(cells) the first time.
+     * The distance from each cell to the nearest of {@code sources} (multi-source BFS), read-only, cached
+     * by the set of sources: runs on the same map with the same goals share it. O(cells) the first time.
      */
-    public int[] toNearest(int[] sources) {
+    public DistanceField nearest(int[] sources) {
         int[] key = sources.clone();
         Arrays.sort(key);
         SourceSet set = new SourceSet(key);
@@ -94,12 +109,12 @@ public final class DistanceFields {
             field = bfs(map, key, new int[map.cells()], new int[map.cells()]);
             bySources.put(set, new SoftReference<>(field));
         }
-        return field;
+        return new DistanceField(field);
     }
 
     /** Shortest-path distance between two cells on the static map, or {@link #UNREACHABLE}. */
     public int between(int from, int goal) {
-        return to(goal)[from];
+        return cached(goal)[from];
     }
 
     /** Number of fields held now. */

@@ -1,8 +1,8 @@
 package org.areaprotection.move;
 
+import org.areaprotection.grid.DistanceField;
 import org.areaprotection.grid.DistanceFields;
 import org.areaprotection.grid.GridMap;
-import org.areaprotection.grid.LazyDistances;
 
 /**
  * A* on the 4-connected grid with dense int nodes, for one run at a time.
@@ -63,7 +63,7 @@ final class AStar {
      *     returned length exceeds {@code out.length} nothing is written and the caller must grow the
      *     buffer to at least that size and search again
      */
-    int search(int start, int goal, int[] field, boolean withManhattan, LazyDistances lazy, int slot, int[] occupant,
+    int search(int start, int goal, DistanceField field, boolean withManhattan, LazyDistances lazy, int slot, int[] occupant,
             int blockLo, int blockHi, int[] extra, int extraStamp, boolean[] settled, int[] out) {
         if (start == goal) {
             return 0;
@@ -136,7 +136,7 @@ final class AStar {
     }
 
     // the current search's inputs, so that relax needs few arguments
-    private int[] field;
+    private DistanceField field;
     private boolean withManhattan;
     private int gx;
     private int gy;
@@ -154,7 +154,7 @@ final class AStar {
         if (field == null) {
             return lazy.distance(slot, v);
         }
-        int hv = field[v];
+        int hv = field.at(v);
         if (withManhattan && hv != DistanceFields.UNREACHABLE && manhattan > hv) {
             hv = manhattan;
         }

@@ -3,9 +3,9 @@ package org.areaprotection.move;
 import java.util.Arrays;
 import java.util.Objects;
 import java.util.SplittableRandom;
+import org.areaprotection.grid.DistanceField;
 import org.areaprotection.grid.DistanceFields;
 import org.areaprotection.grid.GridMap;
-import org.areaprotection.grid.LazyDistances;
 
 /**
  * LRA* (local repair A*) for both teams of one run (SPEC §4), and the agents' positions it moves.
@@ -28,7 +28,7 @@ import org.areaprotection.grid.LazyDistances;
  *
  * <p>Not thread-safe: one mover per run.
  */
-public final class LraStarMover {
+final class LraStarMover implements Mover {
     private static final int NO_CELL = -1;
     /*
      * Fast failure. A failed search explores the start's whole component in vain. The mover adds up that
@@ -70,6 +70,7 @@ public final class LraStarMover {
     private final int[] repairMark;  // cell -> repair stamp
     private int repairStamp;
     private int phaseId;
+    private int phasesPlayed;
 
     // fast failure: component labels of (passable minus opponents of the labelled team), made on first use
     private int[] component;
@@ -102,7 +103,7 @@ public final class LraStarMover {
 
     /**
      * A*'s heuristic. Runs whose goals fit (distinct goals times cells at most the field budget, by
-     * default {@link #EXACT_FIELD_BUDGET}) read the exact distance from the map's BFS field per goal.
+     * default {@link MoverSettings#DEFAULT_FIELD_BUDGET}) read the exact distance from the map's BFS field per goal.
      * Larger runs, decided from the instance alone, use one of two:
      * <ul>
      * <li>by default the larger of the Manhattan distance and the distance to the nearest goal of the
@@ -116,39 +117,27 @@ public final class LraStarMover {
     private final boolean fullFields;
     private LazyDistances lazy;
     private final int[] goalSlot; // agent -> slot of its goal in lazy, -1 until asked
-    private final int[][] teamFields = new int[2][];
+    private final DistanceField[] teamFields = new DistanceField[2];
 
-    /** Distinct goals times map cells up to which a BFS field per goal is kept (256 MB of ints). */
-    public static final long EXACT_FIELD_BUDGET = 1L << 26;
     /** Storage, in ints, of the lazily computed distances of one mover (256 MB). */
     public static final long LAZY_BUDGET = 1L << 26;
 
-    /**
-     * @param starts       start cell per agent, attackers first; distinct passable cells
-     * @param goals        initial goal per agent
-     * @param repairAfter  phases without advancing before a local repair (at least 1)
-     * @param rng          the run's movement generator (tie-breaks between claimants)
-     */
-    public LraStarMover(GridMap map, int attackers, int[] starts, int[] goals, int repairAfter, SplittableRandom rng) {
-        this(map, attackers, starts, goals, repairAfter, true, rng);
+    /** A mover with the default settings but {@code repairAfter}, for tests. */
+    LraStarMover(GridMap map, int attackers, int[] starts, int[] goals, int repairAfter, SplittableRandom rng) {
+        this(map, attackers, starts, goals, MoverSettings.DEFAULTS.withRepairAfter(repairAfter), rng);
     }
 
     /**
-     * @param avoidSettled whether agents plan around team-mates standing on their goals (see the field)
+     * @param starts   start cell per agent, attackers first; distinct passable cells
+     * @param goals    initial goal per agent
+     * @param settings how to play; see {@link MoverSettings}
+     * @param rng      the run's movement generator (tie-breaks between claimants)
      */
-    public LraStarMover(GridMap map, int attackers, int[] starts, int[] goals, int repairAfter, boolean avoidSettled,
-            SplittableRandom rng) {
-        this(map, attackers, starts, goals, repairAfter, avoidSettled, EXACT_FIELD_BUDGET, false, rng);
-    }
-
-    /**
-     * @param fieldBudget distinct goals times map cells up to which A* reads a BFS field per goal
-     * @param lazyExact   whether runs above the budget still use the exact distance, computed lazily (then
-     *     the budget changes only memory and speed, never the moves), instead of the team field and
-     *     Manhattan distance
-     */
-    public LraStarMover(GridMap map, int attackers, int[] starts, int[] goals, int repairAfter, boolean avoidSettled,
-            long fieldBudget, boolean lazyExact, SplittableRandom rng) {
+    LraStarMover(GridMap map, int attackers, int[] starts, int[] goals, MoverSettings settings, SplittableRandom rng) {
+        Objects.requireNonNull(settings, "settings");
+        int repairAfter = settings.repairAfter();
+        boolean avoidSettled = settings.avoidSettled();
+        boolean lazyExact = settings.lazyExact();
         this.map = Objects.requireNonNull(map, "map");
         this.rng = Objects.requireNonNull(rng, "rng");
         Objects.requireNonNull(starts, "starts");
@@ -158,9 +147,6 @@ public final class LraStarMover {
         }
         if (attackers < 0 || attackers > starts.length) {
             throw new IllegalArgumentException("attackers " + attackers + " out of 0.." + starts.length);
-        }
-        if (repairAfter < 1) {
-            throw new IllegalArgumentException("repairAfter must be at least 1, got " + repairAfter);
         }
         this.fields = map.distances();
         this.attackers = attackers;
@@ -206,10 +192,7 @@ public final class LraStarMover {
             settled[cell[a]] = cell[a] == goal[a];
         }
 
-        if (fieldBudget < 0) {
-            throw new IllegalArgumentException("fieldBudget must not be negative, got " + fieldBudget);
-        }
-        this.fullFields = fitsFields(map, distinct(goals), fieldBudget);
+        this.fullFields = settings.fieldPerGoal(map, distinct(goals));
         this.goalSlot = new int[agents];
         if (!fullFields && lazyExact) {
             Arrays.fill(goalSlot, -1);
@@ -234,16 +217,17 @@ public final class LraStarMover {
      * {@link DistanceFields#UNREACHABLE}: the exact distance A* uses as its heuristic, so runs too large
      * for a field per goal never compute one.
      */
+    @Override
     public int staticDistanceToGoal(int agent) {
         requireLive();
         int from = cell[agent];
         if (fullFields) {
-            return fields.to(goal[agent])[from];
+            return fields.between(from, goal[agent]);
         }
         if (lazy != null) {
             return lazy.distance(slotOf(agent), from);
         }
-        int[] h = teamField(agent < attackers ? Team.ATTACKERS : Team.DEFENDERS);
+        DistanceField h = teamField(agent < attackers ? Team.ATTACKERS : Team.DEFENDERS);
         // an empty output buffer: A* then reports the length without writing the path
         int len = astar.search(from, goal[agent], h, true, null, -1, occupant, 0, 0, null, 0, null, NO_PATH_BUFFER);
         return len < 0 ? DistanceFields.UNREACHABLE : len;
@@ -252,12 +236,12 @@ public final class LraStarMover {
     private static final int[] NO_PATH_BUFFER = new int[0];
 
     /** Distances to the nearest goal of the team's agents, recomputed when a goal changes. */
-    private int[] teamField(Team team) {
+    private DistanceField teamField(Team team) {
         int t = team.ordinal();
         if (teamFields[t] == null) {
             int lo = team == Team.ATTACKERS ? 0 : attackers;
             int hi = team == Team.ATTACKERS ? attackers : agents;
-            teamFields[t] = fields.toNearest(Arrays.copyOfRange(goal, lo, hi));
+            teamFields[t] = fields.nearest(Arrays.copyOfRange(goal, lo, hi));
         }
         return teamFields[t];
     }
@@ -272,37 +256,29 @@ public final class LraStarMover {
         return s;
     }
 
-    /**
-     * Whether a run with {@code distinctGoals} goals on {@code map} keeps one BFS distance field per goal
-     * (goals times cells at most {@link #EXACT_FIELD_BUDGET}).
-     */
-    public static boolean usesFullFields(GridMap map, int distinctGoals) {
-        return fitsFields(map, distinctGoals, EXACT_FIELD_BUDGET);
-    }
-
-    private static boolean fitsFields(GridMap map, int distinctGoals, long budget) {
-        return (long) distinctGoals * map.cells() <= budget;
-    }
-
     /** True when A* reads a BFS field per goal (false: the team field and Manhattan, or lazy exact distances). */
     public boolean usesFullFields() {
         return fullFields;
     }
 
+    @Override
     public int cellOf(int agent) {
         return cell[agent];
     }
 
     /** Copies every agent's cell into {@code out} (length at least agents). */
+    @Override
     public void copyCells(int[] out) {
         System.arraycopy(cell, 0, out, 0, agents);
     }
 
+    @Override
     public int goalOf(int agent) {
         return goal[agent];
     }
 
     /** Gives an agent a new goal; its path is dropped and replanned in its next phase. */
+    @Override
     public void setGoal(int agent, int newGoal) {
         requireLive();
         if (newGoal < 0 || newGoal >= map.cells()) {
@@ -321,6 +297,7 @@ public final class LraStarMover {
     }
 
     /** Fixes an agent in place for the rest of the run (an arrived attacker). */
+    @Override
     public void freeze(int agent) {
         requireLive();
         frozen[agent] = true;
@@ -333,11 +310,13 @@ public final class LraStarMover {
      * run on a large map does not allocate them again. Optional (a mover that is never released is simply
      * collected); after it, only the read-only accessors may be called. Idempotent.
      */
+    @Override
     public void release() {
         MoverCells s = scratch;
         if (s == null) {
             return;
         }
+        expansionsAtRelease = expansions(); // the pooled A* goes on counting for the next run
         scratch = null;
         for (int a = 0; a < agents; a++) {
             occupant[cell[a]] = NO_CELL;
@@ -359,22 +338,30 @@ public final class LraStarMover {
     }
 
     /** Number of A* searches run, for benchmarks. */
+    @Override
     public long searches() {
         return searches;
     }
 
     /** Number of A* node expansions, for benchmarks. */
+    @Override
     public long expansions() {
-        return astar.expanded() - expandedBefore;
+        return scratch == null ? expansionsAtRelease : astar.expanded() - expandedBefore;
     }
+
+    private long expansionsAtRelease;
 
     /**
      * Plays one phase: every agent of {@code team} that is not frozen may move one cell.
      *
      * @return the number of agents that moved
      */
+    @Override
     public int movePhase(Team team) {
         requireLive();
+        if (++phasesPlayed > MoverCells.MAX_PHASES) {
+            throw new IllegalStateException("a mover plays at most " + MoverCells.MAX_PHASES + " phases (its stamps restart between runs only)");
+        }
         phaseId++;
         wastedLastPhase[team.ordinal()] = wastedThisPhase[team.ordinal()];
         wastedThisPhase[team.ordinal()] = 0;
@@ -436,7 +423,7 @@ public final class LraStarMover {
             return;
         }
         boolean teamMode = !fullFields && lazy == null;
-        int[] field = fullFields ? fields.to(g) : teamMode ? teamField(team) : null;
+        DistanceField field = fullFields ? fields.field(g) : teamMode ? teamField(team) : null;
         int slot = lazy != null ? slotOf(a) : -1;
         int stamp = repair ? repairStamp : 0;
         int[] extra = repair ? repairMark : null;
@@ -461,6 +448,11 @@ public final class LraStarMover {
 
     /** Local repair: replan with every agent next to {@code a} blocked; keeps the old path if that fails. */
     private void repair(int a, Team team, int opLo, int opHi) {
+        if (repairStamp == Integer.MAX_VALUE) {
+            // a run may repair more than 2^20 times (one per waiting agent): restart here, not only between runs
+            Arrays.fill(repairMark, 0);
+            repairStamp = 0;
+        }
         repairStamp++;
         int c = cell[a];
         int w = map.width();

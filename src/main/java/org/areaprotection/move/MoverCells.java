@@ -14,7 +14,9 @@ import org.areaprotection.grid.GridMap;
  */
 final class MoverCells {
     static final int NO_CELL = -1;
-    private static final int RESTART_STAMPS_AT = Integer.MAX_VALUE - (1 << 20);
+    /** The most phases one mover plays (enforced): the phase stamps restart only between runs. */
+    static final int MAX_PHASES = 1 << 20;
+    private static final int RESTART_STAMPS_AT = Integer.MAX_VALUE - MAX_PHASES;
 
     final AStar astar;
     final int[] occupant;      // cell -> agent standing there, or NO_CELL
@@ -38,7 +40,7 @@ final class MoverCells {
         repairMark = new int[cells];
     }
 
-    /** Makes sure the next run's stamps cannot overflow (a run has far fewer than 2^20 phases). */
+    /** Makes sure the next run's stamps cannot overflow (a run has at most {@link #MAX_PHASES} phases). */
     void prepareStamps() {
         if (phaseStamp > RESTART_STAMPS_AT) {
             Arrays.fill(claim, 0);

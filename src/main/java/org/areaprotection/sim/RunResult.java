@@ -26,6 +26,29 @@ public record RunResult(Instance instance, String strategy, long seed, Allocatio
         int[] arrivalStep, int[] finalCells, long finalDistanceSum, long capturedSteps, Trajectory trajectory,
         long allocationNanos, long simulationNanos, long searches, long expansions) {
 
+    /** Copies the arrays, so that the result does not change when the caller's arrays do. */
+    public RunResult {
+        arrivalStep = arrivalStep.clone();
+        finalCells = finalCells.clone();
+    }
+
+    /** Per attacker, the step it arrived at, or 0; a copy (see {@link #arrivalStep(int)} for one entry). */
+    @Override
+    public int[] arrivalStep() {
+        return arrivalStep.clone();
+    }
+
+    /** The step attacker {@code a} arrived at, or 0 if it never did. */
+    public int arrivalStep(int a) {
+        return arrivalStep[a];
+    }
+
+    /** Every agent's cell after step T, attackers first; a copy. */
+    @Override
+    public int[] finalCells() {
+        return finalCells.clone();
+    }
+
     /** The number of attackers that had arrived by the end of step {@code t}. */
     public int arrivedBy(int t) {
         int n = 0;

@@ -131,15 +131,14 @@ public final class RunValidator {
                 continue;
             }
             boolean attacker = i < m;
-            String who = attacker ? "attacker " + i : "defender " + (i - m);
             if (attacker != attackersMove) {
-                problems.add("frame " + f + ": " + who + " moved in the " + (attackersMove ? "attackers'" : "defenders'") + " phase");
+                problems.add("frame " + f + ": " + who(i, m) + " moved in the " + (attackersMove ? "attackers'" : "defenders'") + " phase");
             }
             if (attacker && f >= 2 && from == instance.attackerTarget(i)) {
-                problems.add("frame " + f + ": " + who + " left its target after arriving");
+                problems.add("frame " + f + ": " + who(i, m) + " left its target after arriving");
             }
             if (!inMap(from) || !inMap(to) || !map.adjacent(from, to)) {
-                problems.add("frame " + f + ": " + who + " jumped from " + describe(map, from) + " to " + describe(map, to));
+                problems.add("frame " + f + ": " + who(i, m) + " jumped from " + describe(map, from) + " to " + describe(map, to));
                 continue;
             }
             if (prevStamp[to] == stamp) {
@@ -167,6 +166,11 @@ public final class RunValidator {
             }
             seenAt[c] = stamp;
         }
+    }
+
+    /** The agent's name in a message; built only when there is something to report. */
+    private static String who(int agent, int attackers) {
+        return agent < attackers ? "attacker " + agent : "defender " + (agent - attackers);
     }
 
     private boolean inMap(int c) {

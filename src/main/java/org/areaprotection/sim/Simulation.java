@@ -8,7 +8,8 @@ import java.util.SplittableRandom;
 import org.areaprotection.Params;
 import org.areaprotection.grid.DistanceFields;
 import org.areaprotection.grid.GridMap;
-import org.areaprotection.move.LraStarMover;
+import org.areaprotection.move.Mover;
+import org.areaprotection.move.MoverSettings;
 import org.areaprotection.move.Team;
 import org.areaprotection.strategy.Allocation;
 import org.areaprotection.strategy.DefenderView;
@@ -33,7 +34,6 @@ import org.areaprotection.strategy.Strategy;
 public final class Simulation {
     /** Parameter: phases an agent waits before a local repair. */
     public static final String REPAIR_AFTER = "move.repairAfter";
-    public static final int DEFAULT_REPAIR_AFTER = 3;
     /** Parameter: whether agents plan around team-mates standing on their goals (true), or through them as SPEC §4 literally says. */
     public static final String AVOID_SETTLED = "move.avoidSettled";
     /**
@@ -60,6 +60,16 @@ public final class Simulation {
         this.seed = seed;
     }
 
+    /**
+     * The mover's settings from the parameters: the one place the simulation reads the four keys, each
+     * defaulting to {@link MoverSettings#DEFAULTS}.
+     */
+    static MoverSettings moverSettings(Params p) {
+        MoverSettings d = MoverSettings.DEFAULTS;
+        return new MoverSettings(p.getInt(REPAIR_AFTER, d.repairAfter(), 1, 1_000_000), p.getBoolean(AVOID_SETTLED, d.avoidSettled()),
+                p.getLong(FIELD_BUDGET, d.fieldBudget(), 0, Long.MAX_VALUE), p.getBoolean(LAZY_EXACT, d.lazyExact()));
+    }
+
     /** The parameter keys the simulation itself reads. */
     public static Set<String> parameters() {
         return Set.of(REPAIR_AFTER, AVOID_SETTLED, FIELD_BUDGET, LAZY_EXACT);
@@ -82,7 +92,7 @@ public final class Simulation {
         int n = instance.defenders();
         int agents = m + n;
         int steps = instance.steps();
-        int repairAfter = params.getInt(REPAIR_AFTER, DEFAULT_REPAIR_AFTER, 1, 1_000_000);
+        MoverSettings settings = moverSettings(params);
 
         SplittableRandom root = new SplittableRandom(seed);
         SplittableRandom strategyRng = root.split();
@@ -103,9 +113,7 @@ public final class Simulation {
         for (int d = 0; d < n; d++) {
             goals[m + d] = allocation.goal(d);
         }
-        LraStarMover mover = new LraStarMover(map, m, instance.starts(), goals, repairAfter,
-                params.getBoolean(AVOID_SETTLED, true), params.getLong(FIELD_BUDGET, LraStarMover.EXACT_FIELD_BUDGET, 0, Long.MAX_VALUE),
-                params.getBoolean(LAZY_EXACT, false), moveRng);
+        Mover mover = Mover.lraStar(map, m, instance.starts(), goals, settings, moveRng);
         Trajectory trajectory = recording ? new Trajectory(m, agents, 2 * steps + 1) : null;
         RunValidator validator = new RunValidator(instance);
         List<String> problems = new ArrayList<>();
@@ -159,13 +167,16 @@ public final class Simulation {
                 distanceSum += d == DistanceFields.UNREACHABLE ? map.cells() : d;
             }
         }
+        // counted before release: the pooled search goes to the next run on this map, and counts on there
+        long searches = mover.searches();
+        long expansions = mover.expansions();
         mover.release();
         validator.release();
-        return new RunResult(instance, strategy.name(), seed, allocation, arrived, arrivalStep, prev.clone(), distanceSum,
-                captured, trajectory, allocationNanos, simulationNanos, mover.searches(), mover.expansions());
+        return new RunResult(instance, strategy.name(), seed, allocation, arrived, arrivalStep, prev, distanceSum,
+                captured, trajectory, allocationNanos, simulationNanos, searches, expansions);
     }
 
-    private static void record(LraStarMover mover, RunValidator validator, int frame, int[] prev, int[] next,
+    private static void record(Mover mover, RunValidator validator, int frame, int[] prev, int[] next,
             Trajectory trajectory, List<String> problems) {
         mover.copyCells(next);
         validator.checkPhase(frame, prev, next, problems);

@@ -20,8 +20,25 @@ public final class Trajectory {
         this.cells = new int[Math.max(1, expectedFrames) * Math.max(1, agents)];
     }
 
-    /** Appends a frame: {@code cells[i]} is agent i's cell. */
-    public void add(int[] frame) {
+    /**
+     * A trajectory of the given frames (copied), each with one cell per agent: for drawing and checking
+     * runs made elsewhere. Nothing is checked against a map; see {@link RunValidator#check}.
+     *
+     * @throws IllegalArgumentException on bad team sizes or a frame of the wrong length
+     */
+    public static Trajectory of(int attackers, int agents, int[]... frames) {
+        Trajectory t = new Trajectory(attackers, agents, frames.length);
+        for (int[] f : frames) {
+            if (f.length != agents) {
+                throw new IllegalArgumentException("frame has " + f.length + " cells for " + agents + " agents");
+            }
+            t.add(f);
+        }
+        return t;
+    }
+
+    /** Appends a frame: {@code cells[i]} is agent i's cell. For the simulation and plan files only. */
+    void add(int[] frame) {
         if (frame.length < agents) {
             throw new IllegalArgumentException("frame has " + frame.length + " cells for " + agents + " agents");
         }

@@ -64,6 +64,6 @@ public final class DefenderView {
 
     /** Static-map shortest-path distance between two cells (cached BFS field towards {@code to}). */
     public int distance(int from, int to) {
-        return map.distances().to(to)[from];
+        return map.distances().between(from, to);
     }
 }

@@ -5,6 +5,7 @@ import java.util.Arrays;
 import java.util.List;
 import java.util.SplittableRandom;
 import org.areaprotection.Params;
+import org.areaprotection.grid.DistanceField;
 import org.areaprotection.grid.GridMap;
 
 /**
@@ -50,6 +51,7 @@ final class MultiStageStrategy implements Strategy {
     private GridMap map;
     private int[] targets;
     private boolean[] isTarget;
+    private DistanceField[] targetFields;
     private int[] prevAttackers;
     private int[] prevDefenders;
     private int[] misses;
@@ -90,8 +92,10 @@ final class MultiStageStrategy implements Strategy {
         map = view.map();
         targets = view.targets();
         isTarget = new boolean[map.cells()];
-        for (int t : targets) {
-            isTarget[t] = true;
+        targetFields = new DistanceField[targets.length];
+        for (int j = 0; j < targets.length; j++) {
+            isTarget[targets[j]] = true;
+            targetFields[j] = map.distances().field(targets[j]);
         }
         prevAttackers = view.attackerStarts();
         prevDefenders = view.defenderStarts();
@@ -158,11 +162,11 @@ final class MultiStageStrategy implements Strategy {
     private void learn(int[] attackers) {
         int k = targets.length;
         for (int j = 0; j < k; j++) {
-            int[] field = map.distances().to(targets[j]);
+            DistanceField field = targetFields[j];
             for (int a = 0; a < attackers.length; a++) {
                 int from = prevAttackers[a];
                 int to = attackers[a];
-                if (from != to && field[to] >= field[from]) {
+                if (from != to && field.at(to) >= field.at(from)) {
                     misses[a * k + j]++;
                 }
             }

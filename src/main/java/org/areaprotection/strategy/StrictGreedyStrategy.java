@@ -4,6 +4,7 @@ import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
 import java.util.SplittableRandom;
+import org.areaprotection.grid.DistanceField;
 import org.areaprotection.grid.GridMap;
 
 /**
@@ -36,9 +37,9 @@ final class StrictGreedyStrategy implements Strategy {
         long[] keys = new long[n * m];
         int k = 0;
         for (int t = 0; t < m; t++) {
-            int[] field = map.distances().to(view.target(t));
+            DistanceField field = map.distances().field(view.target(t));
             for (int d = 0; d < n; d++) {
-                keys[d * m + t] = ((long) field[view.defenderStart(d)] << 32) | (d * m + t);
+                keys[d * m + t] = ((long) field.at(view.defenderStart(d)) << 32) | (d * m + t);
                 k++;
             }
         }

@@ -67,7 +67,8 @@ class GridMapTest {
         assertEquals(4, field[map.cell(0, 0)]);
         assertEquals(10, field[map.cell(4, 2)]); // all the way around the wall
         assertEquals(DistanceFields.UNREACHABLE, field[map.cell(1, 1)]);
-        assertTrue(field == map.distances().to(goal));
+        assertTrue(field != map.distances().to(goal), "each call returns a copy");
+        assertEquals(4, map.distances().field(goal).at(map.cell(0, 0)));
     }
 
     private static String error(String text) {

@@ -7,7 +7,6 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 import java.util.Arrays;
 import java.util.SplittableRandom;
 import org.areaprotection.grid.GridMap;
-import org.areaprotection.grid.LazyDistances;
 import org.junit.jupiter.api.Test;
 
 /** A* against plain BFS on the grid with agents blocked, and the fast failure for sealed goals. */
@@ -76,7 +75,7 @@ class AStarTest {
                 }
                 boolean startWasBlocked = blocked[start];
                 blocked[start] = false;
-                int[] field = map.distances().to(goal);
+                org.areaprotection.grid.DistanceField field = map.distances().field(goal);
                 int len = astar.search(start, goal, field, false, null, -1, occupant, 100, 150, null, 0, null, out);
                 int[] path = Arrays.copyOf(out, Math.max(len, 0));
                 int viaLazy = astar.search(start, goal, null, false, lazy, lazy.slot(goal, start), occupant, 100, 150, null, 0, null, out);
@@ -115,7 +114,7 @@ class AStarTest {
         }
         AStar astar = new AStar(map);
         int start = map.cell(3, 5);
-        int len = astar.search(start, goal, map.distances().to(goal), false, null, -1, occupant, 5, id, null, 0, null, new int[400]);
+        int len = astar.search(start, goal, map.distances().field(goal), false, null, -1, occupant, 5, id, null, 0, null, new int[400]);
         assertEquals(-1, len);
         // 4 x the estimate + 64 expansions before the check, then the 25-cell pocket: far below the map's 40,000
         assertTrue(astar.expanded() < 2_000, "expanded " + astar.expanded());

@@ -15,13 +15,10 @@ class AsciiViewTest {
      */
     static RunScene scene(List<int[]> groups) {
         GridMap map = GridMap.fromRows("a", "......", ".@@...", "......");
-        Trajectory tr = new Trajectory(2, 4, 3);
         int[] start = {map.cell(0, 0), map.cell(5, 2), map.cell(3, 0), map.cell(0, 2)};
         int[] afterAttackers = {map.cell(1, 0), map.cell(4, 2), map.cell(3, 0), map.cell(0, 2)};
         int[] afterDefenders = {map.cell(1, 0), map.cell(4, 2), map.cell(4, 0), map.cell(0, 2)};
-        tr.add(start);
-        tr.add(afterAttackers);
-        tr.add(afterDefenders);
+        Trajectory tr = Trajectory.of(2, 4, start, afterAttackers, afterDefenders);
         int[] targets = {map.cell(1, 0), map.cell(4, 0)};
         int[] goals = {map.cell(4, 0), map.cell(3, 1)};
         return new RunScene(map, targets, goals, groups, tr);
@@ -54,8 +51,7 @@ class AsciiViewTest {
         assertThrows(IllegalArgumentException.class, () -> AsciiView.draw(s, 2));
         assertThrows(IllegalArgumentException.class, () -> AsciiView.draw(s, -1));
         GridMap wide = GridMap.fromRows("w", ".".repeat(AsciiView.MAX_WIDTH + 1));
-        Trajectory tr = new Trajectory(0, 1, 1);
-        tr.add(new int[] {0});
+        Trajectory tr = Trajectory.of(0, 1, new int[] {0});
         RunScene w = new RunScene(wide, new int[0], new int[] {1}, List.of(), tr);
         assertThrows(IllegalArgumentException.class, () -> AsciiView.draw(w, 0));
     }

@@ -64,16 +64,16 @@ class ScratchReuseTest {
         String aAlone = plan(a, "greedy", 1);
         String bAlone = plan(b, "greedy", 2);
         // interleave two runs step by step through the public mover API
-        org.areaprotection.move.LraStarMover ma = mover(a);
-        org.areaprotection.move.LraStarMover mb = mover(b);
+        org.areaprotection.move.Mover ma = mover(a);
+        org.areaprotection.move.Mover mb = mover(b);
         for (int t = 0; t < 30; t++) {
             ma.movePhase(org.areaprotection.move.Team.ATTACKERS);
             mb.movePhase(org.areaprotection.move.Team.ATTACKERS);
             ma.movePhase(org.areaprotection.move.Team.DEFENDERS);
             mb.movePhase(org.areaprotection.move.Team.DEFENDERS);
         }
-        org.areaprotection.move.LraStarMover ca = mover(a);
-        org.areaprotection.move.LraStarMover cb = mover(b);
+        org.areaprotection.move.Mover ca = mover(a);
+        org.areaprotection.move.Mover cb = mover(b);
         for (int t = 0; t < 30; t++) {
             ca.movePhase(org.areaprotection.move.Team.ATTACKERS);
             ca.movePhase(org.areaprotection.move.Team.DEFENDERS);
@@ -96,7 +96,7 @@ class ScratchReuseTest {
         assertEquals(bAlone, plan(b, "greedy", 2));
     }
 
-    private static org.areaprotection.move.LraStarMover mover(Instance inst) {
+    private static org.areaprotection.move.Mover mover(Instance inst) {
         int[] goals = new int[inst.agents()];
         for (int i = 0; i < inst.attackers(); i++) {
             goals[i] = inst.attackerTarget(i);
@@ -105,7 +105,7 @@ class ScratchReuseTest {
             goals[inst.attackers() + d] = inst.attackerTarget(d % inst.attackers());
         }
         // defenders head for attackers' targets, a crowded case
-        return new org.areaprotection.move.LraStarMover(inst.map(), inst.attackers(), inst.starts(), goals, 3,
-                new java.util.SplittableRandom(9));
+        return org.areaprotection.move.Mover.lraStar(inst.map(), inst.attackers(), inst.starts(), goals,
+                org.areaprotection.move.MoverSettings.DEFAULTS, new java.util.SplittableRandom(9));
     }
 }

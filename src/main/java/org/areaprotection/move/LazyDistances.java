@@ -1,7 +1,9 @@
-package org.areaprotection.grid;
+package org.areaprotection.move;
 
 import java.util.Arrays;
 import java.util.Objects;
+import org.areaprotection.grid.DistanceFields;
+import org.areaprotection.grid.GridMap;
 
 /**
  * Exact obstacle-only distances to many goals, computed only where asked, within a memory budget:
@@ -48,7 +50,7 @@ import java.util.Objects;
  *
  * <p>Not thread-safe: one instance per simulation run.
  */
-public final class LazyDistances {
+final class LazyDistances {
     static final int BLOCK_BITS = 5;
     static final int BLOCK = 1 << BLOCK_BITS;
     static final int BLOCK_MASK = BLOCK - 1;
@@ -108,7 +110,7 @@ public final class LazyDistances {
      *                    block ({@value #BLOCK})
      * @throws IllegalArgumentException if the budget is smaller than one block
      */
-    public LazyDistances(GridMap map, long budgetCells) {
+    LazyDistances(GridMap map, long budgetCells) {
         this.map = Objects.requireNonNull(map, "map");
         if (budgetCells < BLOCK) {
             throw new IllegalArgumentException("budgetCells must be at least one block (" + BLOCK + "), got " + budgetCells);
@@ -133,7 +135,7 @@ public final class LazyDistances {
      *                  ignored. Any cell, blocked or not: it only steers the work, never the results.
      * @throws IllegalArgumentException if goal or reference is not a cell of the map
      */
-    public int slot(int goal, int reference) {
+    int slot(int goal, int reference) {
         if (goal < 0 || goal >= cells) {
             throw new IllegalArgumentException("goal " + goal + " is not a cell of " + map.name());
         }
@@ -164,7 +166,7 @@ public final class LazyDistances {
      * @throws IllegalArgumentException if slot was not returned by {@link #slot} or cell is not a cell of
      *                                  the map
      */
-    public int distance(int slot, int cell) {
+    int distance(int slot, int cell) {
         if (slot < 0 || slot >= slotCount) {
             throw badSlot(slot);
         }
@@ -189,12 +191,12 @@ public final class LazyDistances {
     }
 
     /** Reverse-search cells expanded so far, over all goals, rebuilds included. */
-    public long expansions() {
+    long expansions() {
         return expansions;
     }
 
     /** Ints of storage held now by all goals (blocks, block tables, open lists); see the class comment. */
-    public long storedCells() {
+    long storedCells() {
         return stored;
     }
 

@@ -1,4 +1,4 @@
-package org.areaprotection.grid;
+package org.areaprotection.move;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertThrows;
@@ -6,6 +6,8 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.util.Arrays;
 import java.util.SplittableRandom;
+import org.areaprotection.grid.DistanceFields;
+import org.areaprotection.grid.GridMap;
 import org.junit.jupiter.api.Test;
 
 class LazyDistancesTest {
@@ -126,7 +128,7 @@ class LazyDistancesTest {
         assertEquals(UNREACHABLE, lazy.distance(s, room));
         assertEquals(UNREACHABLE, lazy.distance(s, MAZE.cell(3, 0))); // blocked
         assertEquals(0, lazy.distance(s, MAZE.cell(0, 0)));
-        assertEquals(MAZE.distances().to(MAZE.cell(0, 0))[MAZE.cell(14, 0)], lazy.distance(s, MAZE.cell(14, 0)));
+        assertEquals(MAZE.distances().between(MAZE.cell(14, 0), MAZE.cell(0, 0)), lazy.distance(s, MAZE.cell(14, 0)));
         int inside = lazy.slot(room, 0);
         assertEquals(UNREACHABLE, lazy.distance(inside, MAZE.cell(0, 0)));
         assertEquals(1, lazy.distance(inside, MAZE.cell(13, 10)));
@@ -146,7 +148,7 @@ class LazyDistancesTest {
         for (int q = 0; q < 50_000; q++) {
             int k = rng.nextInt(goals.length);
             int c = rng.nextInt(map.cells());
-            assertEquals(map.distances().to(goals[k])[c], lazy.distance(slots[k], c));
+            assertEquals(map.distances().between(c, goals[k]), lazy.distance(slots[k], c));
         }
     }
 
@@ -164,7 +166,7 @@ class LazyDistancesTest {
         for (int q = 0; q < 100_000; q++) {
             int g = rng.nextInt(map.cells());
             int c = rng.nextInt(map.cells());
-            assertEquals(map.distances().to(g)[c], lazy.distance(slots[g], c));
+            assertEquals(map.distances().between(c, g), lazy.distance(slots[g], c));
         }
         assertEquals(lazy.recountStored(), lazy.storedCells());
     }
@@ -176,10 +178,10 @@ class LazyDistancesTest {
         int goal = firstPassable(map, map.cell(1, 1));
         int s = lazy.slot(goal, map.cell(38, 28));
         int far = firstPassable(map, map.cell(30, 25));
-        assertEquals(map.distances().to(goal)[far], lazy.distance(s, far));
+        assertEquals(map.distances().between(far, goal), lazy.distance(s, far));
         long after = lazy.expansions();
         assertTrue(after > 0);
-        assertEquals(map.distances().to(goal)[far], lazy.distance(s, far));
+        assertEquals(map.distances().between(far, goal), lazy.distance(s, far));
         assertEquals(0, lazy.distance(s, goal));
         assertEquals(after, lazy.expansions(), "closed cells need no expansion");
         // blocked and other-component cells need no search either
@@ -213,7 +215,7 @@ class LazyDistancesTest {
         for (int q = 0; q < 30_000; q++) {
             int k = rng.nextInt(goals.length);
             int c = rng.nextInt(map.cells());
-            int want = map.distances().to(goals[k])[c];
+            int want = map.distances().between(c, goals[k]);
             assertEquals(want, lazy.distance(slots[k], c));
             assertEquals(want, unbounded.distance(free[k], c));
             assertTrue(lazy.storedCells() <= budget || lazy.residentGoals() == 1,
@@ -239,9 +241,9 @@ class LazyDistancesTest {
         assertTrue(lazy.storedCells() > LazyDistances.BLOCK, "one whole search exceeds one block");
         assertEquals(1, lazy.residentGoals());
         assertEquals(lazy.recountStored(), lazy.storedCells());
-        assertEquals(map.distances().to(b)[a], lazy.distance(sb, a));
+        assertEquals(map.distances().between(a, b), lazy.distance(sb, a));
         assertEquals(1, lazy.residentGoals(), "the other goal was evicted");
-        assertEquals(map.distances().to(a)[b], lazy.distance(sa, b), "rebuilt, same value");
+        assertEquals(map.distances().between(b, a), lazy.distance(sa, b), "rebuilt, same value");
         assertEquals(1, lazy.residentGoals());
     }
 
@@ -305,7 +307,7 @@ class LazyDistancesTest {
         LazyDistances lazy = new LazyDistances(big, UNBOUNDED);
         int s = lazy.slot(goal, cell);
         int d = lazy.distance(s, cell);
-        assertEquals(big.distances().to(goal)[cell], d);
+        assertEquals(big.distances().between(cell, goal), d);
         assertTrue(d >= 300 && d < 400, "about 300 away: " + d);
         assertTrue(lazy.expansions() < big.cells() / 10, "expanded " + lazy.expansions());
         assertTrue(lazy.storedCells() < big.cells() / 4, "stored " + lazy.storedCells());
