@@ -35,7 +35,9 @@ import org.areaprotection.strategy.Strategy;
  *     split into allocation and simulation, and its ratio to the floor;
  * <li><b>mover</b>: simulation cost per agent-step on a large generated map at growing crowd sizes,
  *     distance fields cached by a warm-up run;
- * <li><b>memory</b>: peak heap of the largest mover run.
+ * <li><b>memory</b>: peak heap of the largest mover run;
+ * <li><b>alloc</b>: bytes one paper-size run allocates per strategy (the thread allocation counter),
+ *     after a warm-up run on the same map, so distance fields and pooled scratch arrays are already made.
  * </ul>
  */
 public final class Benchmark {
@@ -91,11 +93,7 @@ public final class Benchmark {
 
     /** Prints the floor and run figures when {@code runs}, the mover and memory figures when {@code mover}. */
     public void run(boolean runs, boolean mover) {
-        out.println("# area-protection bench");
-        out.println();
-        out.printf(Locale.ROOT, "machine: %d cores, %s %s, Java %s, max heap %d MB; %d warm-up and %d timed rounds%n%n",
-                Runtime.getRuntime().availableProcessors(), System.getProperty("os.name"), System.getProperty("os.arch"),
-                System.getProperty("java.version"), Runtime.getRuntime().maxMemory() >> 20, warmup, rounds);
+        header();
         if (!runs) {
             mover();
             return;
@@ -118,6 +116,40 @@ public final class Benchmark {
         if (mover) {
             mover();
         }
+    }
+
+    /**
+     * Prints the bytes one 150-step run of 100 attackers and 100 defenders allocates on the map, per
+     * placement and strategy, read from the thread allocation counter around {@link Simulation#run}. A
+     * warm-up run first fills the map's caches, so the figure is what a run adds, not the fields.
+     */
+    public void alloc() {
+        com.sun.management.ThreadMXBean bean = (com.sun.management.ThreadMXBean) ManagementFactory.getThreadMXBean();
+        out.println("## alloc (100 attackers, 100 defenders, 150 steps, after a warm-up run)");
+        out.println();
+        out.println("| placement | strategy | allocated per run | arrived |");
+        out.println("|---|---|---:|---:|");
+        long thread = Thread.currentThread().getId();
+        for (String placement : List.of("overlap", "separated")) {
+            Instance inst = InstanceGenerator.generate(map, placement.equals("overlap") ? overlap : separated, 100, 100, 150, 1000);
+            for (String strategy : Strategies.names()) {
+                new Simulation(inst, Strategies.create(strategy, Params.empty()), 1).run();
+                long before = bean.getThreadAllocatedBytes(thread);
+                RunResult res = new Simulation(inst, Strategies.create(strategy, Params.empty()), 1).run();
+                long bytes = bean.getThreadAllocatedBytes(thread) - before;
+                out.printf(Locale.ROOT, "| %s | %s | %.1f MB | %d |%n", placement, strategy, bytes / 1e6, res.arrived());
+            }
+        }
+        out.println();
+    }
+
+    /** The report's title and machine line. */
+    public void header() {
+        out.println("# area-protection bench");
+        out.println();
+        out.printf(Locale.ROOT, "machine: %d cores, %s %s, Java %s, max heap %d MB; %d warm-up and %d timed rounds%n%n",
+                Runtime.getRuntime().availableProcessors(), System.getProperty("os.name"), System.getProperty("os.arch"),
+                System.getProperty("java.version"), Runtime.getRuntime().maxMemory() >> 20, warmup, rounds);
     }
 
     private Timing floorField() {

@@ -25,18 +25,19 @@ final class BenchCommand implements Command {
     @Override
     public String help() {
         return """
-                usage: bench [--quick] [--only run|mover] [--map FILE]
+                usage: bench [--quick] [--only run|mover|alloc] [--map FILE]
 
                 Prints Markdown: the floor (one BFS distance field times the distinct goals of a run), one
                 paper-size run per placement and strategy on the whole 512 x 512 dark forest split into
                 allocation and simulation with its ratio to the floor, the mover's cost per agent-step at
                 200, 2,000 and 20,000 agents on a generated 1024 x 1024 map (10% random obstacles), and the
-                peak heap.
+                peak heap, and the bytes one paper-size run allocates per strategy (thread allocation counter).
                 Warm-up rounds first, then timed rounds; median and min-max.
 
                   --quick      fewer rounds; leaves out the lazy-exact tiles and the one crowd of 20,000
                                (under a minute)
-                  --only PART  only the floor and run figures (run) or only the mover figures (mover)
+                  --only PART  only the floor and run figures (run), only the mover figures (mover), or
+                               only the bytes one paper-size run allocates per strategy (alloc)
                   --map FILE   the map (default maps/movingai/darkforest.map)
                 """;
     }
@@ -45,8 +46,8 @@ final class BenchCommand implements Command {
     public int run(List<String> argList, PrintStream out, PrintStream err) {
         Args args = new Args("bench").flag("--quick").option("--only").option("--map").parse(argList);
         String only = args.get("--only", "all");
-        if (!List.of("all", "run", "mover").contains(only)) {
-            throw new InputException("--only: expected run or mover, got " + only);
+        if (!List.of("all", "run", "mover", "alloc").contains(only)) {
+            throw new InputException("--only: expected run, mover or alloc, got " + only);
         }
         Path mapFile = Path.of(args.get("--map", "maps/movingai/darkforest.map"));
         if (!Files.exists(mapFile) && !args.has("--map")) {
@@ -75,8 +76,17 @@ final class BenchCommand implements Command {
             separated = new Placement(teams, new Rect(w - 1 - w / 3, 0, w - 1, h / 3), targets);
         }
         boolean quick = args.has("--quick");
-        new Benchmark(map, overlap, separated, quick ? 1 : 3, quick ? 3 : 7, new int[] {200, 2_000, 20_000}, 150, quick, out)
-                .run(!only.equals("mover"), !only.equals("run"));
+        Benchmark bench = new Benchmark(map, overlap, separated, quick ? 1 : 3, quick ? 3 : 7, new int[] {200, 2_000, 20_000}, 150,
+                quick, out);
+        if (only.equals("alloc")) {
+            bench.header();
+            bench.alloc();
+            return 0;
+        }
+        bench.run(!only.equals("mover"), only.equals("all") || only.equals("mover"));
+        if (only.equals("all")) {
+            bench.alloc();
+        }
         return 0;
     }
 }

@@ -4,6 +4,8 @@ import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
 import java.util.Objects;
+import org.areaprotection.grid.BoundedBfs;
+import org.areaprotection.grid.CellPieces;
 import org.areaprotection.grid.DistanceFields;
 import org.areaprotection.grid.GridMap;
 
@@ -37,6 +39,10 @@ import org.areaprotection.grid.GridMap;
  *     targets; as a last resort a defender keeps its cell.</li>
  * </ol>
  * Deterministic: no randomness, ties to lower cell indices and defender numbers.
+ *
+ * <p>One planner per map and caller: its per-cell buffers (distances, marks, the flow network) are
+ * allocated once and reused by every plan, so that replanning during a run (multi-stage) costs what the
+ * plan visits, not O(cells) of allocation each time. Not thread-safe.
  */
 final class CutPlanner {
     private static final int MAX_BUDGET = 4000;
@@ -79,21 +85,55 @@ final class CutPlanner {
     record Plan(int[] goals, List<String> notes, List<int[]> groups, int[] cut, int[] sealed, int[] open) {
     }
 
-    private CutPlanner() {
+    private final GridMap map;
+    private final int cells;
+    private final int[] queue;
+    private final int[] dA;
+    private final int[] dD;
+    private final boolean[] isTarget;
+    private final boolean[] source;
+    private final boolean[] used;
+    private final boolean[] taken;
+    private final int[] keepOwner;
+    private final BoundedBfs bfs;
+    private final VertexCut vc;
+    private final Goals.Nearest nearest;
+    private final CellPieces groups;
+
+    CutPlanner(GridMap map) {
+        this.map = Objects.requireNonNull(map, "map");
+        this.cells = map.cells();
+        queue = new int[cells];
+        dA = new int[cells];
+        dD = new int[cells];
+        isTarget = new boolean[cells];
+        source = new boolean[cells];
+        used = new boolean[cells];
+        taken = new boolean[cells];
+        keepOwner = new int[cells];
+        Arrays.fill(keepOwner, -1);
+        bfs = new BoundedBfs(map);
+        vc = new VertexCut(map);
+        nearest = new Goals.Nearest(map);
+        groups = new CellPieces(map);
     }
 
-    static Plan plan(Situation s) {
-        GridMap map = s.map();
-        int cells = map.cells();
+    /**
+     * The plan for {@code s}, whose map must be this planner's.
+     *
+     * @throws IllegalArgumentException if the situation is on another map
+     */
+    Plan plan(Situation s) {
+        if (s.map() != map) {
+            throw new IllegalArgumentException("the situation is on " + s.map() + ", the planner on " + map);
+        }
         int n = s.defenders().length;
-        int[] queue = new int[cells];
-        int[] dA = DistanceFields.bfs(map, s.attackers(), new int[cells], queue);
-        int[] dD = DistanceFields.bfs(map, s.defenders(), new int[cells], queue);
-        boolean[] isTarget = new boolean[cells];
+        DistanceFields.bfs(map, s.attackers(), dA, queue);
+        DistanceFields.bfs(map, s.defenders(), dD, queue);
         for (int t : s.targets()) {
             isTarget[t] = true;
         }
-        boolean[] source = new boolean[cells];
+        Arrays.fill(source, false);
         int reachable = 0;
         int holdable = 0;
         for (int c = 0; c < cells; c++) {
@@ -140,7 +180,7 @@ final class CutPlanner {
         int[] sealed = new int[0];
         int[] open = sinks.clone();
         if (sinks.length > 0 && budget > 0) {
-            VertexCut vc = new VertexCut(map, source, budget);
+            vc.reset(source, budget);
             boolean all = true;
             for (int t : sinks) {
                 all &= vc.tryAddSink(t);
@@ -167,11 +207,10 @@ final class CutPlanner {
 
         int[] goals = new int[n];
         Arrays.fill(goals, -1);
-        boolean[] used = new boolean[cells];
+        Arrays.fill(used, false);
         int[] keepOwner = null;
         if (s.currentGoals() != null) {
-            keepOwner = new int[cells];
-            Arrays.fill(keepOwner, -1);
+            keepOwner = this.keepOwner;
             for (int d = 0; d < n; d++) {
                 int g = s.currentGoals()[d];
                 if (g >= 0 && g < cells) {
@@ -184,7 +223,18 @@ final class CutPlanner {
         place(s, openByDefenders, "open target", goals, used, keepOwner, notes);
         place(s, sortByDistance(sealed, dD), "sealed target (second line)", goals, used, keepOwner, notes);
         fill(s, goals, used, notes);
-        return new Plan(goals, notes, groups(map, cut), cut, sealed, open);
+        // leave the marks as a new planner's: only these entries were set
+        for (int t : s.targets()) {
+            isTarget[t] = false;
+        }
+        if (s.currentGoals() != null) {
+            for (int g : s.currentGoals()) {
+                if (g >= 0 && g < cells) {
+                    keepOwner[g] = -1;
+                }
+            }
+        }
+        return new Plan(goals, notes, groups.of(cut), cut, sealed, open);
     }
 
     private static boolean inTime(int defender, int attacker, Situation s) {
@@ -192,9 +242,8 @@ final class CutPlanner {
     }
 
     /** Keeps defenders already bound for a cut cell, then matches the others to the unmanned cells. */
-    private static void man(Situation s, int[] cut, int[] dA, boolean[] isTarget, int[] goals, boolean[] used,
+    private void man(Situation s, int[] cut, int[] dA, boolean[] isTarget, int[] goals, boolean[] used,
             int[] keepOwner, List<String> notes) {
-        GridMap map = s.map();
         int n = goals.length;
         int[] rows = new int[cut.length];
         int r = 0;
@@ -216,20 +265,20 @@ final class CutPlanner {
             }
             return;
         }
-        Bfs bfs = new Bfs(map, s.defenders(), free);
+        bfs.members(cellsOf(s.defenders(), free), free.length);
         int[][] timely = new int[rows.length][];
         for (int i = 0; i < rows.length; i++) {
             int c = rows[i];
             // in time: moves - headStart + margin < dA, so no need to look further than that
             long radius = isTarget[c] ? Integer.MAX_VALUE : (long) dA[c] + s.headStart() - s.margin() - 1;
-            timely[i] = bfs.from(c, (int) Math.max(-1, Math.min(Integer.MAX_VALUE, radius)));
+            timely[i] = distancesToMembers(c, (int) Math.max(-1, Math.min(Integer.MAX_VALUE, radius)));
         }
         int[][] dist = timely;
         int[] match = BottleneckMatching.assign(timely, free.length);
         if (matched(match) < rows.length) {
             int[][] any = new int[rows.length][];
             for (int i = 0; i < rows.length; i++) {
-                any[i] = bfs.from(rows[i], Integer.MAX_VALUE);
+                any[i] = distancesToMembers(rows[i], Integer.MAX_VALUE);
             }
             int[] anyTime = BottleneckMatching.assign(any, free.length);
             if (matched(anyTime) > matched(match)) {
@@ -254,9 +303,8 @@ final class CutPlanner {
     }
 
     /** Gives {@code cellsToTake} (in priority order) to free defenders: kept goals first, then the closest pair first. */
-    private static void place(Situation s, int[] cellsToTake, String what, int[] goals, boolean[] used, int[] keepOwner,
+    private void place(Situation s, int[] cellsToTake, String what, int[] goals, boolean[] used, int[] keepOwner,
             List<String> notes) {
-        GridMap map = s.map();
         int[] wanted = Arrays.stream(cellsToTake).filter(c -> !used[c]).toArray();
         if (keepOwner != null) {
             for (int c : wanted) {
@@ -287,17 +335,17 @@ final class CutPlanner {
         int k = 0;
         // one BFS per cell on the shorter side, each stopping once it has found the whole other side
         if (wanted.length <= free.length) {
-            Bfs bfs = new Bfs(map, s.defenders(), free);
+            bfs.members(cellsOf(s.defenders(), free), free.length);
             for (int i = 0; i < wanted.length; i++) {
-                int[] row = bfs.from(wanted[i], Integer.MAX_VALUE);
+                int[] row = distancesToMembers(wanted[i], Integer.MAX_VALUE);
                 for (int j = 0; j < free.length; j++) {
                     keyed[k++] = ((long) row[j] << 32) | ((long) i * free.length + j);
                 }
             }
         } else {
-            Bfs bfs = new Bfs(map, wanted, null);
+            bfs.members(wanted, wanted.length);
             for (int j = 0; j < free.length; j++) {
-                int[] col = bfs.from(s.defenders()[free[j]], Integer.MAX_VALUE);
+                int[] col = distancesToMembers(s.defenders()[free[j]], Integer.MAX_VALUE);
                 for (int i = 0; i < wanted.length; i++) {
                     keyed[k++] = ((long) col[i] << 32) | ((long) i * free.length + j);
                 }
@@ -328,20 +376,19 @@ final class CutPlanner {
     }
 
     /** Defenders still without a goal: free cells nearest the targets, else their own cell, else any free cell. */
-    private static void fill(Situation s, int[] goals, boolean[] used, List<String> notes) {
-        GridMap map = s.map();
+    private void fill(Situation s, int[] goals, boolean[] used, List<String> notes) {
         int[] free = freeDefenders(goals);
         if (free.length == 0) {
             return;
         }
-        boolean[] taken = used.clone(); // nor where an attacker stands: it may be there for good
+        System.arraycopy(used, 0, taken, 0, cells); // nor where an attacker stands: it may be there for good
         for (int a : s.attackers()) {
             taken[a] = true;
         }
         for (int c : s.occupied()) {
             taken[c] = true;
         }
-        int[] near = s.targets().length > 0 ? Goals.nearestFreeCells(map, s.targets(), taken, free.length) : new int[0];
+        int[] near = s.targets().length > 0 ? nearest.freeCells(s.targets(), taken, free.length) : new int[0];
         for (int c : near) {
             used[c] = true;
         }
@@ -411,115 +458,19 @@ final class CutPlanner {
         return out;
     }
 
-    /**
-     * Distances from a cell to a fixed set of cells (the defenders, say) by a BFS that stops once it has
-     * found them all or passed a radius; buffers reused across calls, nothing cached on the map.
-     */
-    private static final class Bfs {
-        private final GridMap map;
-        private final int[] indexOf;
-        private final int count;
-        private final int[] mark;
-        private final int[] dist;
-        private final int[] queue;
-        private final int[] nb = new int[4];
-        private int stamp;
-
-        /** The set: {@code cellsOf[pick[j]]} for each j, or {@code cellsOf[j]} when pick is null; distinct cells. */
-        Bfs(GridMap map, int[] cellsOf, int[] pick) {
-            this.map = map;
-            this.count = pick == null ? cellsOf.length : pick.length;
-            this.indexOf = new int[map.cells()];
-            Arrays.fill(indexOf, -1);
-            for (int j = 0; j < count; j++) {
-                indexOf[cellsOf[pick == null ? j : pick[j]]] = j;
-            }
-            this.mark = new int[map.cells()];
-            this.dist = new int[map.cells()];
-            this.queue = new int[map.cells()];
-        }
-
-        /** Distance to each member of the set, {@link BottleneckMatching#NONE} when farther than {@code radius} or unreachable. */
-        int[] from(int start, int radius) {
-            int[] out = new int[count];
-            Arrays.fill(out, BottleneckMatching.NONE);
-            if (radius < 0) {
-                return out;
-            }
-            stamp++;
-            int found = 0;
-            int tail = 0;
-            mark[start] = stamp;
-            dist[start] = 0;
-            queue[tail++] = start;
-            for (int head = 0; head < tail && found < count; head++) {
-                int c = queue[head];
-                if (indexOf[c] >= 0) {
-                    out[indexOf[c]] = dist[c];
-                    found++;
-                }
-                if (dist[c] == radius) {
-                    continue;
-                }
-                int k = map.neighbours(c, nb);
-                for (int i = 0; i < k; i++) {
-                    int v = nb[i];
-                    if (mark[v] != stamp) {
-                        mark[v] = stamp;
-                        dist[v] = dist[c] + 1;
-                        queue[tail++] = v;
-                    }
-                }
-            }
-            return out;
-        }
+    /** Distance to each member of the BFS's set, {@link BottleneckMatching#NONE} when farther than {@code radius} or unreachable. */
+    private int[] distancesToMembers(int start, int radius) {
+        int[] out = new int[bfs.memberCount()];
+        Arrays.fill(out, BottleneckMatching.NONE);
+        bfs.distances(start, radius, out.length, out);
+        return out;
     }
 
-    /** The cut split into 8-connected pieces, each sorted, pieces in order of their first cell. */
-    static List<int[]> groups(GridMap map, int[] cut) {
-        List<int[]> groups = new ArrayList<>();
-        if (cut.length == 0) {
-            return groups;
+    private static int[] cellsOf(int[] cellOf, int[] pick) {
+        int[] out = new int[pick.length];
+        for (int j = 0; j < pick.length; j++) {
+            out[j] = cellOf[pick[j]];
         }
-        int w = map.width();
-        boolean[] inCut = new boolean[map.cells()];
-        for (int c : cut) {
-            inCut[c] = true;
-        }
-        boolean[] done = new boolean[map.cells()];
-        int[] stack = new int[cut.length];
-        for (int c0 : cut) {
-            if (done[c0]) {
-                continue;
-            }
-            int size = 0;
-            int top = 0;
-            stack[top++] = c0;
-            done[c0] = true;
-            int[] piece = new int[cut.length];
-            while (top > 0) {
-                int c = stack[--top];
-                piece[size++] = c;
-                int x = c % w;
-                int y = c / w;
-                for (int dy = -1; dy <= 1; dy++) {
-                    for (int dx = -1; dx <= 1; dx++) {
-                        int nx = x + dx;
-                        int ny = y + dy;
-                        if ((dx != 0 || dy != 0) && map.inside(nx, ny)) {
-                            int nc = ny * w + nx;
-                            if (inCut[nc] && !done[nc]) {
-                                done[nc] = true;
-                                stack[top++] = nc;
-                            }
-                        }
-                    }
-                }
-            }
-            int[] g = Arrays.copyOf(piece, size);
-            Arrays.sort(g);
-            groups.add(g);
-        }
-        return groups;
+        return out;
     }
 }

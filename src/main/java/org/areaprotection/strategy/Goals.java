@@ -1,5 +1,6 @@
 package org.areaprotection.strategy;
 
+import java.util.Arrays;
 import java.util.List;
 import java.util.SplittableRandom;
 import org.areaprotection.grid.DistanceFields;
@@ -37,37 +38,60 @@ final class Goals {
      * sort of the BFS distances, no per-distance rescans.
      */
     static int[] nearestFreeCells(GridMap map, int[] targets, boolean[] used, int count) {
-        int cells = map.cells();
-        int[] dist = DistanceFields.bfs(map, targets, new int[cells], new int[cells]);
-        int max = -1;
-        for (int d : dist) {
-            if (d != DistanceFields.UNREACHABLE && d > max) {
-                max = d;
+        return new Nearest(map).freeCells(targets, used, count);
+    }
+
+    /** {@link #nearestFreeCells} with its per-cell buffers allocated once, for callers that ask often. */
+    static final class Nearest {
+        private final GridMap map;
+        private final int[] dist;
+        private final int[] queue;
+        private final int[] start;
+        private final int[] order;
+
+        Nearest(GridMap map) {
+            this.map = map;
+            int cells = map.cells();
+            dist = new int[cells];
+            queue = new int[cells];
+            start = new int[cells + 1];
+            order = new int[cells];
+        }
+
+        /** See {@link Goals#nearestFreeCells}. */
+        int[] freeCells(int[] targets, boolean[] used, int count) {
+            int cells = map.cells();
+            DistanceFields.bfs(map, targets, dist, queue);
+            int max = -1;
+            for (int d : dist) {
+                if (d != DistanceFields.UNREACHABLE && d > max) {
+                    max = d;
+                }
             }
-        }
-        // counting sort by distance; scanning cells in index order keeps the lower index first on ties
-        int[] start = new int[max + 2];
-        for (int c = 0; c < cells; c++) {
-            if (dist[c] != DistanceFields.UNREACHABLE && !used[c]) {
-                start[dist[c] + 1]++;
+            // counting sort by distance; scanning cells in index order keeps the lower index first on ties
+            Arrays.fill(start, 0, max + 2, 0);
+            for (int c = 0; c < cells; c++) {
+                if (dist[c] != DistanceFields.UNREACHABLE && !used[c]) {
+                    start[dist[c] + 1]++;
+                }
             }
-        }
-        for (int d = 0; d <= max; d++) {
-            start[d + 1] += start[d];
-        }
-        int[] order = new int[start[max + 1]];
-        for (int c = 0; c < cells; c++) {
-            if (dist[c] != DistanceFields.UNREACHABLE && !used[c]) {
-                order[start[dist[c]]++] = c;
+            for (int d = 0; d <= max; d++) {
+                start[d + 1] += start[d];
             }
+            int total = start[max + 1];
+            for (int c = 0; c < cells; c++) {
+                if (dist[c] != DistanceFields.UNREACHABLE && !used[c]) {
+                    order[start[dist[c]]++] = c;
+                }
+            }
+            int k = Math.min(count, total);
+            int[] out = new int[k];
+            for (int i = 0; i < k; i++) {
+                out[i] = order[i];
+                used[order[i]] = true;
+            }
+            return out;
         }
-        int k = Math.min(count, order.length);
-        int[] out = new int[k];
-        for (int i = 0; i < k; i++) {
-            out[i] = order[i];
-            used[order[i]] = true;
-        }
-        return out;
     }
 
     /**

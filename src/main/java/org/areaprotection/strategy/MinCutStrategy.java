@@ -46,7 +46,7 @@ final class MinCutStrategy implements Strategy {
 
     @Override
     public Allocation allocate(DefenderView view, SplittableRandom rng) {
-        CutPlanner.Plan plan = CutPlanner.plan(new CutPlanner.Situation(view.map(), view.attackerStarts(), view.targets(),
+        CutPlanner.Plan plan = new CutPlanner(view.map()).plan(new CutPlanner.Situation(view.map(), view.attackerStarts(), view.targets(),
                 view.defenderStarts(), null, 0, margin, new int[0]));
         return new Allocation(plan.goals(), plan.notes(), plan.groups());
     }

@@ -60,6 +60,10 @@ final class MultiStageStrategy implements Strategy {
     private boolean[] inside;
     private boolean[] onCut;
     private int plans;
+    /** The run's planner and buffers, reused by every plan: a replan allocates what it decides, not O(cells). */
+    private CutPlanner planner;
+    private int[] adoptQueue;
+    private boolean[] seen; // cell marks, left all false between uses
     private List<String> lastNotes = List.of();
 
     MultiStageStrategy(int every, int stuck, int slack, int margin) {
@@ -106,7 +110,10 @@ final class MultiStageStrategy implements Strategy {
         inside = new boolean[map.cells()];
         onCut = new boolean[map.cells()];
         plans = 0;
-        CutPlanner.Plan plan = CutPlanner.plan(new CutPlanner.Situation(map, view.attackerStarts(), targets,
+        planner = new CutPlanner(map);
+        adoptQueue = new int[map.cells()];
+        seen = new boolean[map.cells()];
+        CutPlanner.Plan plan = planner.plan(new CutPlanner.Situation(map, view.attackerStarts(), targets,
                 view.defenderStarts(), null, 0, margin, new int[0]));
         adopt(plan);
         List<String> notes = new ArrayList<>();
@@ -137,7 +144,7 @@ final class MultiStageStrategy implements Strategy {
             return null;
         }
         int[] arrived = Arrays.stream(attackers).filter(c -> isTarget[c]).toArray();
-        CutPlanner.Plan plan = CutPlanner.plan(new CutPlanner.Situation(map, active, likelyTargets(attackers), defenders,
+        CutPlanner.Plan plan = planner.plan(new CutPlanner.Situation(map, active, likelyTargets(attackers), defenders,
                 goals, 1, margin, arrived));
         adopt(plan);
         plans++;
@@ -176,7 +183,7 @@ final class MultiStageStrategy implements Strategy {
     /** The free targets within {@code slack} misses of some active attacker's most consistent target. */
     private int[] likelyTargets(int[] attackers) {
         int k = targets.length;
-        boolean[] occupied = new boolean[map.cells()];
+        boolean[] occupied = seen;
         for (int c : attackers) {
             occupied[c] = true;
         }
@@ -202,6 +209,9 @@ final class MultiStageStrategy implements Strategy {
                 out[n++] = targets[j];
             }
         }
+        for (int c : attackers) {
+            occupied[c] = false;
+        }
         return Arrays.copyOf(out, n);
     }
 
@@ -213,7 +223,7 @@ final class MultiStageStrategy implements Strategy {
      */
     private String trigger(int step, int[] attackers, int[] defenders, int[] goals) {
         String why = null;
-        boolean[] attacked = new boolean[map.cells()];
+        boolean[] attacked = seen;
         for (int c : attackers) {
             attacked[c] = true;
         }
@@ -246,6 +256,9 @@ final class MultiStageStrategy implements Strategy {
                 why = "attacker " + a + " stands on cut cell " + map.format(c);
             }
         }
+        for (int c : attackers) {
+            attacked[c] = false;
+        }
         if (why == null && every > 0 && step % every == 0) {
             why = "every " + every + " steps";
         }
@@ -259,7 +272,7 @@ final class MultiStageStrategy implements Strategy {
         for (int c : plan.cut()) {
             onCut[c] = true;
         }
-        int[] queue = new int[map.cells()];
+        int[] queue = adoptQueue;
         int tail = 0;
         for (int t : plan.sealed()) {
             if (!onCut[t]) {

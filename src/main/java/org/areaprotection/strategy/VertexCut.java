@@ -34,14 +34,15 @@ final class VertexCut {
     /** Direction d of a neighbour: 0 up, 1 left, 2 right, 3 down; OPP[d] is the way back. */
     private static final int[] OPP = {3, 2, 1, 0};
 
+    private final GridMap map;
     private final int cells;
-    private final int budget;
-    private final int unit;
+    private int budget;
+    private int unit;
+    /** Per cell and direction the passable neighbour, or -1; and per cell the count: fixed by the map. */
     private final int[] nbr;
-    private final boolean[] source;
-    private final int[] sourceList;
-    private final boolean[] sink;
     private final int[] narrow;
+    private final boolean[] source;
+    private final boolean[] sink;
     private final int[] cellCap;
     private boolean weighted;
     private final int[] cellFlow;
@@ -51,7 +52,7 @@ final class VertexCut {
     /** Grid distance from each cell to the nearest source cell (INF if none): the search's guide. */
     private final int[] toSource;
 
-    // scratch, per node (in(c) = 2c, out(c) = 2c + 1)
+    // scratch, per node (in(c) = 2c, out(c) = 2c + 1); stamps only grow, so nothing is cleared per reset
     private final int[] queue;
     private final int[] seen;
     private int stamp;
@@ -61,32 +62,23 @@ final class VertexCut {
     private final int[] nextInBucket;
     /** Nodes known to have no residual path from a source, valid while {@code dead[x] == version}. */
     private final int[] dead;
-    private int version = 1;
-    private int versions = 1;
+    private int version;
+    private int versions;
     private final int[] single = new int[1];
     private final int[] predNode = new int[8];
     private final byte[] predArc = new byte[8];
     private int[] undo = new int[64];
     private int undoSize;
+    private int[] starts = new int[16];
 
     /**
-     * @param source cells the attackers own; they can be neither held nor cut
-     * @param budget the largest cut (in cells) the caller can man; fixes the tie-break weights
+     * A network for {@code map} with no sources yet: its O(cells) arrays are allocated here once, and
+     * {@link #reset} reuses them for every cut on the map (multi-stage plans many per run).
      */
-    VertexCut(GridMap map, boolean[] source, int budget) {
-        if (budget < 0) {
-            throw new IllegalArgumentException("budget must not be negative, got " + budget);
-        }
+    VertexCut(GridMap map) {
+        this.map = map;
         this.cells = map.cells();
-        if (source.length != cells) {
-            throw new IllegalArgumentException("source has " + source.length + " entries for " + cells + " cells");
-        }
-        if ((long) 5 * (budget + 2) * (budget + 2) > INF / 4) {
-            throw new IllegalArgumentException("budget too large: " + budget);
-        }
-        this.budget = budget;
-        this.unit = 5 * (budget + 2);
-        this.source = source.clone();
+        this.source = new boolean[cells];
         this.sink = new boolean[cells];
         this.nbr = new int[4 * cells];
         this.cellCap = new int[cells];
@@ -95,11 +87,9 @@ final class VertexCut {
         this.edgeFlow = new int[4 * cells];
         int[] out = new int[4];
         int w = map.width();
-        int sources = 0;
         for (int c = 0; c < cells; c++) {
             if (!map.isPassable(c)) {
                 Arrays.fill(nbr, 4 * c, 4 * c + 4, -1);
-                this.source[c] = false;
                 continue;
             }
             int x = c % w;
@@ -108,16 +98,6 @@ final class VertexCut {
             nbr[4 * c + 2] = x < w - 1 && map.isPassable(c + 1) ? c + 1 : -1;
             nbr[4 * c + 3] = c + w < cells && map.isPassable(c + w) ? c + w : -1;
             narrow[c] = map.neighbours(c, out);
-            cellCap[c] = this.source[c] ? INF : 1;
-            if (this.source[c]) {
-                sources++;
-            }
-        }
-        this.sourceList = new int[sources];
-        for (int c = 0, i = 0; c < cells; c++) {
-            if (this.source[c]) {
-                sourceList[i++] = c;
-            }
         }
         int nodes = 2 * cells;
         this.queue = new int[nodes];
@@ -127,16 +107,65 @@ final class VertexCut {
         this.dead = new int[nodes];
         this.nextInBucket = new int[nodes];
         this.toSource = new int[cells];
-        Arrays.fill(toSource, INF);
-        int tail = 0;
-        for (int c : sourceList) {
-            toSource[c] = 0;
-            queue[tail++] = c;
+        this.bucketHead = new int[cells + 2];
+        Arrays.fill(bucketHead, -1);
+    }
+
+    /**
+     * @param source cells the attackers own; they can be neither held nor cut
+     * @param budget the largest cut (in cells) the caller can man; fixes the tie-break weights
+     */
+    VertexCut(GridMap map, boolean[] source, int budget) {
+        this(map);
+        reset(source, budget);
+    }
+
+    /**
+     * Starts a new cut on the same map: no flow, no sinks, the given sources and budget. O(cells), no
+     * allocation; the network is then exactly as a new one.
+     *
+     * @throws IllegalArgumentException on a negative or too large budget or a source array of the wrong length
+     */
+    void reset(boolean[] sources, int budget) {
+        if (budget < 0) {
+            throw new IllegalArgumentException("budget must not be negative, got " + budget);
         }
-        int far = 0;
+        if (sources.length != cells) {
+            throw new IllegalArgumentException("source has " + sources.length + " entries for " + cells + " cells");
+        }
+        if ((long) 5 * (budget + 2) * (budget + 2) > INF / 4) {
+            throw new IllegalArgumentException("budget too large: " + budget);
+        }
+        this.budget = budget;
+        this.unit = 5 * (budget + 2);
+        this.weighted = false;
+        this.flow = 0;
+        this.undoSize = 0;
+        Arrays.fill(sink, false);
+        Arrays.fill(cellFlow, 0);
+        Arrays.fill(edgeFlow, 0);
+        Arrays.fill(toSource, INF);
+        if (versions > Integer.MAX_VALUE / 2) {
+            Arrays.fill(dead, 0);
+            versions = 0;
+        }
+        if (stamp > Integer.MAX_VALUE / 2) {
+            Arrays.fill(seen, 0);
+            stamp = 0;
+        }
+        version = ++versions;
+        int tail = 0;
+        for (int c = 0; c < cells; c++) {
+            boolean s = sources[c] && map.isPassable(c);
+            source[c] = s;
+            cellCap[c] = !map.isPassable(c) ? 0 : s ? INF : 1;
+            if (s) {
+                toSource[c] = 0;
+                queue[tail++] = c;
+            }
+        }
         for (int head = 0; head < tail; head++) {
             int c = queue[head];
-            far = toSource[c];
             for (int d = 0; d < 4; d++) {
                 int v = nbr[4 * c + d];
                 if (v >= 0 && toSource[v] == INF) {
@@ -145,8 +174,6 @@ final class VertexCut {
                 }
             }
         }
-        this.bucketHead = new int[far + 2];
-        Arrays.fill(bucketHead, -1);
     }
 
     /** The flow value: cut cells, or after {@link #preferNarrowCells()} {@code unit} per cell plus tie-breaks. */
@@ -186,7 +213,6 @@ final class VertexCut {
         flow *= unit;
         version = ++versions;
         int n = 0;
-        int[] starts = new int[16];
         for (int c = 0; c < cells; c++) {
             if (sink[c]) {
                 if (n == starts.length) {
@@ -208,21 +234,6 @@ final class VertexCut {
 
     boolean isSink(int c) {
         return sink[c];
-    }
-
-    /** Removes all flow and all sinks. */
-    void clear() {
-        Arrays.fill(cellFlow, 0);
-        Arrays.fill(edgeFlow, 0);
-        Arrays.fill(sink, false);
-        flow = 0;
-        weighted = false;
-        for (int c = 0; c < cells; c++) {
-            if (cellCap[c] != 0 && cellCap[c] != INF) {
-                cellCap[c] = 1;
-            }
-        }
-        version = ++versions;
     }
 
     /**
