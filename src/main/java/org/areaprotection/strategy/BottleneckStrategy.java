@@ -6,6 +6,7 @@ import java.util.List;
 import java.util.Set;
 import java.util.SplittableRandom;
 import org.areaprotection.Params;
+import org.areaprotection.grid.BoundedBfs;
 import org.areaprotection.grid.DistanceFields;
 import org.areaprotection.grid.GridMap;
 
@@ -117,11 +118,7 @@ final class BottleneckStrategy implements Strategy {
         private int candidateCount;
         private int next;
         private final int[] mark;
-        private final int[] freeIndex;   // cell -> index among the free defenders starting there, or -1
-        private final int[] depth;
-        private final int[] bfsQueue;
-        private final int[] bfsSeen;
-        private int bfsStamp;
+        private final BoundedBfs bfs;
         private int markStamp;
         // vertices without a bottleneck since the last event, for one summary line
         private int misses;
@@ -142,11 +139,7 @@ final class BottleneckStrategy implements Strategy {
             this.tried = new boolean[map.cells()];
             this.vicinityBlocked = new boolean[map.cells()];
             this.mark = new int[map.cells()];
-            this.freeIndex = new int[map.cells()];
-            Arrays.fill(freeIndex, -1);
-            this.depth = new int[map.cells()];
-            this.bfsQueue = new int[map.cells()];
-            this.bfsSeen = new int[map.cells()];
+            this.bfs = new BoundedBfs(map);
             this.goals = new int[n];
             Arrays.fill(goals, -1);
             this.free = n;
@@ -281,20 +274,20 @@ final class BottleneckStrategy implements Strategy {
          */
         private void assign(int[] cells) {
             int[] freeDefenders = new int[free];
+            int[] freeStarts = new int[free];
             int nf = 0;
             for (int d = 0; d < n; d++) {
                 if (goals[d] < 0) {
-                    freeIndex[view.defenderStart(d)] = nf;
+                    freeStarts[nf] = view.defenderStart(d);
                     freeDefenders[nf++] = d;
                 }
             }
+            // BFS from each cell on the static map until as many free defenders as cells are met (whole layers)
+            bfs.members(freeStarts, nf);
             int[][] dist = new int[cells.length][nf];
             for (int i = 0; i < cells.length; i++) {
                 Arrays.fill(dist[i], DistanceFields.UNREACHABLE);
-                nearestFree(cells[i], cells.length, dist[i]);
-            }
-            for (int j = 0; j < nf; j++) {
-                freeIndex[view.defenderStart(freeDefenders[j])] = -1;
+                bfs.distances(cells[i], Integer.MAX_VALUE, cells.length, dist[i]);
             }
             boolean[] cellDone = new boolean[cells.length];
             boolean[] defenderDone = new boolean[nf];
@@ -321,43 +314,6 @@ final class BottleneckStrategy implements Strategy {
                 free--;
                 notes.add("  defender " + d + " at " + map.format(view.defenderStart(d)) + " -> " + map.format(cells[bestI])
                         + " " + Goals.distanceNote(dist[bestI][bestJ]));
-            }
-        }
-
-        /** BFS from {@code source} on the static map until {@code need} free defenders are met (whole layers). */
-        private void nearestFree(int source, int need, int[] out) {
-            bfsStamp++;
-            int w = map.width();
-            int cells = map.cells();
-            int head = 0;
-            int tail = 0;
-            int met = 0;
-            int limit = Integer.MAX_VALUE;
-            bfsSeen[source] = bfsStamp;
-            depth[source] = 0;
-            bfsQueue[tail++] = source;
-            while (head < tail) {
-                int c = bfsQueue[head++];
-                if (depth[c] > limit) {
-                    break;
-                }
-                int j = freeIndex[c];
-                if (j >= 0) {
-                    out[j] = depth[c];
-                    if (++met == need) {
-                        limit = depth[c];
-                    }
-                }
-                int x = c % w;
-                for (int k = 0; k < 4; k++) {
-                    int v = k == 0 ? (c >= w ? c - w : -1) : k == 1 ? (x > 0 ? c - 1 : -1)
-                            : k == 2 ? (x < w - 1 ? c + 1 : -1) : (c + w < cells ? c + w : -1);
-                    if (v >= 0 && bfsSeen[v] != bfsStamp && map.isPassable(v)) {
-                        bfsSeen[v] = bfsStamp;
-                        depth[v] = depth[c] + 1;
-                        bfsQueue[tail++] = v;
-                    }
-                }
             }
         }
 
