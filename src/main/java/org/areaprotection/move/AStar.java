@@ -3,6 +3,7 @@ package org.areaprotection.move;
 import org.areaprotection.grid.DistanceField;
 import org.areaprotection.grid.DistanceFields;
 import org.areaprotection.grid.GridMap;
+import org.areaprotection.grid.LongIntHeap;
 
 /**
  * A* on the 4-connected grid with dense int nodes, for one run at a time.
@@ -11,7 +12,7 @@ import org.areaprotection.grid.GridMap;
  * primitive array sized once per map, so relaxing a neighbour touches one cache line of records; a
  * search-id stamp tells current records from stale ones, so starting a search clears nothing and a search
  * costs only what it visits. The open list is one reusable binary
- * heap of primitive keys. Blocked cells are given as arrays too: the occupant of each cell with the
+ * heap of primitive keys ({@link LongIntHeap}). Blocked cells are given as arrays too: the occupant of each cell with the
  * range of agent ids that count as obstacles, and an optional stamp array of extra blocked cells
  * (local repair).
  *
@@ -29,9 +30,7 @@ final class AStar {
      */
     private final int[] rec;
     private int searchId;
-    private long[] heapKeys = new long[256];
-    private int[] heapCells = new int[256];
-    private int heapSize;
+    private final LongIntHeap open = new LongIntHeap(256);
     private long expanded;
 
     AStar(GridMap map) {
@@ -45,33 +44,30 @@ final class AStar {
     }
 
     /**
-     * Finds a shortest path from {@code start} to {@code goal} avoiding blocked cells.
+     * Finds a shortest path for the request (see {@link SearchRequest} for what blocks and the heuristic).
+     * The start is never blocked. The path is written reversed into {@code out}: {@code out[0]} is the
+     * goal and {@code out[len - 1]} the first step, so following it pops from the end.
      *
-     * <p>A cell is blocked when it is statically blocked, when {@code occupant[c]} lies in
-     * {@code [blockLo, blockHi)}, when {@code extra != null && extra[c] == extraStamp}, or when
-     * {@code settled != null && settled[c]}. The start is
-     * never blocked. The path is written reversed into {@code out}: {@code out[0]} is the goal and
-     * {@code out[len - 1]} the first step, so following it pops from the end.
-     *
-     * @param field the goal's distance field, or a field of distances to a set of cells that contains the
-     *     goal (with {@code withManhattan}), or null to read the distances from {@code lazy}
-     * @param withManhattan whether to take the larger of the field's value and the Manhattan distance:
-     *     needed when {@code field} is a set's field
-     * @param lazy the lazily computed distances when {@code field} is null
-     * @param slot the goal's slot in {@code lazy}
      * @return the path length in moves (0 when start == goal), or -1 when no path exists; when the
      *     returned length exceeds {@code out.length} nothing is written and the caller must grow the
      *     buffer to at least that size and search again
      */
-    int search(int start, int goal, DistanceField field, boolean withManhattan, LazyDistances lazy, int slot, int[] occupant,
-            int blockLo, int blockHi, int[] extra, int extraStamp, boolean[] settled, int[] out) {
+    int search(SearchRequest r, int[] out) {
+        int start = r.start;
+        int goal = r.goal;
         if (start == goal) {
             return 0;
         }
-        this.field = field;
-        this.withManhattan = withManhattan;
-        this.lazy = lazy;
-        this.slot = slot;
+        this.field = r.field;
+        this.withManhattan = r.withManhattan;
+        this.lazy = r.lazy;
+        this.slot = r.slot;
+        this.occupant = r.occupant;
+        this.blockLo = r.blockLo;
+        this.blockHi = r.blockHi;
+        this.extra = r.extra;
+        this.extraStamp = r.extraStamp;
+        this.settled = r.settled;
         this.gx = goal % map.width();
         this.gy = goal / map.width();
         int h0 = h(start, Math.abs(start % map.width() - gx) + Math.abs(start / map.width() - gy));
@@ -81,23 +77,17 @@ final class AStar {
         int id = nextId();
         int reached = 2 * id;
         int done = reached + 1;
-        heapSize = 0;
+        open.clear();
         rec[3 * start] = reached;
         rec[3 * start + 1] = 0;
         rec[3 * start + 2] = -1;
         int w = map.width();
         int cells = map.cells();
-        this.occupant = occupant;
-        this.blockLo = blockLo;
-        this.blockHi = blockHi;
-        this.extra = extra;
-        this.extraStamp = extraStamp;
-        this.settled = settled;
         push(h0, h0, start);
         long expandedAtStart = expanded;
         long nextSealCheck = SEAL_CHECK_FACTOR * (long) h0 + SEAL_CHECK_MIN;
-        while (heapSize > 0) {
-            int c = popCell();
+        while (open.size() > 0) {
+            int c = open.pop();
             if (rec[3 * c] == done) {
                 continue;
             }
@@ -257,50 +247,8 @@ final class AStar {
         return searchId;
     }
 
+    /** Ties on f go to the smaller h: the key packs f above h. */
     private void push(int f, int hv, int cell) {
-        if (heapSize == heapKeys.length) {
-            heapKeys = java.util.Arrays.copyOf(heapKeys, heapSize * 2);
-            heapCells = java.util.Arrays.copyOf(heapCells, heapSize * 2);
-        }
-        long key = ((long) f << 32) | (hv & 0xffffffffL);
-        int i = heapSize++;
-        while (i > 0) {
-            int p = (i - 1) >>> 1;
-            if (heapKeys[p] <= key) {
-                break;
-            }
-            heapKeys[i] = heapKeys[p];
-            heapCells[i] = heapCells[p];
-            i = p;
-        }
-        heapKeys[i] = key;
-        heapCells[i] = cell;
-    }
-
-    private int popCell() {
-        int top = heapCells[0];
-        int n = --heapSize;
-        if (n > 0) {
-            long key = heapKeys[n];
-            int cell = heapCells[n];
-            int i = 0;
-            while (true) {
-                int l = 2 * i + 1;
-                if (l >= n) {
-                    break;
-                }
-                int r = l + 1;
-                int m = (r < n && heapKeys[r] < heapKeys[l]) ? r : l;
-                if (heapKeys[m] >= key) {
-                    break;
-                }
-                heapKeys[i] = heapKeys[m];
-                heapCells[i] = heapCells[m];
-                i = m;
-            }
-            heapKeys[i] = key;
-            heapCells[i] = cell;
-        }
-        return top;
+        open.push(((long) f << 32) | (hv & 0xffffffffL), cell);
     }
 }

@@ -2,8 +2,10 @@ package org.areaprotection.move;
 
 import java.util.Arrays;
 import java.util.Objects;
+import org.areaprotection.grid.Components;
 import org.areaprotection.grid.DistanceFields;
 import org.areaprotection.grid.GridMap;
+import org.areaprotection.grid.LongIntHeap;
 
 /**
  * Exact obstacle-only distances to many goals, computed only where asked, within a memory budget:
@@ -83,9 +85,7 @@ final class LazyDistances {
      * only the range of blocks the search has reached (grown by doubling), not the whole map.
      */
     private int[][] tables = new int[16][];
-    private long[][] heapKeys = new long[16][];
-    private int[][] heapCells = new int[16][];
-    private int[] heapSize = new int[16];
+    private LongIntHeap[] heaps = new LongIntHeap[16];
     private long[] lastUse = new long[16];
     /** Position of each slot in {@link #resident}, -1 when not resident. */
     private int[] residentPos = new int[16];
@@ -120,7 +120,7 @@ final class LazyDistances {
         this.cells = map.cells();
         this.blocksPerTable = (cells + BLOCK_MASK) >>> BLOCK_BITS;
         this.budget = budgetCells;
-        this.component = components(map, passable);
+        this.component = components(map);
         this.slotOfGoal = new int[cells];
         Arrays.fill(slotOfGoal, -1);
     }
@@ -215,7 +215,7 @@ final class LazyDistances {
         long n = 0;
         for (int k = 0; k < residentCount; k++) {
             int s = resident[k];
-            n += tables[s].length + (long) heapKeys[s].length * HEAP_ENTRY_INTS;
+            n += tables[s].length + (long) heaps[s].capacity() * HEAP_ENTRY_INTS;
             for (int i = 1; i < tables[s].length; i++) {
                 if (tables[s][i] >= 0) {
                     n += BLOCK;
@@ -238,8 +238,9 @@ final class LazyDistances {
         int ref = referenceOf[slot];
         int rx = ref % width;
         int ry = ref / width;
-        while (heapSize[slot] > 0) {
-            int c = pop(slot);
+        LongIntHeap heap = heaps[slot];
+        while (heap.size() > 0) {
+            int c = heap.pop();
             int[] table = tables[slot]; // relax may have grown it
             int i = table[(c >>> BLOCK_BITS) - table[0] + 1] + (c & BLOCK_MASK); // pushed cells have blocks
             int v = pool[i];
@@ -304,9 +305,7 @@ final class LazyDistances {
         int gb = goal >>> BLOCK_BITS;
         table[0] = Math.max(0, Math.min(gb - span / 2, blocksPerTable - span));
         tables[slot] = table;
-        heapKeys[slot] = new long[HEAP_INITIAL];
-        heapCells[slot] = new int[HEAP_INITIAL];
-        heapSize[slot] = 0;
+        heaps[slot] = new LongIntHeap(HEAP_INITIAL);
         if (residentCount == resident.length) {
             resident = Arrays.copyOf(resident, residentCount * 2);
         }
@@ -432,11 +431,9 @@ final class LazyDistances {
             }
         }
         stored -= table.length;
-        stored -= (long) heapKeys[slot].length * HEAP_ENTRY_INTS;
+        stored -= (long) heaps[slot].capacity() * HEAP_ENTRY_INTS;
         tables[slot] = null;
-        heapKeys[slot] = null;
-        heapCells[slot] = null;
-        heapSize[slot] = 0;
+        heaps[slot] = null;
         int pos = residentPos[slot];
         int last = resident[--residentCount];
         resident[pos] = last;
@@ -444,64 +441,15 @@ final class LazyDistances {
         residentPos[slot] = -1;
     }
 
-    // ---- binary min-heap per slot, ordered by (key, cell): key = f << 32 | h, so on equal f the cell
-    // nearer the reference (deeper) comes first, then the smaller cell index; a fixed, total order.
-
+    /** Adds to the slot's open list, counting the room it grows into against the budget. */
     private void push(int slot, long key, int cell) {
-        long[] keys = heapKeys[slot];
-        int n = heapSize[slot];
-        if (n == keys.length) {
+        LongIntHeap heap = heaps[slot];
+        int n = heap.size();
+        if (n == heap.capacity()) {
             makeRoom((long) n * HEAP_ENTRY_INTS, slot);
             stored += (long) n * HEAP_ENTRY_INTS;
-            keys = Arrays.copyOf(keys, n * 2);
-            heapKeys[slot] = keys;
-            heapCells[slot] = Arrays.copyOf(heapCells[slot], n * 2);
         }
-        int[] cs = heapCells[slot];
-        int i = n;
-        while (i > 0) {
-            int p = (i - 1) >>> 1;
-            if (keys[p] < key || (keys[p] == key && cs[p] < cell)) {
-                break;
-            }
-            keys[i] = keys[p];
-            cs[i] = cs[p];
-            i = p;
-        }
-        keys[i] = key;
-        cs[i] = cell;
-        heapSize[slot] = n + 1;
-    }
-
-    private int pop(int slot) {
-        long[] keys = heapKeys[slot];
-        int[] cs = heapCells[slot];
-        int n = heapSize[slot] - 1;
-        int top = cs[0];
-        long key = keys[n];
-        int cell = cs[n];
-        int i = 0;
-        while (true) {
-            int l = 2 * i + 1;
-            if (l >= n) {
-                break;
-            }
-            int r = l + 1;
-            int m = l;
-            if (r < n && (keys[r] < keys[l] || (keys[r] == keys[l] && cs[r] < cs[l]))) {
-                m = r;
-            }
-            if (key < keys[m] || (key == keys[m] && cell < cs[m])) {
-                break;
-            }
-            keys[i] = keys[m];
-            cs[i] = cs[m];
-            i = m;
-        }
-        keys[i] = key;
-        cs[i] = cell;
-        heapSize[slot] = n;
-        return top;
+        heap.push(key, cell);
     }
 
     private void growSlots() {
@@ -509,9 +457,7 @@ final class LazyDistances {
         goalOf = Arrays.copyOf(goalOf, n);
         referenceOf = Arrays.copyOf(referenceOf, n);
         tables = Arrays.copyOf(tables, n);
-        heapKeys = Arrays.copyOf(heapKeys, n);
-        heapCells = Arrays.copyOf(heapCells, n);
-        heapSize = Arrays.copyOf(heapSize, n);
+        heaps = Arrays.copyOf(heaps, n);
         lastUse = Arrays.copyOf(lastUse, n);
         residentPos = Arrays.copyOf(residentPos, n);
     }
@@ -525,43 +471,9 @@ final class LazyDistances {
     }
 
     /** Connected components of the passable cells (same neighbours as BFS); -1 for blocked cells. */
-    private static int[] components(GridMap map, boolean[] passable) {
-        int cells = passable.length;
-        int w = map.width();
-        int[] comp = new int[cells];
-        Arrays.fill(comp, -1);
-        int[] queue = new int[cells];
-        int label = 0;
-        for (int s = 0; s < cells; s++) {
-            if (!passable[s] || comp[s] >= 0) {
-                continue;
-            }
-            int head = 0;
-            int tail = 0;
-            comp[s] = label;
-            queue[tail++] = s;
-            while (head < tail) {
-                int c = queue[head++];
-                int x = c % w;
-                if (c >= w && passable[c - w] && comp[c - w] < 0) {
-                    comp[c - w] = label;
-                    queue[tail++] = c - w;
-                }
-                if (x > 0 && passable[c - 1] && comp[c - 1] < 0) {
-                    comp[c - 1] = label;
-                    queue[tail++] = c - 1;
-                }
-                if (x < w - 1 && passable[c + 1] && comp[c + 1] < 0) {
-                    comp[c + 1] = label;
-                    queue[tail++] = c + 1;
-                }
-                if (c + w < cells && passable[c + w] && comp[c + w] < 0) {
-                    comp[c + w] = label;
-                    queue[tail++] = c + w;
-                }
-            }
-            label++;
-        }
+    private static int[] components(GridMap map) {
+        int[] comp = new int[map.cells()];
+        Components.label(map, null, comp, null, new int[map.cells()]);
         return comp;
     }
 }

@@ -22,7 +22,7 @@ final class MoverCells {
     final int[] occupant;      // cell -> agent standing there, or NO_CELL
     final boolean[] settled;   // cell -> holds an agent on its own goal
     final int[] claim;         // cell -> phase stamp of its claim
-    final int[] repairMark;    // cell -> repair stamp
+    final int[] repairMark;    // cell -> repair stamp: the cells a local repair blocks
     int phaseStamp;
     int repairStamp;
     // component labels, made on first use (only runs where searches keep failing need them)
@@ -38,6 +38,77 @@ final class MoverCells {
         settled = new boolean[cells];
         claim = new int[cells];
         repairMark = new int[cells];
+    }
+
+    /**
+     * The map's idle arrays (or new ones) with the agents placed: their cells occupied, those on their
+     * goals settled.
+     *
+     * @throws IllegalArgumentException if an agent starts off the map or on an obstacle, has an off-map
+     *     goal, or shares its cell (the arrays are then left idle)
+     */
+    static MoverCells take(GridMap map, int[] cell, int[] goal) {
+        for (int a = 0; a < cell.length; a++) {
+            if (cell[a] < 0 || cell[a] >= map.cells() || !map.isPassable(cell[a])) {
+                throw new IllegalArgumentException("agent " + a + " starts on a blocked or off-map cell " + cell[a]);
+            }
+            if (goal[a] < 0 || goal[a] >= map.cells()) {
+                throw new IllegalArgumentException("agent " + a + " has an off-map goal " + goal[a]);
+            }
+        }
+        MoverCells s = map.scratch().take(MoverCells.class, () -> new MoverCells(map));
+        s.prepareStamps();
+        for (int a = 0; a < cell.length; a++) {
+            int c = cell[a];
+            if (s.occupant[c] != NO_CELL) {
+                int other = s.occupant[c];
+                for (int b = 0; b < a; b++) {
+                    s.occupant[cell[b]] = NO_CELL;
+                }
+                map.scratch().give(s);
+                throw new IllegalArgumentException("agents " + other + " and " + a + " share cell " + map.format(c));
+            }
+            s.occupant[c] = a;
+        }
+        for (int a = 0; a < cell.length; a++) {
+            s.settled[cell[a]] = cell[a] == goal[a];
+        }
+        return s;
+    }
+
+    /** Restores the idle state (agents at {@code cell} removed), keeps the stamps, and returns the arrays to the pool. */
+    void giveBack(GridMap map, int[] cell, int lastPhaseStamp) {
+        for (int c : cell) {
+            occupant[c] = NO_CELL;
+            settled[c] = false; // only agents' cells are ever settled
+        }
+        phaseStamp = lastPhaseStamp;
+        map.scratch().give(this);
+    }
+
+    /**
+     * Local repair: marks, with a new {@link #repairStamp}, the occupied 4-neighbours of {@code c}. A run
+     * may repair more than 2^20 times (once per waiting agent and phase), so the stamp restarts here
+     * when it would overflow, not only between runs.
+     */
+    void markOccupiedAround(int c, GridMap map) {
+        if (repairStamp == Integer.MAX_VALUE) {
+            Arrays.fill(repairMark, 0);
+            repairStamp = 0;
+        }
+        repairStamp++;
+        int w = map.width();
+        int x = c % w;
+        markIfOccupied(c - w, c >= w);
+        markIfOccupied(c - 1, x > 0);
+        markIfOccupied(c + 1, x < w - 1);
+        markIfOccupied(c + w, c + w < map.cells());
+    }
+
+    private void markIfOccupied(int c, boolean inside) {
+        if (inside && occupant[c] != NO_CELL) {
+            repairMark[c] = repairStamp;
+        }
     }
 
     /** Makes sure the next run's stamps cannot overflow (a run has at most {@link #MAX_PHASES} phases). */

@@ -1,6 +1,7 @@
 package org.areaprotection.strategy;
 
 import java.util.Arrays;
+import org.areaprotection.grid.Components;
 import org.areaprotection.grid.GridMap;
 
 /**
@@ -36,7 +37,6 @@ final class PathEstimator {
     private int meetU;
     private int meetV;
     private int searchId;
-    private long visited;
 
     PathEstimator(GridMap map) {
         this.map = map;
@@ -64,10 +64,6 @@ final class PathEstimator {
         version++;
     }
 
-    /** Cells visited by all searches so far, for benchmarks. */
-    long visited() {
-        return visited;
-    }
 
     /**
      * A shortest path from {@code start} to {@code goal} avoiding F, as its cells from start to goal
@@ -150,7 +146,6 @@ final class PathEstimator {
                         if (seenB[v] == id) {
                             meetU = c;
                             meetV = v;
-                            visited += fTail + bTail;
                             return true;
                         }
                         if (seenF[v] != id) {
@@ -173,7 +168,6 @@ final class PathEstimator {
                         if (seenF[v] == id) {
                             meetU = v;
                             meetV = c;
-                            visited += fTail + bTail;
                             return true;
                         }
                         if (seenB[v] != id) {
@@ -185,51 +179,13 @@ final class PathEstimator {
                 }
             }
         }
-        visited += fTail + bTail;
         return false;
     }
 
     /** Labels the components of (passable minus F), 4-connected. */
     private void label() {
-        Arrays.fill(component, -1);
-        int cells = map.cells();
-        int w = map.width();
-        int next = 0;
-        for (int s = 0; s < cells; s++) {
-            if (component[s] >= 0 || !map.isPassable(s) || forbidden[s]) {
-                continue;
-            }
-            int id = next++;
-            int head = 0;
-            int tail = 0;
-            component[s] = id;
-            queue[tail++] = s;
-            while (head < tail) {
-                int c = queue[head++];
-                int x = c % w;
-                if (c >= w) {
-                    tail = visit(c - w, id, tail);
-                }
-                if (x > 0) {
-                    tail = visit(c - 1, id, tail);
-                }
-                if (x < w - 1) {
-                    tail = visit(c + 1, id, tail);
-                }
-                if (c + w < cells) {
-                    tail = visit(c + w, id, tail);
-                }
-            }
-        }
+        Components.label(map, c -> forbidden[c], component, null, queue);
         labelledVersion = version;
-    }
-
-    private int visit(int c, int id, int tail) {
-        if (component[c] < 0 && !forbidden[c] && map.isPassable(c)) {
-            component[c] = id;
-            queue[tail++] = c;
-        }
-        return tail;
     }
 
     private int nextId() {

@@ -76,9 +76,9 @@ class AStarTest {
                 boolean startWasBlocked = blocked[start];
                 blocked[start] = false;
                 org.areaprotection.grid.DistanceField field = map.distances().field(goal);
-                int len = astar.search(start, goal, field, false, null, -1, occupant, 100, 150, null, 0, null, out);
+                int len = astar.search(new SearchRequest().between(start, goal).field(field, false).blocking(occupant, 100, 150), out);
                 int[] path = Arrays.copyOf(out, Math.max(len, 0));
-                int viaLazy = astar.search(start, goal, null, false, lazy, lazy.slot(goal, start), occupant, 100, 150, null, 0, null, out);
+                int viaLazy = astar.search(new SearchRequest().between(start, goal).lazy(lazy, lazy.slot(goal, start)).blocking(occupant, 100, 150), out);
                 int expected = bfs(map, start, goal, blocked);
                 blocked[start] = startWasBlocked;
                 assertEquals(expected, len, "map " + m + " from " + map.format(start) + " to " + map.format(goal));
@@ -114,7 +114,8 @@ class AStarTest {
         }
         AStar astar = new AStar(map);
         int start = map.cell(3, 5);
-        int len = astar.search(start, goal, map.distances().field(goal), false, null, -1, occupant, 5, id, null, 0, null, new int[400]);
+        int len = astar.search(new SearchRequest().between(start, goal).field(map.distances().field(goal), false)
+                .blocking(occupant, 5, id), new int[400]);
         assertEquals(-1, len);
         // 4 x the estimate + 64 expansions before the check, then the 25-cell pocket: far below the map's 40,000
         assertTrue(astar.expanded() < 2_000, "expanded " + astar.expanded());

@@ -26,7 +26,7 @@ class LraStarMoverTest {
         for (int i = 0; i < 8; i++) {
             goals[i] = cells[(i + 2) % 8]; // two cells clockwise: the shortest way is clockwise
         }
-        LraStarMover mover = new LraStarMover(map, 8, cells, goals, 3, new SplittableRandom(1));
+        LraStarMover mover = new LraStarMover(map, 8, cells, goals, MoverSettings.DEFAULTS, new SplittableRandom(1));
         assertEquals(8, mover.movePhase(Team.ATTACKERS), "every agent steps into the cell being left");
         for (int i = 0; i < 8; i++) {
             assertEquals(cells[(i + 1) % 8], mover.cellOf(i));
@@ -36,7 +36,7 @@ class LraStarMoverTest {
     @Test
     void aCycleOfTwoIsASwapAndStays() {
         GridMap map = GridMap.fromRows("pair", "..");
-        LraStarMover mover = new LraStarMover(map, 2, new int[] {0, 1}, new int[] {1, 0}, 3, new SplittableRandom(1));
+        LraStarMover mover = new LraStarMover(map, 2, new int[] {0, 1}, new int[] {1, 0}, MoverSettings.DEFAULTS, new SplittableRandom(1));
         assertEquals(0, mover.movePhase(Team.ATTACKERS));
         assertEquals(0, mover.cellOf(0));
         assertEquals(1, mover.cellOf(1));
@@ -47,7 +47,7 @@ class LraStarMoverTest {
         GridMap map = GridMap.fromRows("t", "...");
         // both want the middle cell; each one's goal is the middle
         for (long seed = 1; seed <= 20; seed++) {
-            LraStarMover mover = new LraStarMover(map, 2, new int[] {0, 2}, new int[] {1, 1}, 3, new SplittableRandom(seed));
+            LraStarMover mover = new LraStarMover(map, 2, new int[] {0, 2}, new int[] {1, 1}, MoverSettings.DEFAULTS, new SplittableRandom(seed));
             assertEquals(1, mover.movePhase(Team.ATTACKERS));
             boolean first = mover.cellOf(0) == 1;
             boolean second = mover.cellOf(1) == 1;
@@ -64,7 +64,7 @@ class LraStarMoverTest {
         // attacker at (0,1) wants (4,1); a defender stands on (2,0): the attacker plans below through (2,2)
         int a = map.cell(0, 1);
         int d = map.cell(2, 0);
-        LraStarMover mover = new LraStarMover(map, 1, new int[] {a, d}, new int[] {map.cell(4, 1), map.cell(2, 1)}, 3,
+        LraStarMover mover = new LraStarMover(map, 1, new int[] {a, d}, new int[] {map.cell(4, 1), map.cell(2, 1)}, MoverSettings.DEFAULTS,
                 new SplittableRandom(1));
         mover.movePhase(Team.ATTACKERS);
         assertEquals(d, mover.cellOf(1), "defenders stand still in the attackers' phase");

@@ -13,7 +13,7 @@ class MoverDefectsTest {
 
     private static LraStarMover mover(GridMap map) {
         return new LraStarMover(map, 1, new int[] {map.cell(0, 0), map.cell(9, 4)},
-                new int[] {map.cell(9, 2), map.cell(0, 2)}, 3, new SplittableRandom(1));
+                new int[] {map.cell(9, 2), map.cell(0, 2)}, MoverSettings.DEFAULTS, new SplittableRandom(1));
     }
 
     @Test
@@ -39,7 +39,7 @@ class MoverDefectsTest {
     @Test
     void aMoverRefusesMorePhasesThanItsStampsAllow() {
         GridMap map = GridMap.fromRows("pair", "..");
-        LraStarMover mover = new LraStarMover(map, 1, new int[] {0, 1}, new int[] {0, 1}, 3, new SplittableRandom(1));
+        LraStarMover mover = new LraStarMover(map, 1, new int[] {0, 1}, new int[] {0, 1}, MoverSettings.DEFAULTS, new SplittableRandom(1));
         for (int p = 0; p < MoverCells.MAX_PHASES; p++) {
             mover.movePhase(p % 2 == 0 ? Team.ATTACKERS : Team.DEFENDERS);
         }

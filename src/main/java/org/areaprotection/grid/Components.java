@@ -1,0 +1,81 @@
+package org.areaprotection.grid;
+
+import java.util.Arrays;
+
+/**
+ * Connected components of a map's open cells, 4-connected as every search here moves: one labelling
+ * kernel for the mover (passable minus opponents and settled agents), the path estimator (passable minus
+ * a forbidden set) and the lazy distances (passable cells). Labels are numbered from 0 in the order of
+ * each component's lowest cell; O(cells), nothing allocated: the caller owns the arrays.
+ */
+public final class Components {
+    /** Cells to treat as walls besides the map's obstacles. */
+    @FunctionalInterface
+    public interface Closed {
+        boolean closed(int cell);
+    }
+
+    private Components() {
+    }
+
+    /**
+     * Labels the components of the passable cells that are not {@code closed} (null: none closed).
+     *
+     * @param component receives per cell its component's label, or -1 for a blocked or closed cell
+     * @param size      receives per label the component's number of cells (null: not wanted)
+     * @param queue     scratch of at least {@code cells} entries
+     * @return the number of components
+     * @throws IllegalArgumentException if an array is shorter than the map
+     */
+    public static int label(GridMap map, Closed closed, int[] component, int[] size, int[] queue) {
+        int cells = map.cells();
+        if (component.length < cells || queue.length < cells || (size != null && size.length < cells)) {
+            throw new IllegalArgumentException("arrays shorter than the map's " + cells + " cells");
+        }
+        Arrays.fill(component, 0, cells, -1);
+        int w = map.width();
+        int next = 0;
+        for (int s = 0; s < cells; s++) {
+            if (component[s] >= 0 || !open(map, closed, s)) {
+                continue;
+            }
+            int id = next++;
+            int head = 0;
+            int tail = 0;
+            component[s] = id;
+            queue[tail++] = s;
+            while (head < tail) {
+                int c = queue[head++];
+                int x = c % w;
+                if (c >= w) {
+                    tail = visit(map, closed, component, queue, c - w, id, tail);
+                }
+                if (x > 0) {
+                    tail = visit(map, closed, component, queue, c - 1, id, tail);
+                }
+                if (x < w - 1) {
+                    tail = visit(map, closed, component, queue, c + 1, id, tail);
+                }
+                if (c + w < cells) {
+                    tail = visit(map, closed, component, queue, c + w, id, tail);
+                }
+            }
+            if (size != null) {
+                size[id] = tail;
+            }
+        }
+        return next;
+    }
+
+    private static boolean open(GridMap map, Closed closed, int c) {
+        return map.isPassable(c) && (closed == null || !closed.closed(c));
+    }
+
+    private static int visit(GridMap map, Closed closed, int[] component, int[] queue, int c, int id, int tail) {
+        if (component[c] < 0 && open(map, closed, c)) {
+            component[c] = id;
+            queue[tail++] = c;
+        }
+        return tail;
+    }
+}
