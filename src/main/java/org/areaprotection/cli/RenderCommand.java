@@ -145,7 +145,7 @@ final class RenderCommand implements Command {
 
     private static MapPicture picture(Args args, GridMap map, Path mapPath, int scale, String defaultTitle) {
         String title = args.get("--title", defaultTitle);
-        MapPicture picture = MapPicture.of(map).terrain(MapPicture.readTerrain(mapPath, map)).scale(scale)
+        MapPicture picture = MapPicture.of(map).terrain(map.terrain()).scale(scale)
                 .title(title.isEmpty() ? null : title).legend(!args.has("--no-legend"));
         Rect frame = area(args, "--frame", map);
         if (frame != null) {

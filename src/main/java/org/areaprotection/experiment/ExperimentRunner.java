@@ -21,7 +21,6 @@ import java.util.concurrent.Executors;
 import java.util.concurrent.Future;
 import org.areaprotection.AtomicFile;
 import org.areaprotection.InputException;
-import org.areaprotection.sim.PlanFile;
 import org.areaprotection.sim.RunResult;
 import org.areaprotection.sim.Simulation;
 import org.areaprotection.strategy.Strategies;

@@ -15,7 +15,6 @@ import org.areaprotection.AtomicFile;
 import org.areaprotection.InputException;
 import org.areaprotection.Params;
 import org.areaprotection.scenario.Scenario;
-import org.areaprotection.sim.PlanFile;
 
 /**
  * The project's main job: runs the paper's matrix, the two empty-map sweeps and the single

@@ -1,5 +1,6 @@
 package org.areaprotection.experiment;
 
+import org.areaprotection.TextFiles;
 import java.io.IOException;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
@@ -140,12 +141,7 @@ public final class ResultsCsv {
         if (!Files.exists(file)) {
             return rows;
         }
-        String text;
-        try {
-            text = Files.readString(file, StandardCharsets.UTF_8);
-        } catch (IOException e) {
-            throw new InputException(file + ": cannot read (" + e.getMessage() + ")");
-        }
+        String text = TextFiles.read(file, StandardCharsets.UTF_8);
         if (text.isEmpty()) {
             return rows;
         }

@@ -1,11 +1,11 @@
 package org.areaprotection.grid;
 
-import java.io.IOException;
-import java.nio.file.Files;
-import java.nio.file.NoSuchFileException;
+import java.nio.charset.StandardCharsets;
 import java.nio.file.Path;
+import java.util.List;
 import java.util.Objects;
 import org.areaprotection.InputException;
+import org.areaprotection.TextFiles;
 
 /**
  * A 4-connected grid map: which cells are passable, nothing else. Immutable and safe to share between
@@ -29,6 +29,7 @@ public final class GridMap {
     private final int freeCells;
     private final DistanceFields distances;
     private final ScratchPool scratch = new ScratchPool();
+    private final char[] terrain;
 
     /**
      * @param name     how the map is called in messages and plan files (usually its file name)
@@ -36,6 +37,11 @@ public final class GridMap {
      * @throws IllegalArgumentException on a non-positive size or an array of the wrong length
      */
     public GridMap(String name, int width, int height, boolean[] passable) {
+        this(name, width, height, passable, null);
+    }
+
+    /** @param terrain the file's character per cell (kept, not copied), or null: {@code .} and {@code @} */
+    GridMap(String name, int width, int height, boolean[] passable, char[] terrain) {
         this.name = Objects.requireNonNull(name, "name");
         Objects.requireNonNull(passable, "passable");
         if (width <= 0 || height <= 0) {
@@ -58,25 +64,45 @@ public final class GridMap {
         }
         this.freeCells = free;
         this.distances = new DistanceFields(this);
+        this.terrain = terrain;
+        if (terrain != null && terrain.length != passable.length) {
+            throw new IllegalArgumentException("terrain has " + terrain.length + " entries, expected " + passable.length);
+        }
     }
 
-    /** Reads a MovingAI {@code .map} file; see {@link MapFormat}. */
+    /**
+     * Reads a map file: a MovingAI {@code .map} (see {@link MapFormat}) or the grid of a file in the 2017
+     * prototype's form (see {@link PrototypeGrid}), named after the file.
+     *
+     * @throws InputException naming the file, line and column of the first problem
+     */
     public static GridMap load(Path file) {
         Objects.requireNonNull(file, "file");
-        String text;
-        try {
-            text = Files.readString(file, java.nio.charset.StandardCharsets.ISO_8859_1);
-        } catch (NoSuchFileException e) {
-            throw new InputException(file + ": no such file");
-        } catch (IOException e) {
-            throw new InputException(file + ": cannot read (" + e.getMessage() + ")");
-        }
-        return MapFormat.parse(file.toString(), file.getFileName().toString(), text);
+        Path fileName = file.getFileName();
+        return read(file.toString(), fileName == null ? file.toString() : fileName.toString(),
+                TextFiles.readLines(file, StandardCharsets.ISO_8859_1));
     }
 
     /** Parses map text drawn in code; {@code name} appears in error messages. */
     public static GridMap parse(String name, String text) {
-        return MapFormat.parse(name, name, text);
+        return read(name, name, TextFiles.lines(text));
+    }
+
+    /**
+     * Parses the lines of a map file (line ends removed) in the first format that recognises them.
+     *
+     * @param file the file in messages
+     * @param name the map's name
+     * @throws InputException naming the file, line and column of the first problem
+     */
+    public static GridMap read(String file, String name, List<String> lines) {
+        Objects.requireNonNull(lines, "lines");
+        for (MapReader format : MapReader.FORMATS) {
+            if (format.reads(lines)) {
+                return format.read(file, name, lines);
+            }
+        }
+        throw new IllegalStateException("no map format reads " + file); // MovingAI reads any lines
     }
 
     /**
@@ -126,6 +152,23 @@ public final class GridMap {
 
     public boolean isPassable(int cell) {
         return passable[cell];
+    }
+
+    /**
+     * The cell's character in the file it was read from ({@code T} trees, {@code W} water, ...), to draw
+     * terrain apart; {@code .} or {@code @} for maps made from a passability array.
+     */
+    public char terrain(int cell) {
+        return terrain != null ? terrain[cell] : passable[cell] ? '.' : '@';
+    }
+
+    /** Every cell's {@link #terrain(int)}, in cell order; a copy. */
+    public char[] terrain() {
+        char[] out = new char[passable.length];
+        for (int c = 0; c < out.length; c++) {
+            out[c] = terrain(c);
+        }
+        return out;
     }
 
     public boolean isPassable(int x, int y) {

@@ -8,8 +8,16 @@ import org.areaprotection.InputException;
  * and a missing final newline are accepted; anything else is an {@link InputException} naming file,
  * line and column.
  */
-final class MapFormat {
-    private MapFormat() {
+final class MapFormat implements MapReader {
+    /** Any lines: the format of last resort, whose errors explain what a map file must look like. */
+    @Override
+    public boolean reads(java.util.List<String> lines) {
+        return true;
+    }
+
+    @Override
+    public GridMap read(String file, String name, java.util.List<String> lines) {
+        return parse(file, name, lines.toArray(new String[0]));
     }
 
     static boolean passableChar(char c, String file, int line, int column) {
@@ -28,17 +36,9 @@ final class MapFormat {
         return c < 32 || c > 126 ? String.format("\\u%04x", (int) c) : String.valueOf(c);
     }
 
-    static GridMap parse(String file, String name, String text) {
-        String[] lines = text.split("\n", -1);
+    /** Parses the lines of a MovingAI file (line ends removed). */
+    static GridMap parse(String file, String name, String[] lines) {
         int count = lines.length;
-        if (count > 0 && lines[count - 1].isEmpty()) {
-            count--; // final newline
-        }
-        for (int i = 0; i < count; i++) {
-            if (lines[i].endsWith("\r")) {
-                lines[i] = lines[i].substring(0, lines[i].length() - 1);
-            }
-        }
         if (count == 0) {
             throw InputException.at(file, 0, 0, "empty map file");
         }
@@ -50,6 +50,7 @@ final class MapFormat {
             throw InputException.at(file, 2, 0, "map too large: " + width + " x " + height);
         }
         boolean[] passable = new boolean[width * height];
+        char[] terrain = new char[width * height];
         int rows = count - 4;
         // Trailing blank lines after the grid are tolerated; anything else past H rows is an error.
         while (rows > height && lines[4 + rows - 1].isEmpty()) {
@@ -71,8 +72,9 @@ final class MapFormat {
             for (int x = 0; x < width; x++) {
                 passable[y * width + x] = passableChar(row.charAt(x), file, lineNo, x + 1);
             }
+            row.getChars(0, width, terrain, y * width);
         }
-        return new GridMap(name, width, height, passable);
+        return new GridMap(name, width, height, passable, terrain);
     }
 
     private static void header(String[] lines, int count, int index, String key, String file) {
@@ -107,6 +109,7 @@ final class MapFormat {
         }
         int width = rows[0].length();
         boolean[] passable = new boolean[width * rows.length];
+        char[] terrain = new char[width * rows.length];
         for (int y = 0; y < rows.length; y++) {
             if (rows[y].length() != width) {
                 throw new IllegalArgumentException("row " + y + " has " + rows[y].length() + " characters, expected " + width);
@@ -114,7 +117,8 @@ final class MapFormat {
             for (int x = 0; x < width; x++) {
                 passable[y * width + x] = passableChar(rows[y].charAt(x), name, y + 1, x + 1);
             }
+            rows[y].getChars(0, width, terrain, y * width);
         }
-        return new GridMap(name, width, rows.length, passable);
+        return new GridMap(name, width, rows.length, passable, terrain);
     }
 }

@@ -13,7 +13,6 @@ import org.areaprotection.AtomicFile;
 import org.areaprotection.InputException;
 import org.areaprotection.grid.GridMap;
 import org.areaprotection.sim.Instance;
-import org.areaprotection.sim.PlanFile;
 
 /**
  * This project's instance file: one concrete instance as text, so that a run can be repeated exactly
@@ -176,9 +175,6 @@ public final class InstanceFile {
 
     /** Reads a map file: a MovingAI {@code .map}, or the grid of a prototype file. */
     static GridMap readMap(Path p) {
-        if (PrototypeFile.isPrototype(Text.lines(p, StandardCharsets.ISO_8859_1))) {
-            return PrototypeFile.loadMap(p);
-        }
         return GridMap.load(p);
     }
 

@@ -32,8 +32,6 @@ import org.areaprotection.sim.Instance;
  * prototype has no number of steps: the caller gives it ({@value InstanceBuilder#DEFAULT_STEPS} by default).
  */
 public final class PrototypeFile {
-    private static final String BLOCKED = "GS@OTW";
-
     private PrototypeFile() {
     }
 
@@ -59,7 +57,8 @@ public final class PrototypeFile {
         Objects.requireNonNull(file, "file");
         List<String> lines = Text.lines(file, StandardCharsets.ISO_8859_1);
         String name = file.toString();
-        return grid(name, fileName(file), lines, agentsLine(name, lines));
+        agentsLine(name, lines);
+        return GridMap.read(name, fileName(file), lines);
     }
 
     /**
@@ -74,7 +73,7 @@ public final class PrototypeFile {
         Objects.requireNonNull(mapName, "mapName");
         Objects.requireNonNull(lines, "lines");
         int agentsAt = agentsLine(name, lines);
-        GridMap grid = grid(name, mapName, lines, agentsAt);
+        GridMap grid = GridMap.read(name, mapName, lines); // the grid before 'Agents:', by the prototype's rule
         if (map != null && (map.width() != grid.width() || map.height() != grid.height())) {
             throw InputException.at(name, 1, 0, "the grid is " + grid.width() + " x " + grid.height() + " (width x height), but map "
                     + map.name() + " is " + map.width() + " x " + map.height());
@@ -148,103 +147,6 @@ public final class PrototypeFile {
             }
         }
         throw InputException.at(name, lines.size() + 1, 0, "no 'Agents:' line after the grid");
-    }
-
-    private static GridMap grid(String name, String mapName, List<String> lines, int agentsAt) {
-        int first;
-        int width;
-        int height;
-        if (agentsAt > 0 && lines.get(0).trim().startsWith("type")) {
-            int h = -1;
-            int w = -1;
-            int i = 1;
-            while (true) {
-                if (i >= agentsAt) {
-                    throw InputException.at(name, i + 1, 0, "expected the header line 'map' before the grid");
-                }
-                String t = lines.get(i).trim();
-                if (t.equals("map")) {
-                    break;
-                } else if (t.startsWith("height")) {
-                    h = size(name, i + 1, t, "height");
-                } else if (t.startsWith("width")) {
-                    w = size(name, i + 1, t, "width");
-                } else {
-                    throw InputException.at(name, i + 1, 1, "expected header line 'height H', 'width W' or 'map', found '"
-                            + Text.abbreviate(t) + "'");
-                }
-                i++;
-            }
-            if (h < 0 || w < 0) {
-                throw InputException.at(name, i + 1, 0, "header without " + (h < 0 ? "'height H'" : "'width W'") + " before 'map'");
-            }
-            first = i + 1;
-            width = w;
-            height = h;
-            if (first + height > agentsAt) {
-                throw InputException.at(name, agentsAt + 1, 0, "too few rows before 'Agents:': header says height " + height
-                        + ", found " + (agentsAt - first));
-            }
-            for (int j = first + height; j < agentsAt; j++) {
-                if (!lines.get(j).isBlank()) {
-                    throw InputException.at(name, j + 1, 0, "too many rows: header says height " + height);
-                }
-            }
-        } else {
-            first = 0;
-            int end = agentsAt;
-            while (end > 0 && lines.get(end - 1).isBlank()) {
-                end--;
-            }
-            if (end == 0) {
-                throw InputException.at(name, agentsAt + 1, 0, "no grid rows before 'Agents:'");
-            }
-            width = lines.get(0).length();
-            height = end;
-            if (width == 0) {
-                throw InputException.at(name, 1, 0, "empty grid row (the grid comes first, then 'Agents:')");
-            }
-        }
-        if ((long) width * height > Integer.MAX_VALUE / 4) {
-            throw InputException.at(name, first, 0, "map too large: " + width + " x " + height);
-        }
-        boolean[] passable = new boolean[width * height];
-        for (int y = 0; y < height; y++) {
-            String row = lines.get(first + y);
-            int lineNo = first + y + 1;
-            if (row.length() != width) {
-                throw InputException.at(name, lineNo, Math.min(row.length(), width) + 1, "row has " + row.length()
-                        + " characters, expected " + width);
-            }
-            for (int x = 0; x < width; x++) {
-                char c = row.charAt(x);
-                if (c == '.') {
-                    passable[y * width + x] = true;
-                } else if (BLOCKED.indexOf(c) < 0) {
-                    throw InputException.at(name, lineNo, x + 1, "unknown map character '" + printable(c)
-                            + "' (the prototype reads '.' as passable; G S @ O T W as obstacles)");
-                }
-            }
-        }
-        return new GridMap(mapName, width, height, passable);
-    }
-
-    private static int size(String name, int lineNo, String t, String key) {
-        String v = t.substring(key.length()).trim();
-        int n;
-        try {
-            n = Integer.parseInt(v);
-        } catch (NumberFormatException e) {
-            throw InputException.at(name, lineNo, key.length() + 2, key + " '" + Text.abbreviate(v) + "' is not a number");
-        }
-        if (n <= 0) {
-            throw InputException.at(name, lineNo, key.length() + 2, key + " must be positive, got " + n);
-        }
-        return n;
-    }
-
-    private static String printable(char c) {
-        return c < 32 || c > 126 ? String.format("\\u%04x", (int) c) : String.valueOf(c);
     }
 
     static String fileName(Path file) {

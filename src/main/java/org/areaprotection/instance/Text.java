@@ -1,15 +1,11 @@
 package org.areaprotection.instance;
 
-import java.io.IOException;
-import java.nio.ByteBuffer;
-import java.nio.charset.CharacterCodingException;
 import java.nio.charset.Charset;
-import java.nio.file.Files;
-import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import org.areaprotection.InputException;
+import org.areaprotection.TextFiles;
 
 /** Reading helpers shared by the loaders: lines without their line ends, fields with their columns. */
 final class Text {
@@ -18,33 +14,12 @@ final class Text {
 
     /** The file's lines, CR of CRLF removed; a missing final newline is fine. */
     static List<String> lines(Path file, Charset charset) {
-        String text;
-        try {
-            // a strict decoder: bad bytes are reported, never silently replaced
-            text = charset.newDecoder().decode(ByteBuffer.wrap(Files.readAllBytes(file))).toString();
-        } catch (NoSuchFileException e) {
-            throw new InputException(file + ": no such file");
-        } catch (CharacterCodingException e) {
-            throw new InputException(file + ": not " + charset.name() + " text");
-        } catch (IOException e) {
-            throw new InputException(file + ": cannot read (" + e.getMessage() + ")");
-        }
-        return split(text);
+        return TextFiles.readLines(file, charset);
     }
 
     /** Splits text into lines, accepting LF and CRLF and a missing final newline. */
     static List<String> split(String text) {
-        List<String> out = new ArrayList<>();
-        int start = 0;
-        int n = text.length();
-        while (start < n) {
-            int nl = text.indexOf('\n', start);
-            int end = nl < 0 ? n : nl;
-            int e = end > start && text.charAt(end - 1) == '\r' ? end - 1 : end;
-            out.add(text.substring(start, e));
-            start = end + 1;
-        }
-        return out;
+        return TextFiles.lines(text);
     }
 
     /** A field of a line and the 1-based column where it begins. */

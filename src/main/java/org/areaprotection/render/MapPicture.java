@@ -8,8 +8,6 @@ import java.awt.Graphics2D;
 import java.awt.RenderingHints;
 import java.awt.image.BufferedImage;
 import java.io.IOException;
-import java.nio.charset.StandardCharsets;
-import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.EnumSet;
@@ -92,7 +90,7 @@ public final class MapPicture {
     }
 
     /**
-     * The map's characters, one per cell in cell order (as {@link #readTerrain} returns them), to colour
+     * The map's characters, one per cell in cell order (as {@link GridMap#terrain()} returns them), to colour
      * trees, water and swamp apart. Without it, passable cells are light and blocked ones dark.
      *
      * @throws IllegalArgumentException when the length is not the map's number of cells
@@ -241,29 +239,6 @@ public final class MapPicture {
             }
         });
         return img;
-    }
-
-    /**
-     * The characters of a MovingAI {@code .map} file, one per cell in cell order (y * width + x). Meant for
-     * a file that {@link GridMap#load} has accepted; this only splits it into rows.
-     *
-     * @throws InputException when the file cannot be read or has fewer rows than its header says
-     */
-    public static char[] readTerrain(Path mapFile, GridMap map) {
-        List<String> lines;
-        try {
-            lines = Files.readString(mapFile, StandardCharsets.ISO_8859_1).lines().toList();
-        } catch (IOException e) {
-            throw new InputException(mapFile + ": cannot read (" + e.getMessage() + ")");
-        }
-        char[] out = new char[map.cells()];
-        for (int y = 0; y < map.height(); y++) {
-            if (4 + y >= lines.size() || lines.get(4 + y).length() < map.width()) {
-                throw InputException.at(mapFile.toString(), 5 + y, 0, "row shorter than the map's width " + map.width());
-            }
-            lines.get(4 + y).getChars(0, map.width(), out, y * map.width());
-        }
-        return out;
     }
 
     private void drawCells(BufferedImage img, int s) {

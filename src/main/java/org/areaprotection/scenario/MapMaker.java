@@ -1,15 +1,13 @@
 package org.areaprotection.scenario;
 
-import java.io.IOException;
+import org.areaprotection.TextFiles;
 import java.nio.charset.StandardCharsets;
-import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.Arrays;
 import java.util.List;
 import java.util.Objects;
 import org.areaprotection.AtomicFile;
 import org.areaprotection.InputException;
-import org.areaprotection.sim.PlanFile;
 
 /**
  * Writes the five maps of the experiments into {@code maps/} (SPEC §6): the three this project draws
@@ -140,12 +138,7 @@ public final class MapMaker {
         out.add(new String[] {"ruins.map", ruins()});
         for (Crop c : CROPS) {
             Path src = movingAiDir.resolve(c.source());
-            String text;
-            try {
-                text = Files.readString(src, StandardCharsets.ISO_8859_1);
-            } catch (IOException e) {
-                throw new InputException(src + ": cannot read (" + e.getMessage() + ")");
-            }
+            String text = TextFiles.read(src, StandardCharsets.ISO_8859_1);
             out.add(new String[] {c.name() + ".map", crop(src.toString(), text, c.x0(), c.y0(), c.width(), c.height())});
         }
         return out;

@@ -1,10 +1,8 @@
 package org.areaprotection.scenario;
 
-import java.io.IOException;
-import java.io.UncheckedIOException;
+import org.areaprotection.TextFiles;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
-import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.Collection;
@@ -94,14 +92,7 @@ public final class Scenario {
      */
     public static Scenario load(Path file) {
         Objects.requireNonNull(file, "file");
-        String text;
-        try {
-            text = Files.readString(file, StandardCharsets.UTF_8);
-        } catch (NoSuchFileException e) {
-            throw new InputException(file + ": no such file");
-        } catch (IOException | UncheckedIOException e) {
-            throw new InputException(file + ": cannot read (" + e.getMessage() + ")");
-        }
+        String text = TextFiles.read(file, StandardCharsets.UTF_8);
         Path dir = file.toAbsolutePath().getParent();
         return parse(file.toString(), text, relativeTo(dir));
     }

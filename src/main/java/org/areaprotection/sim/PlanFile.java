@@ -1,14 +1,12 @@
 package org.areaprotection.sim;
 
+import org.areaprotection.TextFiles;
 import java.io.IOException;
-import java.io.UncheckedIOException;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
-import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
-import java.util.Objects;
 import org.areaprotection.AtomicFile;
 import org.areaprotection.InputException;
 import org.areaprotection.grid.GridMap;
@@ -127,12 +125,7 @@ public final class PlanFile {
         if (!Files.exists(file)) {
             return List.of();
         }
-        List<String> lines;
-        try {
-            lines = Files.readAllLines(file, StandardCharsets.UTF_8);
-        } catch (IOException | UncheckedIOException e) {
-            throw new InputException(file + ": cannot read (" + e.getMessage() + ")");
-        }
+        List<String> lines = TextFiles.read(file, StandardCharsets.UTF_8).lines().toList();
         List<int[]> groups = new ArrayList<>();
         for (int i = 0; i < lines.size(); i++) {
             String line = lines.get(i).strip();
@@ -158,15 +151,8 @@ public final class PlanFile {
      * @throws InputException naming the file and line of the first problem
      */
     public static Plan read(Path file, GridMap map) {
-        List<String> lines;
-        try {
-            lines = Files.readAllLines(file, StandardCharsets.UTF_8);
-        } catch (NoSuchFileException e) {
-            throw new InputException(file + ": no such file");
-        } catch (IOException | UncheckedIOException e) {
-            throw new InputException(file + ": cannot read (" + e.getMessage() + ")");
-        }
-        return parse(file.toString(), lines, map);
+        // String.lines splits as Files.readAllLines did: at LF, CR and CRLF
+        return parse(file.toString(), TextFiles.read(file, StandardCharsets.UTF_8).lines().toList(), map);
     }
 
     /** Parses plan lines; {@code name} appears in messages. */

@@ -121,4 +121,26 @@ class GridMapTest {
         assertEquals("--area 3,0,1,1: x1,y1 must not be smaller than x0,y0",
                 assertThrows(InputException.class, () -> Rect.parse("3,0,1,1", "--area")).getMessage());
     }
+
+    @Test
+    void keepsEachCellsCharacterAsTerrain() {
+        GridMap map = GridMap.parse("small", SMALL); // .@T / GSW
+        assertEquals(".@TGSW", new String(map.terrain()));
+        assertEquals('W', map.terrain(5));
+        GridMap made = new GridMap("made", 2, 1, new boolean[] {true, false});
+        assertEquals(".@", new String(made.terrain()));
+    }
+
+    @Test
+    void loadReadsThePrototypesGridByItsOwnRule(@TempDir Path dir) throws Exception {
+        Path file = dir.resolve("proto.txt");
+        Files.writeString(file, "..G\n.@.\nAgents:\n0\n");
+        GridMap map = GridMap.load(file);
+        assertEquals(3, map.width());
+        assertEquals(2, map.height());
+        assertEquals("proto.txt", map.name());
+        assertFalse(map.isPassable(2), "the prototype reads G as an obstacle, MovingAI as passable");
+        assertEquals('G', map.terrain(2));
+        assertTrue(error("..G\n.X.\nAgents:\n0\n").contains("m.map:2:2: unknown map character 'X'"));
+    }
 }
