@@ -2,7 +2,6 @@ package org.areaprotection.cli;
 
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.util.SplittableRandom;
 import org.areaprotection.InputException;
 import org.areaprotection.grid.GridMap;
 import org.areaprotection.grid.Rect;
@@ -10,6 +9,7 @@ import org.areaprotection.instance.InstanceBuilder;
 import org.areaprotection.instance.InstanceFile;
 import org.areaprotection.instance.ScenFile;
 import org.areaprotection.sim.Instance;
+import org.areaprotection.sim.InstanceGenerator;
 
 /**
  * The {@code run} flags that take a concrete instance from a file instead of drawing one:
@@ -85,7 +85,9 @@ final class InstanceFlags {
             Instance withoutDefenders = b.build();
             Rect area = args.has("--defender-area") ? Rect.parse(args.get("--defender-area", null), "--defender-area")
                     : new Rect(0, 0, map.width() - 1, map.height() - 1);
-            drawDefenders(b, withoutDefenders, area, defenders, seed);
+            for (int c : InstanceGenerator.drawDefenders(withoutDefenders, area, defenders, seed, "--defender-area")) {
+                b.defender(map.x(c), map.y(c));
+            }
             return new InstanceFlags(b.build(), null, mapFile);
         }
         if (args.has("--defender-scen")) {
@@ -117,39 +119,6 @@ final class InstanceFlags {
             InstanceFile.save(played, mapFile, file);
         } else {
             InstanceFile.save(played, file);
-        }
-    }
-
-    /** Draws the defenders uniformly, without repetition, from the area's free cells not used by attackers. */
-    private static void drawDefenders(InstanceBuilder b, Instance attackersOnly, Rect area, int n, long seed) {
-        GridMap map = attackersOnly.map();
-        if (!area.fits(map)) {
-            throw new InputException("--defender-area " + area + " is off the map (" + map.width() + " x " + map.height()
-                    + ": x in 0.." + (map.width() - 1) + ", y in 0.." + (map.height() - 1) + ")");
-        }
-        boolean[] used = new boolean[map.cells()];
-        for (int a = 0; a < attackersOnly.attackers(); a++) {
-            used[attackersOnly.attackerStart(a)] = true;
-            used[attackersOnly.attackerTarget(a)] = true;
-        }
-        int[] free = area.freeCells(map);
-        int k = 0;
-        for (int c : free) {
-            if (!used[c]) {
-                free[k++] = c;
-            }
-        }
-        if (k < n) {
-            throw new InputException("--defender-area " + area + " has " + k + " free cells besides the attackers' starts"
-                    + " and targets, too few for " + n + " defenders");
-        }
-        SplittableRandom rng = new SplittableRandom(seed);
-        for (int i = 0; i < n; i++) {
-            int j = i + rng.nextInt(k - i);
-            int t = free[i];
-            free[i] = free[j];
-            free[j] = t;
-            b.defender(map.x(free[i]), map.y(free[i]));
         }
     }
 

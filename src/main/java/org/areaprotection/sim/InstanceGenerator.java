@@ -36,21 +36,60 @@ public final class InstanceGenerator {
         return new Instance(map, a, t, d, steps);
     }
 
+    /**
+     * Draws {@code n} defender cells uniformly, without repetition, from the area's free cells that the
+     * attackers of {@code attackersOnly} neither start on nor aim at, with the seed's generator: the
+     * defenders of an instance whose attackers come from a file.
+     *
+     * @param flag how the area is named in messages (the command-line flag that gave it)
+     * @throws InputException when the area is off the map or has too few free cells
+     */
+    public static int[] drawDefenders(Instance attackersOnly, Rect area, int n, long seed, String flag) {
+        GridMap map = attackersOnly.map();
+        if (!area.fits(map)) {
+            throw new InputException(flag + " " + area + " is off the map (" + map.width() + " x " + map.height()
+                    + ": x in 0.." + (map.width() - 1) + ", y in 0.." + (map.height() - 1) + ")");
+        }
+        boolean[] used = new boolean[map.cells()];
+        for (int a = 0; a < attackersOnly.attackers(); a++) {
+            used[attackersOnly.attackerStart(a)] = true;
+            used[attackersOnly.attackerTarget(a)] = true;
+        }
+        int[] free = area.freeCells(map);
+        int k = unused(free, used);
+        if (k < n) {
+            throw new InputException(flag + " " + area + " has " + k + " free cells besides the attackers' starts"
+                    + " and targets, too few for " + n + " defenders");
+        }
+        return pick(free, k, n, used, new SplittableRandom(seed));
+    }
+
     private static int[] draw(GridMap map, Rect rect, int count, boolean[] used, SplittableRandom rng, String what, String agents) {
         if (!rect.fits(map)) {
             throw new InputException(what + " " + rect + " is off the map (" + map.width() + " x " + map.height()
                     + ", x in 0.." + (map.width() - 1) + ", y in 0.." + (map.height() - 1) + ")");
         }
         int[] free = rect.freeCells(map);
+        int n = unused(free, used);
+        if (n < count) {
+            throw new InputException(what + " " + rect + " has " + n + " free cells, too few for " + count + " " + agents);
+        }
+        return pick(free, n, count, used, rng);
+    }
+
+    /** Moves the cells not yet used to the front of {@code free}; how many there are. */
+    private static int unused(int[] free, boolean[] used) {
         int n = 0;
         for (int c : free) {
             if (!used[c]) {
                 free[n++] = c;
             }
         }
-        if (n < count) {
-            throw new InputException(what + " " + rect + " has " + n + " free cells, too few for " + count + " " + agents);
-        }
+        return n;
+    }
+
+    /** {@code count} of the first {@code n} cells, uniformly without repetition (a partial Fisher-Yates), marked used. */
+    private static int[] pick(int[] free, int n, int count, boolean[] used, SplittableRandom rng) {
         int[] out = new int[count];
         for (int i = 0; i < count; i++) {
             int j = i + rng.nextInt(n - i);
