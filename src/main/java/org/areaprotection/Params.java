@@ -102,18 +102,6 @@ public final class Params {
         return n;
     }
 
-    public double getDouble(String key, double def) {
-        String v = values.get(key);
-        if (v == null) {
-            return def;
-        }
-        try {
-            return Double.parseDouble(v);
-        } catch (NumberFormatException e) {
-            throw new InputException("parameter " + key + "=" + v + ": not a number");
-        }
-    }
-
     public boolean getBoolean(String key, boolean def) {
         String v = values.get(key);
         if (v == null) {

@@ -117,18 +117,6 @@ public final class DistanceFields {
         return cached(goal)[from];
     }
 
-    /** Number of fields held now. */
-    public int cachedCount() {
-        int n = 0;
-        for (int i = 0; i < byGoal.length(); i++) {
-            SoftReference<int[]> ref = byGoal.get(i);
-            if (ref != null && ref.get() != null) {
-                n++;
-            }
-        }
-        return n;
-    }
-
     /**
      * Plain BFS from {@code source} over passable cells into {@code dist} (filled, returned), with
      * {@code queue} as scratch of at least {@code cells} entries. Not cached: for callers that need a

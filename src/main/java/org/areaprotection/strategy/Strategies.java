@@ -18,24 +18,18 @@ import org.areaprotection.Params;
  */
 public final class Strategies {
     /** A registered strategy: its name, the parameter keys it reads, and a factory. */
-    public record Entry(String name, String summary, Set<String> parameters, Function<Params, Strategy> factory) {
+    public record Entry(String name, Set<String> parameters, Function<Params, Strategy> factory) {
     }
 
     private static final Map<String, Entry> ENTRIES = new LinkedHashMap<>();
 
     static {
-        register(new Entry(RandomStrategy.NAME, "each defender takes a distinct random target",
-                Set.of(), p -> new RandomStrategy()));
-        register(new Entry(GreedyStrategy.NAME, "each defender in turn takes the nearest free target",
-                Set.of(), p -> new GreedyStrategy()));
-        register(new Entry(StrictGreedyStrategy.NAME, "the closest (defender, target) pair first, repeatedly",
-                Set.of(), p -> new StrictGreedyStrategy()));
-        register(new Entry(BottleneckStrategy.NAME, "close the gaps the attackers' estimated paths crowd through (SIM)",
-                BottleneckStrategy.parameters(), BottleneckStrategy::fromParams));
-        register(new Entry(MinCutStrategy.NAME, "defenders hold a minimum vertex cut they can man before the attackers arrive",
-                Set.of(MinCutStrategy.RACE_MARGIN), MinCutStrategy::from));
-        register(new Entry(MultiStageStrategy.NAME, "min-cut, planned again during the run from the attackers' moves",
-                Set.of(MultiStageStrategy.EVERY, MultiStageStrategy.STUCK, MultiStageStrategy.SLACK,
+        register(new Entry(RandomStrategy.NAME, Set.of(), p -> new RandomStrategy()));
+        register(new Entry(GreedyStrategy.NAME, Set.of(), p -> new GreedyStrategy()));
+        register(new Entry(StrictGreedyStrategy.NAME, Set.of(), p -> new StrictGreedyStrategy()));
+        register(new Entry(BottleneckStrategy.NAME, BottleneckStrategy.parameters(), BottleneckStrategy::fromParams));
+        register(new Entry(MinCutStrategy.NAME, Set.of(MinCutStrategy.RACE_MARGIN), MinCutStrategy::from));
+        register(new Entry(MultiStageStrategy.NAME, Set.of(MultiStageStrategy.EVERY, MultiStageStrategy.STUCK, MultiStageStrategy.SLACK,
                         MultiStageStrategy.RACE_MARGIN), MultiStageStrategy::from));
     }
 
