@@ -4,7 +4,6 @@ import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
 import java.util.Objects;
-import org.areaprotection.grid.BoundedBfs;
 import org.areaprotection.grid.CellPieces;
 import org.areaprotection.grid.DistanceFields;
 import org.areaprotection.grid.GridMap;
@@ -95,7 +94,7 @@ final class CutPlanner {
     private final boolean[] used;
     private final boolean[] taken;
     private final int[] keepOwner;
-    private final BoundedBfs bfs;
+    private final CutManning manning;
     private final VertexCut vc;
     private final Goals.Nearest nearest;
     private final CellPieces groups;
@@ -112,7 +111,7 @@ final class CutPlanner {
         taken = new boolean[cells];
         keepOwner = new int[cells];
         Arrays.fill(keepOwner, -1);
-        bfs = new BoundedBfs(map);
+        manning = new CutManning(map);
         vc = new VertexCut(map);
         nearest = new Goals.Nearest(map);
         groups = new CellPieces(map);
@@ -218,10 +217,10 @@ final class CutPlanner {
                 }
             }
         }
-        man(s, cut, dA, isTarget, goals, used, keepOwner, notes);
+        manning.man(s, cut, dA, isTarget, goals, used, keepOwner, notes);
         int[] openByDefenders = sortByDistance(open, dD);
-        place(s, openByDefenders, "open target", goals, used, keepOwner, notes);
-        place(s, sortByDistance(sealed, dD), "sealed target (second line)", goals, used, keepOwner, notes);
+        manning.place(s, openByDefenders, "open target", goals, used, keepOwner, notes);
+        manning.place(s, sortByDistance(sealed, dD), "sealed target (second line)", goals, used, keepOwner, notes);
         fill(s, goals, used, notes);
         // leave the marks as a new planner's: only these entries were set
         for (int t : s.targets()) {
@@ -241,143 +240,9 @@ final class CutPlanner {
         return defender != DistanceFields.UNREACHABLE && (long) defender - s.headStart() + s.margin() < attacker;
     }
 
-    /** Keeps defenders already bound for a cut cell, then matches the others to the unmanned cells. */
-    private void man(Situation s, int[] cut, int[] dA, boolean[] isTarget, int[] goals, boolean[] used,
-            int[] keepOwner, List<String> notes) {
-        int n = goals.length;
-        int[] rows = new int[cut.length];
-        int r = 0;
-        for (int c : cut) {
-            int d = keepOwner == null ? -1 : keepOwner[c];
-            if (d >= 0) {
-                goals[d] = c;
-                used[c] = true;
-                notes.add("defender " + d + " keeps cut cell " + map.format(c));
-            } else {
-                rows[r++] = c;
-            }
-        }
-        rows = Arrays.copyOf(rows, r);
-        int[] free = freeDefenders(goals);
-        if (rows.length == 0 || free.length == 0) {
-            for (int c : rows) {
-                notes.add("cut cell " + map.format(c) + " unmanned: no defender left");
-            }
-            return;
-        }
-        bfs.members(cellsOf(s.defenders(), free), free.length);
-        int[][] timely = new int[rows.length][];
-        for (int i = 0; i < rows.length; i++) {
-            int c = rows[i];
-            // in time: moves - headStart + margin < dA, so no need to look further than that
-            long radius = isTarget[c] ? Integer.MAX_VALUE : (long) dA[c] + s.headStart() - s.margin() - 1;
-            timely[i] = distancesToMembers(c, (int) Math.max(-1, Math.min(Integer.MAX_VALUE, radius)));
-        }
-        int[][] dist = timely;
-        int[] match = BottleneckMatching.assign(timely, free.length);
-        if (matched(match) < rows.length) {
-            int[][] any = new int[rows.length][];
-            for (int i = 0; i < rows.length; i++) {
-                any[i] = distancesToMembers(rows[i], Integer.MAX_VALUE);
-            }
-            int[] anyTime = BottleneckMatching.assign(any, free.length);
-            if (matched(anyTime) > matched(match)) {
-                notes.add("the defenders cannot man every cut cell in time: manning them as early as possible instead");
-                match = anyTime;
-                dist = any;
-            }
-        }
-        for (int i = 0; i < rows.length; i++) {
-            int c = rows[i];
-            if (match[i] < 0) {
-                notes.add("cut cell " + map.format(c) + " unmanned: no free defender can reach it");
-                continue;
-            }
-            int d = free[match[i]];
-            goals[d] = c;
-            used[c] = true;
-            int moves = dist[i][match[i]];
-            notes.add("defender " + d + " at " + map.format(s.defenders()[d]) + " -> cut cell " + map.format(c)
-                    + " (" + moves(moves) + "; nearest attacker " + moves(dA[c]) + " away)");
-        }
-    }
-
-    /** Gives {@code cellsToTake} (in priority order) to free defenders: kept goals first, then the closest pair first. */
-    private void place(Situation s, int[] cellsToTake, String what, int[] goals, boolean[] used, int[] keepOwner,
-            List<String> notes) {
-        int[] wanted = Arrays.stream(cellsToTake).filter(c -> !used[c]).toArray();
-        if (keepOwner != null) {
-            for (int c : wanted) {
-                int d = keepOwner[c];
-                if (d >= 0 && goals[d] < 0) {
-                    goals[d] = c;
-                    used[c] = true;
-                    notes.add("defender " + d + " keeps " + what + " " + map.format(c));
-                }
-            }
-            wanted = Arrays.stream(wanted).filter(c -> !used[c]).toArray();
-        }
-        int[] free = freeDefenders(goals);
-        if (free.length == 0 || wanted.length == 0) {
-            return;
-        }
-        long pairs = (long) free.length * wanted.length;
-        if (pairs > 50_000_000L) {
-            // too many pairs to sort: defenders in index order take the first cells in priority order
-            for (int i = 0; i < Math.min(free.length, wanted.length); i++) {
-                goals[free[i]] = wanted[i];
-                used[wanted[i]] = true;
-                notes.add("defender " + free[i] + " -> " + what + " " + map.format(wanted[i]));
-            }
-            return;
-        }
-        long[] keyed = new long[(int) pairs];
-        int k = 0;
-        // one BFS per cell on the shorter side, each stopping once it has found the whole other side
-        if (wanted.length <= free.length) {
-            bfs.members(cellsOf(s.defenders(), free), free.length);
-            for (int i = 0; i < wanted.length; i++) {
-                int[] row = distancesToMembers(wanted[i], Integer.MAX_VALUE);
-                for (int j = 0; j < free.length; j++) {
-                    keyed[k++] = ((long) row[j] << 32) | ((long) i * free.length + j);
-                }
-            }
-        } else {
-            bfs.members(wanted, wanted.length);
-            for (int j = 0; j < free.length; j++) {
-                int[] col = distancesToMembers(s.defenders()[free[j]], Integer.MAX_VALUE);
-                for (int i = 0; i < wanted.length; i++) {
-                    keyed[k++] = ((long) col[i] << 32) | ((long) i * free.length + j);
-                }
-            }
-        }
-        Arrays.sort(keyed);
-        boolean[] defenderTaken = new boolean[free.length];
-        int left = Math.min(free.length, wanted.length);
-        for (long key : keyed) {
-            if (left == 0) {
-                break;
-            }
-            int pair = (int) key;
-            int i = pair / free.length;
-            int j = pair % free.length;
-            int c = wanted[i];
-            if (used[c] || defenderTaken[j]) {
-                continue;
-            }
-            int dd = (int) (key >>> 32);
-            used[c] = true;
-            defenderTaken[j] = true;
-            goals[free[j]] = c;
-            left--;
-            notes.add("defender " + free[j] + " at " + map.format(s.defenders()[free[j]]) + " -> " + what + " "
-                    + map.format(c) + (dd == BottleneckMatching.NONE ? " (unreachable)" : " (" + moves(dd) + ")"));
-        }
-    }
-
     /** Defenders still without a goal: free cells nearest the targets, else their own cell, else any free cell. */
     private void fill(Situation s, int[] goals, boolean[] used, List<String> notes) {
-        int[] free = freeDefenders(goals);
+        int[] free = CutManning.freeDefenders(goals);
         if (free.length == 0) {
             return;
         }
@@ -415,36 +280,6 @@ final class CutPlanner {
         }
     }
 
-    private static String moves(int n) {
-        return n == 1 ? "1 move" : n + " moves";
-    }
-
-    private static int[] freeDefenders(int[] goals) {
-        int n = 0;
-        for (int g : goals) {
-            if (g < 0) {
-                n++;
-            }
-        }
-        int[] free = new int[n];
-        for (int d = 0, i = 0; d < goals.length; d++) {
-            if (goals[d] < 0) {
-                free[i++] = d;
-            }
-        }
-        return free;
-    }
-
-    private static int matched(int[] match) {
-        int n = 0;
-        for (int m : match) {
-            if (m >= 0) {
-                n++;
-            }
-        }
-        return n;
-    }
-
     private static int[] sortByDistance(int[] cellsIn, int[] dist) {
         long[] keyed = new long[cellsIn.length];
         for (int i = 0; i < cellsIn.length; i++) {
@@ -458,19 +293,4 @@ final class CutPlanner {
         return out;
     }
 
-    /** Distance to each member of the BFS's set, {@link BottleneckMatching#NONE} when farther than {@code radius} or unreachable. */
-    private int[] distancesToMembers(int start, int radius) {
-        int[] out = new int[bfs.memberCount()];
-        Arrays.fill(out, BottleneckMatching.NONE);
-        bfs.distances(start, radius, out.length, out);
-        return out;
-    }
-
-    private static int[] cellsOf(int[] cellOf, int[] pick) {
-        int[] out = new int[pick.length];
-        for (int j = 0; j < pick.length; j++) {
-            out[j] = cellOf[pick[j]];
-        }
-        return out;
-    }
 }
