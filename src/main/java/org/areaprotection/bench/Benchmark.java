@@ -87,10 +87,6 @@ public final class Benchmark {
         this.out = Objects.requireNonNull(out, "out");
     }
 
-    public void runAll() {
-        run(true, true);
-    }
-
     /** Prints the floor and run figures when {@code runs}, the mover and memory figures when {@code mover}. */
     public void run(boolean runs, boolean mover) {
         header();
@@ -118,29 +114,9 @@ public final class Benchmark {
         }
     }
 
-    /**
-     * Prints the bytes one 150-step run of 100 attackers and 100 defenders allocates on the map, per
-     * placement and strategy, read from the thread allocation counter around {@link Simulation#run}. A
-     * warm-up run first fills the map's caches, so the figure is what a run adds, not the fields.
-     */
+    /** Prints the bytes one paper-size run allocates per placement and strategy; see {@link AllocationBench}. */
     public void alloc() {
-        com.sun.management.ThreadMXBean bean = (com.sun.management.ThreadMXBean) ManagementFactory.getThreadMXBean();
-        out.println("## alloc (100 attackers, 100 defenders, 150 steps, after a warm-up run)");
-        out.println();
-        out.println("| placement | strategy | allocated per run | arrived |");
-        out.println("|---|---|---:|---:|");
-        long thread = Thread.currentThread().getId();
-        for (String placement : List.of("overlap", "separated")) {
-            Instance inst = InstanceGenerator.generate(map, placement.equals("overlap") ? overlap : separated, 100, 100, 150, 1000);
-            for (String strategy : Strategies.names()) {
-                new Simulation(inst, Strategies.create(strategy, Params.empty()), 1).run();
-                long before = bean.getThreadAllocatedBytes(thread);
-                RunResult res = new Simulation(inst, Strategies.create(strategy, Params.empty()), 1).run();
-                long bytes = bean.getThreadAllocatedBytes(thread) - before;
-                out.printf(Locale.ROOT, "| %s | %s | %.1f MB | %d |%n", placement, strategy, bytes / 1e6, res.arrived());
-            }
-        }
-        out.println();
+        new AllocationBench(map, overlap, separated, out).run();
     }
 
     /** The report's title and machine line. */
@@ -154,7 +130,6 @@ public final class Benchmark {
 
     private Timing floorField() {
         int goal = overlap.targets().freeCells(map)[0];
-        int[] dist = new int[map.cells()];
         int[] queue = new int[map.cells()];
         double[] ms = new double[rounds];
         for (int r = -warmup; r < rounds; r++) {
@@ -165,7 +140,6 @@ public final class Benchmark {
                 ms[r] = (t1 - t0) / 1e6;
             }
         }
-        Arrays.fill(dist, 0);
         return Timing.of(ms);
     }
 

@@ -158,7 +158,7 @@ public final class InstanceFile {
             }
             Path p = resolve(name, dir, ref, line, col);
             mapFile[0] = p;
-            return readMap(p);
+            return GridMap.load(p); // a MovingAI .map, or the grid of a prototype file
         });
         return new Loaded(inst, mapFile[0]);
     }
@@ -171,11 +171,6 @@ public final class InstanceFile {
     public static Instance parse(String name, List<String> lines, GridMap map) {
         Objects.requireNonNull(map, "map");
         return parse(Objects.requireNonNull(name, "name"), Objects.requireNonNull(lines, "lines"), (ref, line, col) -> map);
-    }
-
-    /** Reads a map file: a MovingAI {@code .map}, or the grid of a prototype file. */
-    static GridMap readMap(Path p) {
-        return GridMap.load(p);
     }
 
     private static Path resolve(String name, Path dir, String ref, int line, int col) {
