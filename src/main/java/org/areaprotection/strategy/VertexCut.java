@@ -8,11 +8,8 @@ import org.areaprotection.grid.GridMap;
  * that no path leads from the <em>source</em> cells (ground the attackers own) to the active
  * <em>sink</em> cells (targets to seal). Used by {@link CutPlanner}.
  *
- * <p>The flow network is implicit in the grid, so a 512 x 512 map needs no object per cell and no arc
- * lists: every passable non-source cell c is split into {@code in(c) -> out(c)} with a finite capacity;
- * neighbour arcs {@code out(u) -> in(v)} are unbounded; the super-source feeds {@code out(s)} of every
- * source cell, and {@code out(t)} of every active sink feeds the super-sink. Flows live in two int
- * arrays (per cell, per cell and direction).
+ * <p>The flow network is implicit in the grid ({@link SplitGrid}): every passable non-source cell is
+ * split into an in-node and an out-node joined by a finite capacity, neighbour arcs are unbounded.
  *
  * <p>Capacities come in two stages. First every cell costs 1, so the flow counts cut cells and
  * augmenting paths are few. {@link #preferNarrowCells()} then scales the flow by {@code unit} and makes
@@ -27,26 +24,18 @@ import org.areaprotection.grid.GridMap;
  * saw as dead until the flow changes, so targets inside an already sealed area cost nothing. (Dinic
  * was measured first: on a 512 x 512 map its global BFS phases made it three to five times slower.)
  * {@link #cutCells()} then returns the minimum cut nearest the sinks (the sink side of every maximum
- * flow is the same). Not thread-safe; one instance serves one allocation.
+ * flow is the same). Not thread-safe; one instance serves one planner, {@link #reset} between cuts.
  */
 final class VertexCut {
-    private static final int INF = Integer.MAX_VALUE / 2;
-    /** Direction d of a neighbour: 0 up, 1 left, 2 right, 3 down; OPP[d] is the way back. */
-    private static final int[] OPP = {3, 2, 1, 0};
+    private static final int INF = SplitGrid.INF;
 
     private final GridMap map;
     private final int cells;
     private int budget;
     private int unit;
-    /** Per cell and direction the passable neighbour, or -1; and per cell the count: fixed by the map. */
-    private final int[] nbr;
-    private final int[] narrow;
-    private final boolean[] source;
-    private final boolean[] sink;
-    private final int[] cellCap;
+    /** The split grid: capacities, flows and residual arcs. */
+    private final SplitGrid net;
     private boolean weighted;
-    private final int[] cellFlow;
-    private final int[] edgeFlow;
     private long flow;
 
     /** Grid distance from each cell to the nearest source cell (INF if none): the search's guide. */
@@ -65,8 +54,6 @@ final class VertexCut {
     private int version;
     private int versions;
     private final int[] single = new int[1];
-    private final int[] predNode = new int[8];
-    private final byte[] predArc = new byte[8];
     private int[] undo = new int[64];
     private int undoSize;
     private int[] starts = new int[16];
@@ -78,27 +65,7 @@ final class VertexCut {
     VertexCut(GridMap map) {
         this.map = map;
         this.cells = map.cells();
-        this.source = new boolean[cells];
-        this.sink = new boolean[cells];
-        this.nbr = new int[4 * cells];
-        this.cellCap = new int[cells];
-        this.narrow = new int[cells];
-        this.cellFlow = new int[cells];
-        this.edgeFlow = new int[4 * cells];
-        int[] out = new int[4];
-        int w = map.width();
-        for (int c = 0; c < cells; c++) {
-            if (!map.isPassable(c)) {
-                Arrays.fill(nbr, 4 * c, 4 * c + 4, -1);
-                continue;
-            }
-            int x = c % w;
-            nbr[4 * c] = c >= w && map.isPassable(c - w) ? c - w : -1;
-            nbr[4 * c + 1] = x > 0 && map.isPassable(c - 1) ? c - 1 : -1;
-            nbr[4 * c + 2] = x < w - 1 && map.isPassable(c + 1) ? c + 1 : -1;
-            nbr[4 * c + 3] = c + w < cells && map.isPassable(c + w) ? c + w : -1;
-            narrow[c] = map.neighbours(c, out);
-        }
+        this.net = new SplitGrid(map);
         int nodes = 2 * cells;
         this.queue = new int[nodes];
         this.seen = new int[nodes];
@@ -115,9 +82,9 @@ final class VertexCut {
      * @param source cells the attackers own; they can be neither held nor cut
      * @param budget the largest cut (in cells) the caller can man; fixes the tie-break weights
      */
-    VertexCut(GridMap map, boolean[] source, int budget) {
+    VertexCut(GridMap map, boolean[] sources, int budget) {
         this(map);
-        reset(source, budget);
+        reset(sources, budget);
     }
 
     /**
@@ -141,9 +108,9 @@ final class VertexCut {
         this.weighted = false;
         this.flow = 0;
         this.undoSize = 0;
-        Arrays.fill(sink, false);
-        Arrays.fill(cellFlow, 0);
-        Arrays.fill(edgeFlow, 0);
+        Arrays.fill(net.sink, false);
+        Arrays.fill(net.cellFlow, 0);
+        Arrays.fill(net.edgeFlow, 0);
         Arrays.fill(toSource, INF);
         if (versions > Integer.MAX_VALUE / 2) {
             Arrays.fill(dead, 0);
@@ -157,8 +124,8 @@ final class VertexCut {
         int tail = 0;
         for (int c = 0; c < cells; c++) {
             boolean s = sources[c] && map.isPassable(c);
-            source[c] = s;
-            cellCap[c] = !map.isPassable(c) ? 0 : s ? INF : 1;
+            net.source[c] = s;
+            net.cellCap[c] = !map.isPassable(c) ? 0 : s ? INF : 1;
             if (s) {
                 toSource[c] = 0;
                 queue[tail++] = c;
@@ -167,7 +134,7 @@ final class VertexCut {
         for (int head = 0; head < tail; head++) {
             int c = queue[head];
             for (int d = 0; d < 4; d++) {
-                int v = nbr[4 * c + d];
+                int v = net.nbr[4 * c + d];
                 if (v >= 0 && toSource[v] == INF) {
                     toSource[v] = toSource[c] + 1;
                     queue[tail++] = v;
@@ -202,19 +169,19 @@ final class VertexCut {
         }
         weighted = true;
         for (int c = 0; c < cells; c++) {
-            if (cellCap[c] == 1) {
-                cellCap[c] = unit + narrow[c];
-                cellFlow[c] *= unit;
+            if (net.cellCap[c] == 1) {
+                net.cellCap[c] = unit + net.narrow[c];
+                net.cellFlow[c] *= unit;
             }
         }
-        for (int i = 0; i < edgeFlow.length; i++) {
-            edgeFlow[i] *= unit;
+        for (int i = 0; i < net.edgeFlow.length; i++) {
+            net.edgeFlow[i] *= unit;
         }
         flow *= unit;
         version = ++versions;
         int n = 0;
         for (int c = 0; c < cells; c++) {
-            if (sink[c]) {
+            if (net.sink[c]) {
                 if (n == starts.length) {
                     starts = Arrays.copyOf(starts, 2 * n);
                 }
@@ -233,7 +200,7 @@ final class VertexCut {
     }
 
     boolean isSink(int c) {
-        return sink[c];
+        return net.sink[c];
     }
 
     /**
@@ -246,10 +213,10 @@ final class VertexCut {
      * creates only arcs inside X, so a search backwards from {@code t} finds every path that exists.
      */
     boolean tryAddSink(int t) {
-        if (sink[t] || source[t] || cellCap[t] == 0) {
-            return sink[t];
+        if (net.sink[t] || net.source[t] || net.cellCap[t] == 0) {
+            return net.sink[t];
         }
-        sink[t] = true;
+        net.sink[t] = true;
         undoSize = 0;
         int before = version;
         long limit = overBudget();
@@ -264,10 +231,10 @@ final class VertexCut {
             gained += amount;
         }
         for (int i = undoSize - 3; i >= 0; i -= 3) {
-            apply(undo[i], undo[i + 1], -undo[i + 2]);
+            net.apply(undo[i], undo[i + 1], -undo[i + 2]);
         }
         version = before; // the network is as it was, so what was known dead then is dead again
-        sink[t] = false;
+        net.sink[t] = false;
         return false;
     }
 
@@ -282,7 +249,7 @@ final class VertexCut {
         int head = 0;
         int tail = 0;
         for (int c = 0; c < cells; c++) {
-            if (sink[c]) {
+            if (net.sink[c]) {
                 int o = 2 * c + 1;
                 seen[o] = stamp;
                 queue[tail++] = o;
@@ -291,12 +258,12 @@ final class VertexCut {
         while (head < tail) {
             int y = queue[head++];
             int c = y >> 1;
-            if ((y & 1) == 1 && source[c]) {
+            if ((y & 1) == 1 && net.source[c]) {
                 throw new IllegalStateException("the flow is not maximum: a source reaches a sink");
             }
-            int k = predecessors(y);
+            int k = net.predecessors(y);
             for (int i = 0; i < k; i++) {
-                int p = predNode[i];
+                int p = net.predNode[i];
                 if (seen[p] != stamp) {
                     seen[p] = stamp;
                     queue[tail++] = p;
@@ -306,7 +273,7 @@ final class VertexCut {
         int n = 0;
         int[] cut = new int[16];
         for (int c = 0; c < cells; c++) {
-            if (cellCap[c] != 0 && !source[c] && seen[2 * c + 1] == stamp && seen[2 * c] != stamp) {
+            if (net.cellCap[c] != 0 && !net.source[c] && seen[2 * c + 1] == stamp && seen[2 * c] != stamp) {
                 if (n == cut.length) {
                     cut = Arrays.copyOf(cut, 2 * n);
                 }
@@ -314,48 +281,6 @@ final class VertexCut {
             }
         }
         return Arrays.copyOf(cut, n);
-    }
-
-    // --- residual network -------------------------------------------------------------------------
-
-    /**
-     * Residual capacity of arc k of node x (0 when the arc is absent). Arcs of in(c): 0 the cell arc,
-     * 1 + d the reverse of {@code out(nb_d) -> in(c)}; of out(c): d to {@code in(nb_d)}, 4 the reverse
-     * cell arc, 5 to the super-sink.
-     */
-    private int residual(int x, int k) {
-        int c = x >> 1;
-        if ((x & 1) == 0) {
-            if (k == 0) {
-                return cellCap[c] - cellFlow[c];
-            }
-            int u = nbr[4 * c + k - 1];
-            return u < 0 ? 0 : edgeFlow[4 * u + OPP[k - 1]];
-        }
-        if (k < 4) {
-            int v = nbr[4 * c + k];
-            return v < 0 || source[v] ? 0 : INF;
-        }
-        if (k == 4) {
-            return source[c] ? 0 : cellFlow[c];
-        }
-        return sink[c] ? INF : 0;
-    }
-
-    private void apply(int x, int k, int amount) {
-        int c = x >> 1;
-        if ((x & 1) == 0) {
-            if (k == 0) {
-                cellFlow[c] += amount;
-            } else {
-                int d = k - 1;
-                edgeFlow[4 * nbr[4 * c + d] + OPP[d]] -= amount;
-            }
-        } else if (k < 4) {
-            edgeFlow[4 * c + k] += amount;
-        } else if (k == 4) {
-            cellFlow[c] -= amount;
-        }
     }
 
     /**
@@ -395,9 +320,9 @@ final class VertexCut {
             }
             int y = bucketHead[lo];
             bucketHead[lo] = nextInBucket[y];
-            int k = predecessors(y);
+            int k = net.predecessors(y);
             for (int i = 0; i < k; i++) {
-                int p = predNode[i];
+                int p = net.predNode[i];
                 if (seen[p] == stamp || dead[p] == version) {
                     continue;
                 }
@@ -407,8 +332,8 @@ final class VertexCut {
                 }
                 seen[p] = stamp;
                 via[p] = y;
-                viaArc[p] = predArc[i];
-                if ((p & 1) == 1 && source[p >> 1]) {
+                viaArc[p] = net.predArc[i];
+                if ((p & 1) == 1 && net.source[p >> 1]) {
                     Arrays.fill(bucketHead, Math.min(lo, h), hi + 1, -1);
                     return push(p, limit);
                 }
@@ -433,11 +358,11 @@ final class VertexCut {
     private int push(int from, long limit) {
         long amount = limit;
         for (int p = from; via[p] >= 0; p = via[p]) {
-            amount = Math.min(amount, residual(p, viaArc[p]));
+            amount = Math.min(amount, net.residual(p, viaArc[p]));
         }
         int a = (int) amount;
         for (int p = from; via[p] >= 0; p = via[p]) {
-            apply(p, viaArc[p], a);
+            net.apply(p, viaArc[p], a);
             if (undoSize + 3 > undo.length) {
                 undo = Arrays.copyOf(undo, 2 * undo.length);
             }
@@ -447,43 +372,5 @@ final class VertexCut {
         }
         version = ++versions;
         return a;
-    }
-
-    /**
-     * Fills {@code predNode}/{@code predArc} with the nodes p having a residual arc p -> y (and that arc's
-     * index among p's arcs); returns how many. Source cells' out-nodes are fed by the super-source, which
-     * is left implicit.
-     */
-    private int predecessors(int y) {
-        int c = y >> 1;
-        int k = 0;
-        if ((y & 1) == 0) {
-            // in(c): from out(u) over the neighbour arc u -> c; from out(c) over the reverse cell arc
-            for (int d = 0; d < 4; d++) {
-                int u = nbr[4 * c + d];
-                if (u >= 0) {
-                    predNode[k] = 2 * u + 1;
-                    predArc[k++] = (byte) OPP[d];
-                }
-            }
-            if (cellFlow[c] > 0) {
-                predNode[k] = y + 1;
-                predArc[k++] = 4;
-            }
-        } else if (!source[c]) {
-            // out(c): from in(c) over the cell arc; from in(v) over the reverse of out(c) -> in(v)
-            if (cellFlow[c] < cellCap[c]) {
-                predNode[k] = y - 1;
-                predArc[k++] = 0;
-            }
-            for (int d = 0; d < 4; d++) {
-                int v = nbr[4 * c + d];
-                if (v >= 0 && !source[v] && edgeFlow[4 * c + d] > 0) {
-                    predNode[k] = 2 * v;
-                    predArc[k++] = (byte) (1 + OPP[d]);
-                }
-            }
-        }
-        return k;
     }
 }
