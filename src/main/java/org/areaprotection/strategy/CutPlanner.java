@@ -41,7 +41,9 @@ import org.areaprotection.grid.GridMap;
  *
  * <p>One planner per map and caller: its per-cell buffers (distances, marks, the flow network) are
  * allocated once and reused by every plan, so that replanning during a run (multi-stage) costs what the
- * plan visits, not O(cells) of allocation each time. Not thread-safe.
+ * plan visits, not O(cells) of allocation each time. Between plans every mark is clear again and what
+ * a plan reads it first writes, so a plan does not depend on what earlier plans left: planners may be
+ * lent out by the map's {@link GridMap#scratch() scratch pool}. Not thread-safe.
  */
 final class CutPlanner {
     private static final int MAX_BUDGET = 4000;

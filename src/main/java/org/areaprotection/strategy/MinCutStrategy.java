@@ -39,8 +39,11 @@ final class MinCutStrategy implements Strategy {
 
     @Override
     public Allocation allocate(DefenderView view, SplittableRandom rng) {
-        CutPlanner.Plan plan = new CutPlanner(view.map()).plan(new CutPlanner.Situation(view.map(), view.attackerStarts(), view.targets(),
+        // the planner's per-cell buffers are the map's to lend: later runs on the map reuse them
+        CutPlanner planner = view.map().scratch().take(CutPlanner.class, () -> new CutPlanner(view.map()));
+        CutPlanner.Plan plan = planner.plan(new CutPlanner.Situation(view.map(), view.attackerStarts(), view.targets(),
                 view.defenderStarts(), null, 0, margin, new int[0]));
+        view.map().scratch().give(planner); // only after a plan that finished: its marks are clear again
         return new Allocation(plan.goals(), plan.notes(), plan.groups());
     }
 }
