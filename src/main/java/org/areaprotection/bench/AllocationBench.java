@@ -9,7 +9,6 @@ import org.areaprotection.grid.GridMap;
 import org.areaprotection.sim.Instance;
 import org.areaprotection.sim.InstanceGenerator;
 import org.areaprotection.sim.Placement;
-import org.areaprotection.sim.RunResult;
 import org.areaprotection.sim.Simulation;
 import org.areaprotection.strategy.Strategies;
 
@@ -36,17 +35,17 @@ final class AllocationBench {
         com.sun.management.ThreadMXBean bean = (com.sun.management.ThreadMXBean) ManagementFactory.getThreadMXBean();
         out.println("## alloc (100 attackers, 100 defenders, 150 steps, after a warm-up run)");
         out.println();
-        out.println("| placement | strategy | allocated per run | arrived |");
-        out.println("|---|---|---:|---:|");
+        out.println("| placement | strategy | allocated per run |");
+        out.println("|---|---|---:|");
         long thread = Thread.currentThread().getId();
         for (String placement : List.of("overlap", "separated")) {
             Instance inst = InstanceGenerator.generate(map, placement.equals("overlap") ? overlap : separated, 100, 100, 150, 1000);
             for (String strategy : Strategies.names()) {
                 new Simulation(inst, Strategies.create(strategy, Params.empty()), 1).run();
                 long before = bean.getThreadAllocatedBytes(thread);
-                RunResult res = new Simulation(inst, Strategies.create(strategy, Params.empty()), 1).run();
+                new Simulation(inst, Strategies.create(strategy, Params.empty()), 1).run();
                 long bytes = bean.getThreadAllocatedBytes(thread) - before;
-                out.printf(Locale.ROOT, "| %s | %s | %.1f MB | %d |%n", placement, strategy, bytes / 1e6, res.arrived());
+                out.printf(Locale.ROOT, "| %s | %s | %.1f MB |%n", placement, strategy, bytes / 1e6);
             }
         }
         out.println();
