@@ -110,6 +110,13 @@ final class Vicinity {
         return (dy + radius) * side + (dx + radius);
     }
 
+    /** The local index of neighbour k (of the eight) of offset (dx, dy), or -1 when it lies outside radius r. */
+    private int neighbour(int dx, int dy, int k, int r) {
+        int nx = dx + DX[k];
+        int ny = dy + DY[k];
+        return Math.abs(nx) > r || Math.abs(ny) > r ? -1 : local(nx, ny);
+    }
+
     private void add(int dx, int dy, int wx, int wy, boolean[] extraBlocked, int r) {
         int x = wx + dx;
         int y = wy + dy;
@@ -129,13 +136,8 @@ final class Vicinity {
         uf[li] = li;
         components++;
         for (int k = 0; k < 8; k++) {
-            int nx = dx + DX[k];
-            int ny = dy + DY[k];
-            if (Math.abs(nx) > r || Math.abs(ny) > r) {
-                continue;
-            }
-            int ni = local(nx, ny);
-            if (present[ni] == stamp && blocked[ni] && ni != li && union(li, ni)) {
+            int ni = neighbour(dx, dy, k, r);
+            if (ni >= 0 && present[ni] == stamp && blocked[ni] && ni != li && union(li, ni)) {
                 components--;
             }
         }
@@ -225,13 +227,8 @@ final class Vicinity {
                     int ux = u % side - radius;
                     int uy = u / side - radius;
                     for (int k = 0; k < 8; k++) {
-                        int nx = ux + DX[k];
-                        int ny = uy + DY[k];
-                        if (Math.abs(nx) > r || Math.abs(ny) > r) {
-                            continue;
-                        }
-                        int v = local(nx, ny);
-                        if (present[v] != stamp || blocked[v]) {
+                        int v = neighbour(ux, uy, k, r);
+                        if (v < 0 || present[v] != stamp || blocked[v]) {
                             continue;
                         }
                         long s = sec[u] + ((long) (k >= 4 ? 1 : 0) << DIAG_SHIFT) + weight(v, f, m);
@@ -272,13 +269,8 @@ final class Vicinity {
     private int contact(int dx, int dy, int r, int root, boolean same) {
         int best = -1;
         for (int k = 0; k < 8; k++) {
-            int nx = dx + DX[k];
-            int ny = dy + DY[k];
-            if (Math.abs(nx) > r || Math.abs(ny) > r) {
-                continue;
-            }
-            int ni = local(nx, ny);
-            if (present[ni] != stamp || !blocked[ni]) {
+            int ni = neighbour(dx, dy, k, r);
+            if (ni < 0 || present[ni] != stamp || !blocked[ni]) {
                 continue;
             }
             if ((find(ni) == root) == same) {
