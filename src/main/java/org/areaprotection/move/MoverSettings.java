@@ -31,12 +31,7 @@ public record MoverSettings(int repairAfter, boolean avoidSettled, long fieldBud
         }
     }
 
-    /** The defaults with another {@code repairAfter}. */
-    public MoverSettings withRepairAfter(int phases) {
-        return new MoverSettings(phases, avoidSettled, fieldBudget, lazyExact);
-    }
-
-    /** The defaults with another {@code avoidSettled}. */
+    /** These settings with another {@code avoidSettled}. */
     public MoverSettings withAvoidSettled(boolean on) {
         return new MoverSettings(repairAfter, on, fieldBudget, lazyExact);
     }
