@@ -26,7 +26,7 @@ final class BenchCommand implements Command {
     @Override
     public String help() {
         return """
-                usage: bench [--quick] [--only run|mover] [--map FILE]
+                usage: bench [--quick] [--only run|mover|memory] [--map FILE]
                        bench --only allocation [--strategy NAME] [--param KEY=VALUE] [--seeds K] [--map FILE]
                        bench --only two-rooms
 
@@ -34,12 +34,13 @@ final class BenchCommand implements Command {
                 paper-size run per placement and strategy on the whole 512 x 512 dark forest split into
                 allocation and simulation with its ratio to the floor, the mover's cost per agent-step at
                 200, 2,000 and 20,000 agents on a generated 1024 x 1024 map (10% random obstacles), and the
-                peak heap.
+                peak heap, and the bytes one paper-size run allocates per strategy (thread allocation counter).
                 Warm-up rounds first, then timed rounds; median and min-max.
 
                   --quick      fewer rounds; leaves out the lazy-exact tiles and the one crowd of 20,000
                                (under a minute)
-                  --only PART  only the floor and run figures (run) or only the mover figures (mover);
+                  --only PART  only the floor and run figures (run), only the mover figures (mover), only
+                               the bytes one paper-size run allocates per strategy (memory);
                                or one of the parts that bench without --only leaves out:
                                allocation: one strategy's allocation time, cold and warm, for 100
                                attackers and 100, 50, 10 defenders in three placements on a 512 x 512 map
@@ -57,8 +58,8 @@ final class BenchCommand implements Command {
         Args args = new Args("bench").flag("--quick").option("--only").option("--map")
                 .option("--strategy").option("--param").option("--seeds").parse(argList);
         String only = args.get("--only", "all");
-        if (!List.of("all", "run", "mover", "allocation", "two-rooms").contains(only)) {
-            throw new InputException("--only: expected run, mover, allocation or two-rooms, got " + only);
+        if (!List.of("all", "run", "mover", "memory", "allocation", "two-rooms").contains(only)) {
+            throw new InputException("--only: expected run, mover, memory, allocation or two-rooms, got " + only);
         }
         if (!only.equals("allocation")) {
             for (String f : List.of("--strategy", "--param", "--seeds")) {
@@ -103,8 +104,17 @@ final class BenchCommand implements Command {
             separated = new Placement(teams, new Rect(w - 1 - w / 3, 0, w - 1, h / 3), targets);
         }
         boolean quick = args.has("--quick");
-        new Benchmark(map, overlap, separated, quick ? 1 : 3, quick ? 3 : 7, new int[] {200, 2_000, 20_000}, 150, quick, out)
-                .run(!only.equals("mover"), !only.equals("run"));
+        Benchmark bench = new Benchmark(map, overlap, separated, quick ? 1 : 3, quick ? 3 : 7, new int[] {200, 2_000, 20_000}, 150,
+                quick, out);
+        if (only.equals("memory")) {
+            bench.header();
+            bench.memory();
+            return 0;
+        }
+        bench.run(!only.equals("mover"), only.equals("all") || only.equals("mover"));
+        if (only.equals("all")) {
+            bench.memory();
+        }
         return 0;
     }
 }

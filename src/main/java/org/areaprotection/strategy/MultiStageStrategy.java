@@ -4,6 +4,7 @@ import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
 import java.util.SplittableRandom;
+import org.areaprotection.grid.DistanceField;
 import org.areaprotection.grid.GridMap;
 
 /**
@@ -41,6 +42,7 @@ final class MultiStageStrategy implements Strategy {
     private GridMap map;
     private int[] targets;
     private boolean[] isTarget;
+    private DistanceField[] targetFields;
     private int[] prevAttackers;
     private int[] prevDefenders;
     private int[] misses;
@@ -49,6 +51,10 @@ final class MultiStageStrategy implements Strategy {
     private boolean[] inside;
     private boolean[] onCut;
     private int plans;
+    /** The run's planner and buffers, reused by every plan: a replan allocates what it decides, not O(cells). */
+    private CutPlanner planner;
+    private int[] adoptQueue;
+    private boolean[] seen; // cell marks, left all false between uses
     private List<String> lastNotes = List.of();
 
     /** A strategy with these settings (their ranges are checked by the record). */
@@ -74,8 +80,10 @@ final class MultiStageStrategy implements Strategy {
         map = view.map();
         targets = view.targets();
         isTarget = new boolean[map.cells()];
-        for (int t : targets) {
-            isTarget[t] = true;
+        targetFields = new DistanceField[targets.length];
+        for (int j = 0; j < targets.length; j++) {
+            isTarget[targets[j]] = true;
+            targetFields[j] = map.distances().field(targets[j]);
         }
         prevAttackers = view.attackerStarts();
         prevDefenders = view.defenderStarts();
@@ -86,7 +94,10 @@ final class MultiStageStrategy implements Strategy {
         inside = new boolean[map.cells()];
         onCut = new boolean[map.cells()];
         plans = 0;
-        CutPlanner.Plan plan = CutPlanner.plan(new CutPlanner.Situation(map, view.attackerStarts(), targets,
+        planner = new CutPlanner(map);
+        adoptQueue = new int[map.cells()];
+        seen = new boolean[map.cells()];
+        CutPlanner.Plan plan = planner.plan(new CutPlanner.Situation(map, view.attackerStarts(), targets,
                 view.defenderStarts(), null, 0, margin, new int[0]));
         adopt(plan);
         List<String> notes = new ArrayList<>();
@@ -117,7 +128,7 @@ final class MultiStageStrategy implements Strategy {
             return null;
         }
         int[] arrived = Arrays.stream(attackers).filter(c -> isTarget[c]).toArray();
-        CutPlanner.Plan plan = CutPlanner.plan(new CutPlanner.Situation(map, active, likelyTargets(attackers), defenders,
+        CutPlanner.Plan plan = planner.plan(new CutPlanner.Situation(map, active, likelyTargets(attackers), defenders,
                 goals, 1, margin, arrived));
         adopt(plan);
         plans++;
@@ -142,11 +153,11 @@ final class MultiStageStrategy implements Strategy {
     private void learn(int[] attackers) {
         int k = targets.length;
         for (int j = 0; j < k; j++) {
-            int[] field = map.distances().to(targets[j]);
+            DistanceField field = targetFields[j];
             for (int a = 0; a < attackers.length; a++) {
                 int from = prevAttackers[a];
                 int to = attackers[a];
-                if (from != to && field[to] >= field[from]) {
+                if (from != to && field.at(to) >= field.at(from)) {
                     misses[a * k + j]++;
                 }
             }
@@ -156,7 +167,7 @@ final class MultiStageStrategy implements Strategy {
     /** The free targets within {@code slack} misses of some active attacker's most consistent target. */
     private int[] likelyTargets(int[] attackers) {
         int k = targets.length;
-        boolean[] occupied = new boolean[map.cells()];
+        boolean[] occupied = seen;
         for (int c : attackers) {
             occupied[c] = true;
         }
@@ -182,6 +193,9 @@ final class MultiStageStrategy implements Strategy {
                 out[n++] = targets[j];
             }
         }
+        for (int c : attackers) {
+            occupied[c] = false;
+        }
         return Arrays.copyOf(out, n);
     }
 
@@ -193,7 +207,7 @@ final class MultiStageStrategy implements Strategy {
      */
     private String trigger(int step, int[] attackers, int[] defenders, int[] goals) {
         String why = null;
-        boolean[] attacked = new boolean[map.cells()];
+        boolean[] attacked = seen;
         for (int c : attackers) {
             attacked[c] = true;
         }
@@ -226,6 +240,9 @@ final class MultiStageStrategy implements Strategy {
                 why = "attacker " + a + " stands on cut cell " + map.format(c);
             }
         }
+        for (int c : attackers) {
+            attacked[c] = false;
+        }
         if (why == null && every > 0 && step % every == 0) {
             why = "every " + every + " steps";
         }
@@ -239,7 +256,7 @@ final class MultiStageStrategy implements Strategy {
         for (int c : plan.cut()) {
             onCut[c] = true;
         }
-        int[] queue = new int[map.cells()];
+        int[] queue = adoptQueue;
         int tail = 0;
         for (int t : plan.sealed()) {
             if (!onCut[t]) {
