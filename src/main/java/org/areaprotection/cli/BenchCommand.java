@@ -6,9 +6,11 @@ import java.nio.file.Path;
 import java.util.List;
 import org.areaprotection.InputException;
 import org.areaprotection.bench.Benchmark;
+import org.areaprotection.bench.PaperMatrixBench;
 import org.areaprotection.bench.StrategyBenchmark;
 import org.areaprotection.grid.GridMap;
 import org.areaprotection.grid.Rect;
+import org.areaprotection.scenario.Scenario;
 import org.areaprotection.sim.Placement;
 
 /** {@code bench}: the speed figures (floor, run, mover, memory) as a Markdown report. */
@@ -29,6 +31,7 @@ final class BenchCommand implements Command {
                 usage: bench [--quick] [--only run|mover|memory] [--map FILE]
                        bench --only allocation [--strategy NAME] [--param KEY=VALUE] [--seeds K] [--map FILE]
                        bench --only two-rooms
+                       bench --only paper-matrix [--seeds K] [--scenario FILE]
 
                 Prints Markdown: the floor (one BFS distance field times the distinct goals of a run), one
                 paper-size run per placement and strategy on the whole 512 x 512 dark forest split into
@@ -46,27 +49,43 @@ final class BenchCommand implements Command {
                                attackers and 100, 50, 10 defenders in three placements on a 512 x 512 map
                                two-rooms: arrivals of greedy, min-cut and multi-stage on two rooms with a
                                two-cell door, 10 seeds (about 10 s)
+                               paper-matrix: the paper's matrix on one thread, seeds 1..K of every
+                               cell (default 2; 10 is the whole matrix), after a warm-up pass of seed 1:
+                               per strategy thread CPU and wall time per run, its ratio to greedy's,
+                               expansions per agent-step, searches, failed searches, reallocations
+                  --scenario FILE
+                               for paper-matrix: the scenario (default scenarios/paper.scenario)
                   --map FILE   the map (default maps/movingai/darkforest.map)
                   --strategy NAME, --param KEY=VALUE, --seeds K
                                for allocation: the strategy (default min-cut), its parameters
-                               (repeatable), seeds 1..K per row (default 5)
+                               (repeatable), seeds 1..K per row (default 5; paper-matrix: 2)
                 """;
     }
 
     @Override
     public int run(List<String> argList, PrintStream out, PrintStream err) {
         Args args = new Args("bench").flag("--quick").option("--only").option("--map")
-                .option("--strategy").option("--param").option("--seeds").parse(argList);
+                .option("--strategy").option("--param").option("--seeds").option("--scenario").parse(argList);
         String only = args.get("--only", "all");
-        if (!List.of("all", "run", "mover", "memory", "allocation", "two-rooms").contains(only)) {
-            throw new InputException("--only: expected run, mover, memory, allocation or two-rooms, got " + only);
+        if (!List.of("all", "run", "mover", "memory", "allocation", "two-rooms", "paper-matrix").contains(only)) {
+            throw new InputException("--only: expected run, mover, memory, allocation, two-rooms or paper-matrix, got " + only);
         }
-        if (!only.equals("allocation")) {
-            for (String f : List.of("--strategy", "--param", "--seeds")) {
-                if (args.has(f)) {
-                    throw new InputException(f + " goes with --only allocation");
-                }
+        for (String f : List.of("--strategy", "--param", "--seeds")) {
+            if (args.has(f) && !only.equals("allocation") && !(f.equals("--seeds") && only.equals("paper-matrix"))) {
+                throw new InputException(f + " goes with --only allocation" + (f.equals("--seeds") ? " or paper-matrix" : ""));
             }
+        }
+        if (args.has("--scenario") && !only.equals("paper-matrix")) {
+            throw new InputException("--scenario goes with --only paper-matrix");
+        }
+        if (only.equals("paper-matrix")) {
+            Path scenario = Path.of(args.get("--scenario", "scenarios/paper.scenario"));
+            if (!Files.exists(scenario)) {
+                throw new InputException((args.has("--scenario") ? "--scenario " : "") + scenario
+                        + ": no such file" + (args.has("--scenario") ? "" : " (run from the repository's root, or give --scenario)"));
+            }
+            new PaperMatrixBench(out).run(Scenario.load(scenario), args.getInt("--seeds", 2, 1));
+            return 0;
         }
         Path mapFile = Path.of(args.get("--map", "maps/movingai/darkforest.map"));
         if (!Files.exists(mapFile) && !args.has("--map")) {

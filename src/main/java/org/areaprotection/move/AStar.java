@@ -70,9 +70,17 @@ final class AStar {
         this.settled = r.settled;
         this.gx = goal % map.width();
         this.gy = goal / map.width();
+        boundaryLen = 0;
         int h0 = h(start, Math.abs(start % map.width() - gx) + Math.abs(start / map.width() - gy));
-        if (h0 == DistanceFields.UNREACHABLE || isBlocked(goal, occupant, blockLo, blockHi, extra, extraStamp, settled)) {
+        if (h0 == DistanceFields.UNREACHABLE) {
+            return -1; // static: no agent's move changes it
+        }
+        if (isBlocked(goal, occupant, blockLo, blockHi, extra, extraStamp, settled)) {
+            boundary[boundaryLen++] = goal;
             return -1;
+        }
+        if (nextToBlocked(goal) && goalSealed(start, goal, SEAL_CHECK_MIN)) {
+            return -1; // a goal walled in by agents, told by a few cells' look instead of SEAL_CHECK_MIN expansions
         }
         int id = nextId();
         int reached = 2 * id;
@@ -158,6 +166,10 @@ final class AStar {
             return;
         }
         if (isBlocked(v, occupant, blockLo, blockHi, extra, extraStamp, settled)) {
+            if (boundaryLen < boundary.length) {
+                boundary[boundaryLen] = v;
+            }
+            boundaryLen++; // counted past the buffer: the failure then has no certificate
             return;
         }
         int hv = h(v, manhattan);
@@ -200,6 +212,7 @@ final class AStar {
         int stamp = sealStamp;
         int head = 0;
         int tail = 0;
+        int walls = 0;
         sealMark[goal] = stamp;
         sealQueue[tail++] = goal;
         while (head < tail) {
@@ -213,13 +226,59 @@ final class AStar {
                 if (n == start) {
                     return false;
                 }
-                if (sealMark[n] != stamp && !isBlocked(n, occupant, blockLo, blockHi, extra, extraStamp, settled)) {
-                    sealMark[n] = stamp;
-                    sealQueue[tail++] = n;
+                if (sealMark[n] != stamp) {
+                    sealMark[n] = stamp; // a blocked cell too: each wall cell is listed once
+                    if (!isBlocked(n, occupant, blockLo, blockHi, extra, extraStamp, settled)) {
+                        sealQueue[tail++] = n;
+                    } else {
+                        if (walls < sealWalls.length) {
+                            sealWalls[walls] = n;
+                        }
+                        walls++;
+                    }
                 }
             }
         }
+        // the pocket's wall of agents is the failure's certificate, in place of the forward search's
+        int[] t = boundary;
+        boundary = sealWalls;
+        sealWalls = t;
+        boundaryLen = walls;
         return true;
+    }
+
+    /*
+     * The certificate of the last failed search: the cells that blocked it other than static obstacles,
+     * those next to the side it closed off (the start's component explored, or the goal's pocket). While
+     * each stays blocked, and start and goal stay, the same search fails again: that side can only shrink.
+     * MAX_BOUNDARY bounds it; a failure with more has none.
+     */
+    static final int MAX_BOUNDARY = 512;
+    private int[] boundary = new int[MAX_BOUNDARY];
+    private int[] sealWalls = new int[MAX_BOUNDARY];
+    private int boundaryLen;
+
+    /**
+     * After a search that returned -1: the number of cells in its certificate, copied into {@code out}
+     * (length at least {@link #MAX_BOUNDARY}), or -1 when it had more than that. A certificate of 0 cells
+     * (goal unreachable on the static map) holds for good. Undefined after a search that succeeded.
+     */
+    int failureCertificate(int[] out) {
+        if (boundaryLen > boundary.length) {
+            return -1;
+        }
+        System.arraycopy(boundary, 0, out, 0, boundaryLen);
+        return boundaryLen;
+    }
+
+    /** Whether a 4-neighbour of {@code c} is blocked by an agent or a mark (a cheap hint that c may be walled in). */
+    private boolean nextToBlocked(int c) {
+        int w = map.width();
+        int x = c % w;
+        return (c >= w && isBlocked(c - w, occupant, blockLo, blockHi, extra, extraStamp, settled))
+                || (x > 0 && isBlocked(c - 1, occupant, blockLo, blockHi, extra, extraStamp, settled))
+                || (x < w - 1 && isBlocked(c + 1, occupant, blockLo, blockHi, extra, extraStamp, settled))
+                || (c + w < map.cells() && isBlocked(c + w, occupant, blockLo, blockHi, extra, extraStamp, settled));
     }
 
     private static boolean isBlocked(int c, int[] occupant, int lo, int hi, int[] extra, int stamp, boolean[] settled) {

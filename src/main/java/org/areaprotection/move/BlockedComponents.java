@@ -18,6 +18,13 @@ import org.areaprotection.grid.GridMap;
  *     blocks the team closed, recomputed only when the version changes. A failure the labels catch
  *     counts as the size of the start's component, the work it saved, so labels stay in use while
  *     failures go on and are dropped when they stop.
+ * <li><b>Certificates.</b> A failed search leaves the cells that blocked it around the side it closed
+ *     off (the start's component, or the goal's pocket; {@link AStar#failureCertificate}). While the agent
+ *     stands where it did, keeps its goal, and every one of those cells is still blocked, the side can
+ *     only have shrunk and the same search fails again: checking costs the certificate's length, however
+ *     much else moved. This is what keeps crowds shut out by a defended door cheap: the defenders behind
+ *     the door move every phase, which voids the version cache, but the door stays shut. A local
+ *     repair's failure has its own certificate, checked with the cells the next repair marks blocked.
  * </ul>
  * Both answer exactly what a search would, so they change no move; {@link LraStarMover} can be built to
  * check that claim by searching anyway. The labels' arrays are borrowed from the map's pool on first use.
@@ -32,6 +39,12 @@ final class BlockedComponents {
     private final long[] failedAtVersion; // agent -> its team's block version + 1 when its last search failed, else 0
     private int[] component;
     private int[] componentSize;
+    private final int[] certStart; // certificate -> the start of its failed search, or -1
+    private final int[] certGoal;
+    private final int[] certLen;
+    private final long[] certWork; // the expansions the certified search took: what each reuse saves
+    private final int[][] certCells;
+    private final int[] certBuffer = new int[AStar.MAX_BOUNDARY];
     private Team labelledTeam;
     private long labelledVersion = -1;
 
@@ -40,6 +53,69 @@ final class BlockedComponents {
         this.scratch = scratch;
         this.attackers = attackers;
         this.failedAtVersion = new long[agents];
+        // per agent two certificates, [2a] of its plain search, [2a + 1] of its local repair
+        this.certStart = new int[2 * agents];
+        java.util.Arrays.fill(certStart, -1);
+        this.certGoal = new int[2 * agents];
+        this.certLen = new int[2 * agents];
+        this.certWork = new long[2 * agents];
+        this.certCells = new int[2 * agents][];
+    }
+
+    /**
+     * Keeps the certificate of the search that has just failed for {@code agent} from {@code start} to
+     * {@code goal} ({@code repair}: a local repair's, with the cells next to the agent blocked too), if it
+     * has one, with the {@code work} it cost. O(certificate); allocates only when the agent's buffer grows.
+     */
+    void certify(int agent, boolean repair, int start, int goal, AStar astar, long work) {
+        int k = 2 * agent + (repair ? 1 : 0);
+        int len = astar.failureCertificate(certBuffer);
+        if (len < 0) {
+            certStart[k] = -1;
+            return;
+        }
+        int[] mine = certCells[k];
+        if (mine == null || mine.length < len) {
+            mine = new int[Math.max(8, Integer.highestOneBit(Math.max(1, len)) * 2)];
+            certCells[k] = mine;
+        }
+        System.arraycopy(certBuffer, 0, mine, 0, len);
+        certLen[k] = len;
+        certWork[k] = work;
+        certStart[k] = start;
+        certGoal[k] = goal;
+    }
+
+    /**
+     * True when a certificate says that the agent's search from {@code start} to {@code goal} with
+     * {@code closed} cells blocked fails now: its plain one (with {@code closed} blocking at least what the
+     * opponents and settled cells do), or in a local repair ({@code repair}, {@code closed} then
+     * including the cells the repair marks) also its repair one. A failure a plain certificate tells is
+     * recorded for the agent, as a labelled one is: the plain search fails too. O(certificate).
+     */
+    boolean certified(int agent, boolean repair, int start, int goal, Team team, Components.Closed closed) {
+        if (holds(2 * agent, start, goal, closed)) {
+            failedAtVersion[agent] = blockVersion[team.ordinal()] + 1;
+            // counted as wasted, as a labelled failure is, so that the labels stay in use for the searches
+            // certificates do not cover while failures go on
+            wastedThisPhase[team.ordinal()] += certWork[2 * agent];
+            return true;
+        }
+        return repair && holds(2 * agent + 1, start, goal, closed);
+    }
+
+    private boolean holds(int k, int start, int goal, Components.Closed closed) {
+        if (certStart[k] != start || certGoal[k] != goal) {
+            return false;
+        }
+        int[] cells = certCells[k];
+        for (int i = certLen[k] - 1; i >= 0; i--) {
+            if (!closed.closed(cells[i])) {
+                certStart[k] = -1; // a way may be open: the next search makes a new one
+                return false;
+            }
+        }
+        return true;
     }
 
     /** Starts a phase of {@code team}: its wasted work moves to "last phase". */
@@ -73,11 +149,15 @@ final class BlockedComponents {
     /** Records a search that found a path. */
     void succeeded(int agent) {
         failedAtVersion[agent] = 0;
+        certStart[2 * agent] = -1;
+        certStart[2 * agent + 1] = -1;
     }
 
     /** Forgets the agent's failed search (its goal changed). */
     void forget(int agent) {
         failedAtVersion[agent] = 0;
+        certStart[2 * agent] = -1;
+        certStart[2 * agent + 1] = -1;
     }
 
     /**

@@ -60,8 +60,11 @@ final class LraStarMover implements Mover {
     private int phasesPlayed;
     private final SearchRequest request = new SearchRequest();
     private final Opponents opponents = new Opponents();
+    /** What blocks a local repair: the opponents' cells (and settled ones) and the cells the repair marked. */
+    private final Components.Closed repairBlocked = c -> opponents.closed(c) || scratch.repairMark[c] == scratch.repairStamp;
 
     private long searches;
+    private long failedSearches;
     private long expansionsAtRelease;
 
     /**
@@ -186,6 +189,11 @@ final class LraStarMover implements Mover {
     }
 
     @Override
+    public long failedSearches() {
+        return failedSearches;
+    }
+
+    @Override
     public long expansions() {
         return scratch == null ? expansionsAtRelease : astar.expanded() - expandedBefore;
     }
@@ -237,7 +245,8 @@ final class LraStarMover implements Mover {
         int start = cell[a];
         pathLen[a] = 0;
         boolean known = !repair && blocked.knownToFail(a, team);
-        if (known || blocked.apart(a, start, goal[a], team, opponents)) {
+        if (known || blocked.certified(a, repair, start, goal[a], team, repair ? repairBlocked : opponents)
+                || blocked.apart(a, start, goal[a], team, opponents)) {
             if (!trustShortcuts) {
                 searchFinds(a, repair); // a path found here would change the moves: what the tests look for
             }
@@ -247,9 +256,11 @@ final class LraStarMover implements Mover {
         long before = astar.expanded();
         int len = search(a, repair);
         if (len < 0) {
+            failedSearches++;
             if (!repair) {
                 blocked.failed(a, team, astar.expanded() - before);
             }
+            blocked.certify(a, repair, start, goal[a], astar, astar.expanded() - before);
             return;
         }
         blocked.succeeded(a);

@@ -9,7 +9,7 @@ import org.areaprotection.grid.GridMap;
  * simulation plays a mover through this interface only, so another model can sit beside LRA*.
  *
  * <p>Not thread-safe: one mover per run. {@link #release} ends its use; afterwards only
- * {@link #cellOf}, {@link #copyCells}, {@link #goalOf}, {@link #searches} and {@link #expansions} may be
+ * {@link #cellOf}, {@link #copyCells}, {@link #goalOf}, {@link #searches}, {@link #expansions} and {@link #failedSearches} may be
  * called, and they report this run's figures.
  */
 public interface Mover {
@@ -59,4 +59,7 @@ public interface Mover {
 
     /** Search node expansions so far in this run, for benchmarks. */
     long expansions();
+
+    /** The searches of {@link #searches} that found no path, for benchmarks. */
+    long failedSearches();
 }

@@ -21,10 +21,15 @@ import org.areaprotection.strategy.Allocation;
  * @param simulationNanos    wall time of the T steps, reallocations included
  * @param searches           A* searches the movers ran
  * @param expansions         A* node expansions in those searches
+ * @param failedSearches     those searches that found no path, for benchmarks
+ * @param reallocations      the steps at which the strategy gave the defenders new goals
+ * @param reallocationNanos  wall time spent in the strategy's reallocation calls (part of simulationNanos)
+ * @param simulationCpuNanos the running thread's CPU time of the T steps (-1 where the JVM cannot tell)
  */
 public record RunResult(Instance instance, String strategy, long seed, Allocation allocation, int arrived,
         int[] arrivalStep, int[] finalCells, long finalDistanceSum, long capturedSteps, Trajectory trajectory,
-        long allocationNanos, long simulationNanos, long searches, long expansions) {
+        long allocationNanos, long simulationNanos, long searches, long expansions, long failedSearches, int reallocations,
+        long reallocationNanos, long simulationCpuNanos) {
 
     /** Copies the arrays, so that the result does not change when the caller's arrays do. */
     public RunResult {

@@ -92,6 +92,7 @@ public final class Simulation {
         checkGoals(allocation.goals(), n, map, "allocation");
 
         long t1 = System.nanoTime();
+        long cpu1 = threadCpu();
         int[] goals = new int[agents];
         for (int a = 0; a < m; a++) {
             goals[a] = instance.attackerTarget(a);
@@ -112,6 +113,8 @@ public final class Simulation {
         int[] arrivalStep = new int[m];
         int arrived = 0;
         int[] currentGoals = allocation.goals();
+        int reallocations = 0;
+        long reallocationNanos = 0;
         for (int t = 1; t <= steps; t++) {
             mover.movePhase(Team.ATTACKERS);
             for (int a = 0; a < m; a++) {
@@ -126,10 +129,14 @@ public final class Simulation {
             prev = next;
             next = swap;
 
-            int[] newGoals = strategy.reallocates()
-                    ? strategy.reallocate(new Observation(view, t, slice(prev, 0, m), slice(prev, m, agents), currentGoals.clone()))
-                    : null;
+            int[] newGoals = null;
+            if (strategy.reallocates()) {
+                long r0 = System.nanoTime();
+                newGoals = strategy.reallocate(new Observation(view, t, slice(prev, 0, m), slice(prev, m, agents), currentGoals.clone()));
+                reallocationNanos += System.nanoTime() - r0;
+            }
             if (newGoals != null) {
+                reallocations++;
                 checkGoals(newGoals, n, map, "reallocation at step " + t);
                 currentGoals = newGoals.clone();
                 for (int d = 0; d < n; d++) {
@@ -146,6 +153,8 @@ public final class Simulation {
             }
         }
         long simulationNanos = System.nanoTime() - t1;
+        long cpu2 = threadCpu();
+        long simulationCpuNanos = cpu1 < 0 || cpu2 < 0 ? -1 : cpu2 - cpu1;
 
         long distanceSum = 0;
         long captured = 0;
@@ -160,10 +169,12 @@ public final class Simulation {
         // counted before release: the pooled search goes to the next run on this map, and counts on there
         long searches = mover.searches();
         long expansions = mover.expansions();
+        long failed = mover.failedSearches();
         mover.release();
         validator.release();
         return new RunResult(instance, strategy.name(), seed, allocation, arrived, arrivalStep, prev, distanceSum,
-                captured, trajectory, allocationNanos, simulationNanos, searches, expansions);
+                captured, trajectory, allocationNanos, simulationNanos, searches, expansions, failed, reallocations, reallocationNanos,
+                simulationCpuNanos);
     }
 
     private static void record(Mover mover, RunValidator validator, int frame, int[] prev, int[] next,
@@ -176,6 +187,12 @@ public final class Simulation {
         if (trajectory != null) {
             trajectory.add(next);
         }
+    }
+
+    /** The current thread's CPU time in ns, or -1 where the JVM does not measure it (for benchmarks only). */
+    private static long threadCpu() {
+        java.lang.management.ThreadMXBean mx = java.lang.management.ManagementFactory.getThreadMXBean();
+        return mx.isCurrentThreadCpuTimeSupported() ? mx.getCurrentThreadCpuTime() : -1;
     }
 
     private static int[] slice(int[] a, int from, int to) {

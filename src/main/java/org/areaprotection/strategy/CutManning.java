@@ -12,12 +12,29 @@ import org.areaprotection.grid.GridMap;
  * plan on the map. Not thread-safe.
  */
 final class CutManning {
+    /*
+     * On maps of at most this many cells, distances from a cut cell or target come from the map's cached
+     * field of that cell (an array load per defender) instead of a BFS per plan: the cells a run plans for
+     * recur from plan to plan and seed to seed, and a field costs one such BFS once. On larger maps a
+     * field costs more than the bounded searches it would spare, and memory besides. Same distances.
+     */
+    private static final int FIELD_CELLS = 1 << 16;
+
     private final GridMap map;
     private final BoundedBfs bfs;
+    private final boolean fields;
+    private int[] memberCells = new int[0];
 
     CutManning(GridMap map) {
         this.map = map;
         this.bfs = new BoundedBfs(map);
+        this.fields = map.cells() <= FIELD_CELLS;
+    }
+
+    /** Makes {@code cells} the members that {@link #distancesToMembers} measures to. */
+    private void members(int[] cells) {
+        bfs.members(cells, cells.length);
+        memberCells = cells;
     }
 
     /** Keeps defenders already bound for a cut cell, then matches the others to the unmanned cells. */
@@ -44,7 +61,7 @@ final class CutManning {
             }
             return;
         }
-        bfs.members(cellsOf(s.defenders(), free), free.length);
+        members(cellsOf(s.defenders(), free));
         int[][] timely = new int[rows.length][];
         for (int i = 0; i < rows.length; i++) {
             int c = rows[i];
@@ -114,15 +131,27 @@ final class CutManning {
         int k = 0;
         // one BFS per cell on the shorter side, each stopping once it has found the whole other side
         if (wanted.length <= free.length) {
-            bfs.members(cellsOf(s.defenders(), free), free.length);
+            members(cellsOf(s.defenders(), free));
             for (int i = 0; i < wanted.length; i++) {
                 int[] row = distancesToMembers(wanted[i], Integer.MAX_VALUE);
                 for (int j = 0; j < free.length; j++) {
                     keyed[k++] = ((long) row[j] << 32) | ((long) i * free.length + j);
                 }
             }
+        } else if (fields) {
+            // the same distances as the searches below, read from the wanted cells' fields
+            org.areaprotection.grid.DistanceField[] from = new org.areaprotection.grid.DistanceField[wanted.length];
+            for (int i = 0; i < wanted.length; i++) {
+                from[i] = map.distances().field(wanted[i]);
+            }
+            for (int j = 0; j < free.length; j++) {
+                int c = s.defenders()[free[j]];
+                for (int i = 0; i < wanted.length; i++) {
+                    keyed[k++] = ((long) from[i].at(c) << 32) | ((long) i * free.length + j);
+                }
+            }
         } else {
-            bfs.members(wanted, wanted.length);
+            members(wanted);
             for (int j = 0; j < free.length; j++) {
                 int[] col = distancesToMembers(s.defenders()[free[j]], Integer.MAX_VALUE);
                 for (int i = 0; i < wanted.length; i++) {
@@ -187,6 +216,14 @@ final class CutManning {
     /** Distance to each member of the BFS's set, {@link BottleneckMatching#NONE} when farther than {@code radius} or unreachable. */
     private int[] distancesToMembers(int start, int radius) {
         int[] out = new int[bfs.memberCount()];
+        if (fields) {
+            org.areaprotection.grid.DistanceField f = map.distances().field(start);
+            for (int j = 0; j < out.length; j++) {
+                int d = f.at(memberCells[j]);
+                out[j] = radius >= 0 && d <= radius ? d : BottleneckMatching.NONE;
+            }
+            return out;
+        }
         Arrays.fill(out, BottleneckMatching.NONE);
         bfs.distances(start, radius, out.length, out);
         return out;

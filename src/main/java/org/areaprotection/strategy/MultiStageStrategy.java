@@ -51,6 +51,10 @@ final class MultiStageStrategy implements Strategy {
     private boolean[] inside;
     private boolean[] onCut;
     private int plans;
+    private int reusedPlans;
+    /** The latest plan made during the run and what it was made from; null before the first. */
+    private CutPlanner.Situation lastSituation;
+    private CutPlanner.Plan lastPlan;
     /** The run's planner and buffers, reused by every plan: a replan allocates what it decides, not O(cells). */
     private CutPlanner planner;
     private int[] adoptQueue;
@@ -94,6 +98,9 @@ final class MultiStageStrategy implements Strategy {
         inside = new boolean[map.cells()];
         onCut = new boolean[map.cells()];
         plans = 0;
+        reusedPlans = 0;
+        lastSituation = null;
+        lastPlan = null;
         planner = new CutPlanner(map);
         adoptQueue = new int[map.cells()];
         seen = new boolean[map.cells()];
@@ -128,15 +135,36 @@ final class MultiStageStrategy implements Strategy {
             return null;
         }
         int[] arrived = Arrays.stream(attackers).filter(c -> isTarget[c]).toArray();
-        CutPlanner.Plan plan = planner.plan(new CutPlanner.Situation(map, active, likelyTargets(attackers), defenders,
-                goals, 1, margin, arrived));
-        adopt(plan);
+        CutPlanner.Situation situation = new CutPlanner.Situation(map, active, likelyTargets(attackers), defenders,
+                goals, 1, margin, arrived);
+        CutPlanner.Plan plan;
+        if (lastSituation != null && sameSituation(situation, lastSituation)) {
+            plan = lastPlan; // a plan is a function of its situation: nothing moved, nothing to redo
+            reusedPlans++;
+        } else {
+            plan = planner.plan(situation);
+            adopt(plan);
+            lastSituation = situation;
+            lastPlan = plan;
+        }
         plans++;
         List<String> notes = new ArrayList<>();
         notes.add("stage " + (plans + 1) + " at step " + now.step() + ": " + why);
         notes.addAll(plan.notes());
         lastNotes = List.copyOf(notes);
         return Arrays.equals(plan.goals(), goals) ? null : plan.goals();
+    }
+
+    /** Whether two situations of this run ask the same (map, head start and margin are the run's). */
+    private static boolean sameSituation(CutPlanner.Situation a, CutPlanner.Situation b) {
+        return Arrays.equals(a.attackers(), b.attackers()) && Arrays.equals(a.targets(), b.targets())
+                && Arrays.equals(a.defenders(), b.defenders()) && Arrays.equals(a.currentGoals(), b.currentGoals())
+                && Arrays.equals(a.occupied(), b.occupied());
+    }
+
+    /** Of {@link #replans}, those whose situation was the previous plan's, so that plan was taken again. */
+    int reusedPlans() {
+        return reusedPlans;
     }
 
     /** Plans made during the run so far (not counting the one at t = 0). */
