@@ -53,6 +53,7 @@ public final class Simulation {
     private final long seed;
     private Params params = Params.empty();
     private boolean recording;
+    private Semantics semantics = Semantics.STANDARD;
 
     public Simulation(Instance instance, Strategy strategy, long seed) {
         this.instance = Objects.requireNonNull(instance, "instance");
@@ -76,7 +77,16 @@ public final class Simulation {
         return this;
     }
 
+    /** The model of play (default {@link Semantics#STANDARD}). */
+    public Simulation semantics(Semantics s) {
+        this.semantics = Objects.requireNonNull(s, "semantics");
+        return this;
+    }
+
     public RunResult run() {
+        if (semantics == Semantics.PROTOTYPE) {
+            return org.areaprotection.prototype.PrototypeRun.play(instance, strategy, params, seed, recording);
+        }
         GridMap map = instance.map();
         int m = instance.attackers();
         int n = instance.defenders();

@@ -1,0 +1,139 @@
+package org.areaprotection.prototype;
+
+import java.util.Arrays;
+import java.util.LinkedHashMap;
+import java.util.Map;
+import org.areaprotection.grid.GridMap;
+
+/**
+ * What the prototype's breadth-first searches compute on the static grid (agents ignored), cached for
+ * one run: distance fields by source cell, and how many values such a search draws from the map's
+ * shared generator.
+ *
+ * <p>A prototype BFS dequeues every cell of the source's component once and shuffles its list of
+ * passable neighbours, so it draws {@code deg - 1} values per cell of degree at least 2 whatever the
+ * order: the total is a property of the component ({@link #bfsDraws}). Distance fields follow the
+ * prototype's conventions: 0 at the source (which may be an obstacle: the search then starts from its
+ * passable neighbours), {@link #INFINITY} on passable cells it cannot reach, 0 on other obstacles.
+ * Fields are kept least-recently-used within about 256 MB.
+ */
+final class StaticGrid {
+    /** The prototype's "no path" distance ({@code Constants.INFINITY}). */
+    static final int INFINITY = 1_000_000;
+    private static final long FIELD_BUDGET_INTS = 1L << 26;
+
+    final GridMap map;
+    final int width;
+    final int cells;
+    final boolean[] passable;
+    /** Component label of each passable cell, -1 on obstacles. */
+    private final int[] component;
+    /** Draws a BFS over each component makes. */
+    private final long[] componentDraws;
+    private final Map<Integer, int[]> fields;
+    private final int[] queue;
+    private final int[] nb = new int[4];
+
+    StaticGrid(GridMap map) {
+        this.map = map;
+        this.width = map.width();
+        this.cells = map.cells();
+        this.passable = map.passability();
+        this.component = new int[cells];
+        this.queue = new int[cells + 1];
+        Arrays.fill(component, -1);
+        long[] draws = new long[16];
+        int labels = 0;
+        for (int s = 0; s < cells; s++) {
+            if (!passable[s] || component[s] >= 0) {
+                continue;
+            }
+            if (labels == draws.length) {
+                draws = Arrays.copyOf(draws, labels * 2);
+            }
+            long total = 0;
+            int head = 0;
+            int tail = 0;
+            queue[tail++] = s;
+            component[s] = labels;
+            while (head < tail) {
+                int c = queue[head++];
+                int k = map.neighbours(c, nb);
+                total += JavaRandom.shuffleDraws(k);
+                for (int i = 0; i < k; i++) {
+                    if (component[nb[i]] < 0) {
+                        component[nb[i]] = labels;
+                        queue[tail++] = nb[i];
+                    }
+                }
+            }
+            draws[labels++] = total;
+        }
+        this.componentDraws = Arrays.copyOf(draws, labels);
+        int maxFields = (int) Math.max(4, Math.min(4096, FIELD_BUDGET_INTS / Math.max(1, cells)));
+        this.fields = new LinkedHashMap<>(16, 0.75f, true) {
+            @Override
+            protected boolean removeEldestEntry(Map.Entry<Integer, int[]> e) {
+                return size() > maxFields;
+            }
+        };
+    }
+
+    /** Values a prototype BFS from {@code source} (target unset, or not yet reached) draws. */
+    long bfsDraws(int source) {
+        if (passable[source]) {
+            return componentDraws[component[source]];
+        }
+        int k = map.neighbours(source, nb);
+        long total = JavaRandom.shuffleDraws(k);
+        for (int i = 0; i < k; i++) {
+            int label = component[nb[i]];
+            boolean seen = false;
+            for (int j = 0; j < i; j++) {
+                seen |= component[nb[j]] == label;
+            }
+            if (!seen) {
+                total += componentDraws[label];
+            }
+        }
+        return total;
+    }
+
+    /** True when both cells are passable and connected on the static grid. */
+    boolean connected(int a, int b) {
+        return passable[a] && passable[b] && component[a] == component[b];
+    }
+
+    /** The prototype's distances from {@code source} (see the class comment); cached, do not modify. */
+    int[] field(int source) {
+        int[] f = fields.get(source);
+        if (f == null) {
+            f = compute(source);
+            fields.put(source, f);
+        }
+        return f;
+    }
+
+    private int[] compute(int source) {
+        int[] dist = new int[cells];
+        for (int c = 0; c < cells; c++) {
+            dist[c] = passable[c] ? INFINITY : 0;
+        }
+        int head = 0;
+        int tail = 0;
+        dist[source] = 0;
+        queue[tail++] = source;
+        while (head < tail) {
+            int c = queue[head++];
+            int k = map.neighbours(c, nb);
+            for (int i = 0; i < k; i++) {
+                int n = nb[i];
+                if (dist[n] == INFINITY && n != source) {
+                    dist[n] = dist[c] + 1;
+                    queue[tail++] = n;
+                }
+            }
+        }
+        return dist;
+    }
+}
