@@ -33,6 +33,10 @@ final class Match {
     private final int[] pathLen;
     /** What the prototype itself would have done differently (a crash, an exit), in words. */
     final List<String> failures = new ArrayList<>();
+    /** SIM only: how the tied most-used cells are chosen (the prototype: by its hash-map order). */
+    PathFrequency.TieBreak tieBreak = PathFrequency.FIRST_REACHED;
+    /** SIM only: the number of candidates at each tied decision, in order. */
+    final List<Integer> tieSizes = new ArrayList<>();
 
     /** @param shortcuts whether searches may skip draws by count (exact either way; false for tests) */
     Match(Instance instance, StaticGrid grid, boolean shortcuts) {

@@ -46,6 +46,15 @@ public final class PrototypeRun {
 
     /** As {@link #play(Instance, Strategy, Params, long, boolean)}; without shortcuts every draw is played. */
     static RunResult play(Instance instance, Strategy strategy, Params params, long seed, boolean recording, boolean shortcuts) {
+        return play(instance, strategy, params, seed, recording, shortcuts, PathFrequency.FIRST_REACHED, new ArrayList<>());
+    }
+
+    /**
+     * The general form: {@code tieBreak} decides SIM's tied most-used cells, and {@code tieSizes}
+     * receives the number of candidates at each of them.
+     */
+    static RunResult play(Instance instance, Strategy strategy, Params params, long seed, boolean recording, boolean shortcuts,
+            PathFrequency.TieBreak tieBreak, List<Integer> tieSizes) {
         Objects.requireNonNull(instance, "instance");
         Objects.requireNonNull(strategy, "strategy");
         Objects.requireNonNull(params, "params");
@@ -58,6 +67,7 @@ public final class PrototypeRun {
         }
         StaticGrid grid = new StaticGrid(instance.map());
         Match match = new Match(instance, grid, shortcuts);
+        match.tieBreak = tieBreak;
         int m = instance.attackers();
         int n = instance.defenders();
         int steps = instance.steps();
@@ -106,6 +116,7 @@ public final class PrototypeRun {
             allocation = new Allocation(defenderGoals(match), List.of("no round was played"));
         }
         long simulationNanos = System.nanoTime() - t0 - allocationNanos;
+        tieSizes.addAll(match.tieSizes);
         long distanceSum = 0;
         long captured = 0;
         for (int a = 0; a < m; a++) {

@@ -63,6 +63,31 @@ class CrossCheckTest {
     }
 
     @Test
+    void bottleneckEqualsThePrototypeWhereItsHashOrderDoesNotDecideAndSomeOrderReproducesTheRest() {
+        int rows = 0;
+        List<String> equal = new ArrayList<>();
+        List<String> unexplained = new ArrayList<>();
+        for (CrossCheckRuns.Row row : CrossCheckRuns.read(DIR.resolve("prototype-runs.csv"))) {
+            if (!row.strategy().equals("SIM")) {
+                continue;
+            }
+            rows++;
+            RunResult r = play(row, false);
+            if (TieExplorer.matches(r, row.perRound())) {
+                equal.add(row.instance());
+                continue;
+            }
+            TieExplorer.Outcome o = TieExplorer.explore(instance(row.instance()), row.perRound(), 50);
+            if (o.ties() == 0 || o.choices() == null) {
+                unexplained.add(row.instance() + " (" + o.ties() + " tied decisions, " + o.runs() + " runs)");
+            }
+        }
+        assertEquals(20, rows);
+        assertTrue(equal.size() >= 16, "SIM equal round for round on " + equal.size() + " of 20: " + equal);
+        assertEquals(List.of(), unexplained);
+    }
+
+    @Test
     void shortcutsChangeNothingAndEveryPhaseKeepsTheMoveRules() {
         for (String name : List.of("ruins-separated-10-s1", "maze-32-32-2-separated-20-s2", "random-32-32-20-overlap-20-s2")) {
             for (String strategy : List.of("random", "greedy", "bottleneck")) {
