@@ -10,6 +10,7 @@ import org.areaprotection.experiment.Job;
 import org.areaprotection.experiment.Progress;
 import org.areaprotection.experiment.ScenarioJobs;
 import org.areaprotection.scenario.Scenario;
+import org.areaprotection.sim.Semantics;
 
 /** {@code experiment SCENARIO --out DIR}: every cell x seed x strategy of a scenario file. */
 final class ExperimentCommand implements Command {
@@ -39,13 +40,13 @@ final class ExperimentCommand implements Command {
                   --shard i/n        run only the i-th of n deterministic parts (1 <= i <= n); join with merge
                   --strategy A,B     run these strategies instead of the scenario's list
                   --param K=V        a parameter on top of the scenario's (repeatable)
-                """;
+                """ + SemanticsFlag.HELP;
     }
 
     @Override
     public int run(List<String> argList, PrintStream out, PrintStream err) throws Exception {
         Args args = new Args("experiment").option("--out").option("--threads").flag("--resume").option("--shard")
-                .option("--strategy").option("--param").parse(argList);
+                .option("--strategy").option("--param").option(SemanticsFlag.FLAG).parse(argList);
         if (args.positional().size() != 1) {
             throw new InputException("experiment needs exactly one scenario file (see: experiment --help)");
         }
@@ -55,7 +56,11 @@ final class ExperimentCommand implements Command {
         int[] shard = shard(args.get("--shard", "1/1"));
         List<String> strategies = args.has("--strategy") ? Arrays.asList(args.get("--strategy", "").split(",")) : List.of();
         List<Job> jobs = ScenarioJobs.of(scenario, strategies, RunCommand.params(args));
-        ExperimentRunner.Options options = new ExperimentRunner.Options(threads, args.has("--resume"), shard[0], shard[1]);
+        Semantics semantics = SemanticsFlag.of(args, scenario.semantics());
+        for (Job j : jobs) {
+            SemanticsFlag.check(semantics, List.of(j.strategy()), j.params());
+        }
+        ExperimentRunner.Options options = new ExperimentRunner.Options(threads, args.has("--resume"), shard[0], shard[1], semantics);
         int mine = ExperimentRunner.shard(jobs, shard[0], shard[1]).size();
         Progress progress = new Progress(scenario.name(), mine, err, Progress.stderrIsTerminal());
         long t0 = System.nanoTime();

@@ -8,6 +8,7 @@ import org.areaprotection.grid.GridMap;
 import org.areaprotection.grid.Rect;
 import org.areaprotection.instance.InstanceBuilder;
 import org.areaprotection.instance.InstanceFile;
+import org.areaprotection.instance.PrototypeFile;
 import org.areaprotection.instance.ScenFile;
 import org.areaprotection.sim.Instance;
 
@@ -30,6 +31,8 @@ final class InstanceFlags {
                                      lines (the lines after the attackers' when it is the --scen file);
                                      otherwise defenders are drawn from --defender-area (default: whole map)
               --save-instance FILE   write the concrete instance played (README "Instance files")
+              --instance-format F    the format --save-instance writes: instance (default) or prototype,
+                                     the exact input of the authors' 2017 prototype (map grid, Agents: block)
             """;
 
     private final Instance instance;
@@ -44,7 +47,8 @@ final class InstanceFlags {
 
     /** Declares the flags on {@code args}. */
     static Args declare(Args args) {
-        return args.option("--instance").option("--scen").option("--defender-scen").option("--save-instance");
+        return args.option("--instance").option("--scen").option("--defender-scen").option("--save-instance")
+                .option("--instance-format");
     }
 
     /** Reads the instance named by {@code --instance} or {@code --scen}; {@link #instance()} is null when neither is given. */
@@ -109,11 +113,20 @@ final class InstanceFlags {
 
     /** Writes {@code --save-instance}, if given, recording the map relative to the instance file. */
     void save(Args args, Instance played) {
+        String format = args.get("--instance-format", "instance");
+        if (!format.equals("instance") && !format.equals("prototype")) {
+            throw new InputException("--instance-format " + format + ": expected instance or prototype");
+        }
         if (!args.has("--save-instance")) {
+            if (args.has("--instance-format")) {
+                throw new InputException("--instance-format needs --save-instance FILE");
+            }
             return;
         }
         Path file = Path.of(args.get("--save-instance", null));
-        if (mapFile != null) {
+        if (format.equals("prototype")) {
+            PrototypeFile.save(played, file);
+        } else if (mapFile != null) {
             InstanceFile.save(played, mapFile, file);
         } else {
             InstanceFile.save(played, file);

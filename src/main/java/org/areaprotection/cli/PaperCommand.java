@@ -15,6 +15,7 @@ import org.areaprotection.experiment.PaperReproduction;
 import org.areaprotection.experiment.Progress;
 import org.areaprotection.grid.GridMap;
 import org.areaprotection.scenario.Scenario;
+import org.areaprotection.sim.Semantics;
 
 /** {@code paper}: the embedded default job, the paper reproduced into results/. */
 final class PaperCommand implements Command {
@@ -46,16 +47,20 @@ final class PaperCommand implements Command {
                   --scenarios DIR    where paper.scenario and the others are (default: ./scenarios if it
                                      exists, else the copies inside the jar)
                   --resume           keep finished rows of an interrupted earlier call
+                  --semantics S      standard (default) or prototype: every run under the authors' 2017
+                                     prototype's semantics, by default into results/prototype
                 """;
     }
 
     @Override
     public int run(List<String> argList, PrintStream out, PrintStream err) throws Exception {
-        Args args = new Args("paper").option("--out").option("--threads").option("--scenarios").flag("--resume").parse(argList);
+        Args args = new Args("paper").option("--out").option("--threads").option("--scenarios").flag("--resume")
+                .option(SemanticsFlag.FLAG).parse(argList);
         if (!args.positional().isEmpty()) {
             throw new InputException("unexpected argument '" + args.positional().get(0) + "' (see: paper --help)");
         }
-        Path outDir = Path.of(args.get("--out", "results"));
+        Semantics semantics = SemanticsFlag.of(args, Semantics.STANDARD);
+        Path outDir = Path.of(args.get("--out", semantics == Semantics.PROTOTYPE ? "results/prototype" : "results"));
         int threads = args.getInt("--threads", Runtime.getRuntime().availableProcessors(), 1);
         Map<String, Scenario> scenarios = new LinkedHashMap<>();
         String dir = args.get("--scenarios", null);
@@ -68,7 +73,11 @@ final class PaperCommand implements Command {
             }
         }
         out.println("paper: scenarios from " + (fromRepo ? Path.of(dir == null ? "scenarios" : dir) : "the jar") + ", results into " + outDir);
-        double seconds = PaperReproduction.run(scenarios, outDir, threads, args.has("--resume"), err, Progress.stderrIsTerminal());
+        for (Scenario s : scenarios.values()) {
+            SemanticsFlag.check(semantics, s.strategies(), s.params());
+        }
+        double seconds = PaperReproduction.run(scenarios, outDir, threads, args.has("--resume"), err, Progress.stderrIsTerminal(),
+                semantics);
         out.printf(Locale.ROOT, "paper: done in %.1f s; see %s%n", seconds, outDir.resolve("README.md"));
         return 0;
     }

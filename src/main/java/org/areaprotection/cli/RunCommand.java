@@ -17,6 +17,7 @@ import org.areaprotection.sim.InstanceGenerator;
 import org.areaprotection.sim.PlanFile;
 import org.areaprotection.sim.Placement;
 import org.areaprotection.sim.RunResult;
+import org.areaprotection.sim.Semantics;
 import org.areaprotection.sim.Simulation;
 import org.areaprotection.strategy.Strategies;
 import org.areaprotection.strategy.Strategy;
@@ -65,7 +66,7 @@ final class RunCommand implements Command {
                 apply under any --param:
                   run --scenario FILE [--map-name NAME] [--placement P] [--ratio D:A] [--seed S] ...
                 """.formatted(String.join(", ", Strategies.names()), Strategies.defaultName(), paramHelp())
-                + ScenarioFlags.help(false) + InstanceFlags.HELP + Watching.HELP;
+                + ScenarioFlags.help(false) + InstanceFlags.HELP + Watching.HELP + SemanticsFlag.HELP;
     }
 
     private static String paramHelp() {
@@ -81,29 +82,32 @@ final class RunCommand implements Command {
 
     @Override
     public int run(List<String> argList, PrintStream out, PrintStream err) {
-        Args args = ScenarioFlags.declare(InstanceFlags.declare(Watching.declare(new Args("run")
+        Args args = SemanticsFlag.declare(ScenarioFlags.declare(InstanceFlags.declare(Watching.declare(new Args("run")
                 .option("--map").option("--attackers").option("--defenders")
                 .option("--attacker-area").option("--defender-area").option("--target-area")
                 .option("--steps").option("--seed").option("--strategy").option("--param")
-                .option("--plan-out").flag("--verbose").flag("--explain"))))
+                .option("--plan-out").flag("--verbose").flag("--explain")))))
                 .parse(argList);
         if (!args.positional().isEmpty()) {
             throw new InputException("unexpected argument '" + args.positional().get(0) + "' (see: run --help)");
         }
         ScenarioFlags.checkCombination(args, List.of("--map", "--attackers", "--defenders", "--attacker-area",
-                "--defender-area", "--target-area", "--steps", "--instance", "--scen", "--defender-scen", "--save-instance"));
+                "--defender-area", "--target-area", "--steps", "--instance", "--scen", "--defender-scen", "--save-instance",
+                "--instance-format"));
         Params params = params(args);
         String strategyName = args.get("--strategy", Strategies.defaultName());
         Strategies.create(strategyName, params); // an unknown strategy or parameter fails before any work
         GridMap map;
         long seed;
         Instance instance;
+        Semantics semantics = SemanticsFlag.of(args, Semantics.STANDARD);
         if (args.has(ScenarioFlags.SCENARIO)) {
             Scenario scenario = ScenarioFlags.scenario(args);
             Cell cell = ScenarioFlags.cell(args, scenario);
             map = cell.map();
             seed = args.getLong("--seed", scenario.seeds()[0]);
             params = ScenarioFlags.params(scenario, params);
+            semantics = SemanticsFlag.of(args, scenario.semantics());
             out.println("cell " + cell);
             instance = cell.instance(seed);
         } else {
@@ -126,15 +130,17 @@ final class RunCommand implements Command {
             files.save(args, instance);
         }
         Strategy strategy = Strategies.create(strategyName, params);
+        SemanticsFlag.check(semantics, List.of(strategyName), params);
         boolean watch = Watching.check(args, map, instance.steps());
         boolean record = args.has("--plan-out") || watch;
-        RunResult result = new Simulation(instance, strategy, seed).params(params).recording(record).run();
+        RunResult result = new Simulation(instance, strategy, seed).params(params).recording(record).semantics(semantics).run();
         if (args.has("--plan-out")) {
             Path planOut = Path.of(args.get("--plan-out", null));
             PlanFile.write(result, planOut);
             PlanFile.writeGroups(result, planOut); // bottlenecks and cuts, for replay's pictures
         }
-        out.println("map " + map + ", strategy " + result.strategy() + ", seed " + seed);
+        out.println("map " + map + ", strategy " + result.strategy() + ", seed " + seed
+                + (semantics == Semantics.STANDARD ? "" : ", semantics " + semantics.key()));
         if (args.has("--explain")) {
             out.println("allocation:");
             for (String line : result.allocation().explanation()) {

@@ -13,6 +13,7 @@ import org.areaprotection.experiment.Progress;
 import org.areaprotection.experiment.Tuning;
 import org.areaprotection.experiment.TuningReport;
 import org.areaprotection.scenario.Scenario;
+import org.areaprotection.sim.Semantics;
 
 /** {@code tune SCENARIO --out DIR}: sweep a strategy's parameters on training seeds, check the best on test seeds. */
 final class TuneCommand implements Command {
@@ -50,13 +51,13 @@ final class TuneCommand implements Command {
                   --test SEEDS       test seeds, disjoint from the training seeds (default 6..10)
                   --threads N        worker threads (default: all cores)
                   --resume           keep finished runs in DIR and play only what is missing
-                """;
+                """ + SemanticsFlag.HELP;
     }
 
     @Override
     public int run(List<String> argList, PrintStream out, PrintStream err) throws Exception {
         Args args = new Args("tune").option("--out").option("--strategy").option("--grid").option("--train").option("--test")
-                .option("--threads").flag("--resume").parse(argList);
+                .option("--threads").flag("--resume").option(SemanticsFlag.FLAG).parse(argList);
         if (args.positional().size() != 1) {
             throw new InputException("tune needs exactly one scenario file (see: tune --help)");
         }
@@ -70,11 +71,18 @@ final class TuneCommand implements Command {
         int threads = args.getInt("--threads", Runtime.getRuntime().availableProcessors(), 1);
         Path outDir = Path.of(args.require("--out"));
         Scenario scenario = Scenario.load(Path.of(args.positional().get(0)));
+        Semantics semantics = SemanticsFlag.of(args, scenario.semantics());
+        for (Tuning.Axis axis : grid) {
+            for (String value : axis.values()) {
+                SemanticsFlag.check(semantics, List.of(strategy), scenario.params().with(axis.key(), value));
+            }
+        }
+        SemanticsFlag.check(semantics, List.of(strategy), scenario.params());
 
         long t0 = System.nanoTime();
         boolean terminal = Progress.stderrIsTerminal();
         Tuning.Result r = Tuning.run(new Tuning.Config(scenario, strategy, grid, train, test), outDir,
-                new ExperimentRunner.Options(threads, args.has("--resume"), 1, 1),
+                new ExperimentRunner.Options(threads, args.has("--resume"), 1, 1, semantics),
                 (label, total) -> new Progress(label, total, err, terminal));
         Path report = outDir.resolve(TuningReport.FILE);
         AtomicFile.writeText(report, TuningReport.markdown(r));

@@ -23,6 +23,7 @@ import org.areaprotection.AtomicFile;
 import org.areaprotection.InputException;
 import org.areaprotection.sim.PlanFile;
 import org.areaprotection.sim.RunResult;
+import org.areaprotection.sim.Semantics;
 import org.areaprotection.sim.Simulation;
 import org.areaprotection.strategy.Strategies;
 
@@ -41,9 +42,17 @@ public final class ExperimentRunner {
     /** The file name of the results table inside the output folder. */
     public static final String RUNS_FILE = "runs.csv";
 
-    /** How to run a batch. Shards are 1-based: {@code shardIndex} in 1..shardCount. */
-    public record Options(int threads, boolean resume, int shardIndex, int shardCount) {
+    /**
+     * How to run a batch. Shards are 1-based: {@code shardIndex} in 1..shardCount. Every run of the
+     * batch plays under {@code semantics}.
+     */
+    public record Options(int threads, boolean resume, int shardIndex, int shardCount, Semantics semantics) {
+        public Options(int threads, boolean resume, int shardIndex, int shardCount) {
+            this(threads, resume, shardIndex, shardCount, Semantics.STANDARD);
+        }
+
         public Options {
+            Objects.requireNonNull(semantics, "semantics");
             if (threads < 1) {
                 throw new IllegalArgumentException("threads must be at least 1, got " + threads);
             }
@@ -109,7 +118,7 @@ public final class ExperimentRunner {
                     todo.add(j);
                 }
             }
-            runAll(todo, file, options.threads(), progress);
+            runAll(todo, file, options.threads(), options.semantics(), progress);
             rewriteSorted(file);
             return new Summary(file, jobs.size(), todo.size(), jobs.size() - todo.size());
         } catch (IOException e) {
@@ -128,12 +137,19 @@ public final class ExperimentRunner {
 
     /** Plays one job: builds its instance and strategy, runs it; the row is the caller's to write. */
     public static RunResult play(Job job) {
+        return play(job, Semantics.STANDARD);
+    }
+
+    /** As {@link #play(Job)} under the given semantics. */
+    public static RunResult play(Job job, Semantics semantics) {
         return new Simulation(job.instance().apply(job.seed()), Strategies.create(job.strategy(), job.params()), job.seed())
                 .params(job.params())
+                .semantics(semantics)
                 .run();
     }
 
-    private static void runAll(List<Job> todo, Path file, int threads, Progress progress) throws IOException, InterruptedException {
+    private static void runAll(List<Job> todo, Path file, int threads, Semantics semantics, Progress progress)
+            throws IOException, InterruptedException {
         if (todo.isEmpty()) {
             return;
         }
@@ -145,7 +161,7 @@ public final class ExperimentRunner {
         try (FileChannel out = FileChannel.open(file, StandardOpenOption.WRITE, StandardOpenOption.APPEND)) {
             ExecutorCompletionService<String> done = new ExecutorCompletionService<>(pool);
             for (Job j : todo) {
-                done.submit(() -> ResultsCsv.format(j, play(j)));
+                done.submit(() -> ResultsCsv.format(j, play(j, semantics)));
             }
             for (int i = 0; i < todo.size(); i++) {
                 Future<String> f = done.take();

@@ -15,6 +15,7 @@ import org.areaprotection.AtomicFile;
 import org.areaprotection.InputException;
 import org.areaprotection.Params;
 import org.areaprotection.scenario.Scenario;
+import org.areaprotection.sim.Semantics;
 import org.areaprotection.sim.PlanFile;
 
 /**
@@ -45,6 +46,12 @@ public final class PaperReproduction {
      */
     public static double run(Map<String, Scenario> scenarios, Path out, int threads, boolean resume, PrintStream log,
             boolean terminal) throws InterruptedException {
+        return run(scenarios, out, threads, resume, log, terminal, Semantics.STANDARD);
+    }
+
+    /** As {@link #run(Map, Path, int, boolean, PrintStream, boolean)}, every run under {@code semantics}. */
+    public static double run(Map<String, Scenario> scenarios, Path out, int threads, boolean resume, PrintStream log,
+            boolean terminal, Semantics semantics) throws InterruptedException {
         Objects.requireNonNull(scenarios, "scenarios");
         for (String name : SCENARIOS) {
             if (!scenarios.containsKey(name)) {
@@ -68,16 +75,21 @@ public final class PaperReproduction {
                 throw new InputException(csv + ": cannot replace (" + e.getMessage() + ")");
             }
             ExperimentRunner.run(ScenarioJobs.of(scenarios.get(name), List.of(), Params.empty()), dir,
-                    new ExperimentRunner.Options(threads, true, 1, 1), progress);
+                    new ExperimentRunner.Options(threads, true, 1, 1, semantics), progress);
         }
         progress.finish();
         double seconds = (System.nanoTime() - t0) / 1e9;
-        writeReport(scenarios, out, seconds, threads);
+        writeReport(scenarios, out, seconds, threads, semantics);
         return seconds;
     }
 
     /** Writes tables, figures and the index page from the runs.csv files already in {@code out}. */
     public static void writeReport(Map<String, Scenario> scenarios, Path out, double seconds, int threads) {
+        writeReport(scenarios, out, seconds, threads, Semantics.STANDARD);
+    }
+
+    /** As {@link #writeReport(Map, Path, double, int)} for runs played under {@code semantics}. */
+    public static void writeReport(Map<String, Scenario> scenarios, Path out, double seconds, int threads, Semantics semantics) {
         List<ResultsCsv.Row> matrix = ResultsCsv.read(out.resolve(MATRIX).resolve(ExperimentRunner.RUNS_FILE));
         List<ResultsCsv.Row> side = ResultsCsv.read(out.resolve(SIDE_BY_SIDE).resolve(ExperimentRunner.RUNS_FILE));
         List<ResultsCsv.Row> opposite = ResultsCsv.read(out.resolve(OPPOSITE).resolve(ExperimentRunner.RUNS_FILE));
@@ -105,8 +117,15 @@ public final class PaperReproduction {
                 "One instance on orthogonal rooms (overlap)"));
 
         StringBuilder readme = new StringBuilder();
-        readme.append("# Results: the paper reproduced\n\n");
-        readme.append("Written by `java -jar target/area-protection.jar paper` (do not edit by hand: it is regenerated). ")
+        boolean prototype = semantics == Semantics.PROTOTYPE;
+        readme.append(prototype ? "# Results under the prototype's semantics\n\n" : "# Results: the paper reproduced\n\n");
+        if (prototype) {
+            readme.append("Every run here played under `--semantics prototype`: the authors' 2017 prototype reproduced run for run ")
+                    .append("(random, greedy and bottleneck are its RND, GRD and SIM; see [../crosscheck.md](../crosscheck.md)). ")
+                    .append("The standard semantics' results, beside these, are in [../README.md](../README.md).\n\n");
+        }
+        readme.append("Written by `java -jar target/area-protection.jar paper" + (prototype ? " --semantics prototype" : "")
+                + "` (do not edit by hand: it is regenerated). ")
                 .append(String.format(Locale.ROOT, "The last full run took **%.1f s** of wall time with %d worker threads on a machine with %d cores (%s, Java %s).%n%n",
                         seconds, threads, Runtime.getRuntime().availableProcessors(), System.getProperty("os.arch"), System.getProperty("java.version")));
         readme.append("Maps: our own drawings of *orthogonal rooms* and *ruins*, a crop of MovingAI *darkforest* for *dark forest*, ")

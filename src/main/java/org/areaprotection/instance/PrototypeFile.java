@@ -6,6 +6,7 @@ import java.util.HashMap;
 import java.util.List;
 import java.util.Map;
 import java.util.Objects;
+import org.areaprotection.AtomicFile;
 import org.areaprotection.InputException;
 import org.areaprotection.grid.GridMap;
 import org.areaprotection.sim.Instance;
@@ -124,6 +125,44 @@ public final class PrototypeFile {
             }
         }
         return b.build();
+    }
+
+    /**
+     * The instance as the prototype reads it: a MovingAI header, the grid ({@code .} passable, {@code @}
+     * blocked), the line {@code Agents: }, the number of agents, then the attackers in index order
+     * ({@code id,row,col,targetRow,targetCol}, ids from 0) and the defenders ({@code id,row,col}). Reading
+     * it back with {@link #parse} gives the same instance (steps aside: the prototype has none). O(cells).
+     */
+    public static String format(Instance instance) {
+        Objects.requireNonNull(instance, "instance");
+        GridMap map = instance.map();
+        StringBuilder sb = new StringBuilder(map.cells() + map.height() + 32 * instance.agents() + 64);
+        sb.append("type octile\nheight ").append(map.height()).append("\nwidth ").append(map.width()).append("\nmap\n");
+        for (int y = 0; y < map.height(); y++) {
+            for (int x = 0; x < map.width(); x++) {
+                sb.append(map.isPassable(x, y) ? '.' : '@');
+            }
+            sb.append('\n');
+        }
+        sb.append("Agents: \n").append(instance.agents()).append('\n');
+        int id = 0;
+        for (int a = 0; a < instance.attackers(); a++) {
+            int s = instance.attackerStart(a);
+            int t = instance.attackerTarget(a);
+            sb.append(id++).append(',').append(map.y(s)).append(',').append(map.x(s)).append(',')
+                    .append(map.y(t)).append(',').append(map.x(t)).append('\n');
+        }
+        for (int d = 0; d < instance.defenders(); d++) {
+            int s = instance.defenderStart(d);
+            sb.append(id++).append(',').append(map.y(s)).append(',').append(map.x(s)).append('\n');
+        }
+        return sb.toString();
+    }
+
+    /** Writes {@link #format} to {@code file} whole (never half-written). */
+    public static void save(Instance instance, Path file) {
+        Objects.requireNonNull(file, "file");
+        AtomicFile.writeText(file, format(instance));
     }
 
     /** True for the prototype's form: some line is {@code Agents:}. */

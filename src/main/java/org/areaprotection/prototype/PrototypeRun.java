@@ -59,12 +59,7 @@ public final class PrototypeRun {
         Objects.requireNonNull(strategy, "strategy");
         Objects.requireNonNull(params, "params");
         Kind kind = Kind.of(strategy.name());
-        for (String key : params.asMap().keySet()) {
-            if (key.startsWith("move.") || (kind != Kind.OTHER && key.startsWith(strategy.name() + "."))) {
-                throw new InputException("parameter " + key + " cannot be honoured under --semantics prototype"
-                        + " (the prototype's " + (key.startsWith("move.") ? "movement" : strategy.name()) + " has no such setting)");
-            }
-        }
+        requireHonourable(strategy.name(), params);
         StaticGrid grid = new StaticGrid(instance.map());
         Match match = new Match(instance, grid, shortcuts);
         match.tieBreak = tieBreak;
@@ -131,6 +126,22 @@ public final class PrototypeRun {
         return new RunResult(instance, strategy.name(), seed, allocation, arrived, arrivalStep, match.cell.clone(),
                 distanceSum, captured, trajectory, allocationNanos, simulationNanos, match.search.searches,
                 match.search.expansions);
+    }
+
+    /**
+     * Refuses parameters the prototype model cannot honour: the standard mover's {@code move.*}, and
+     * the settings of random, greedy and bottleneck, which become the prototype's fixed RND, GRD, SIM.
+     *
+     * @throws InputException naming the first such parameter
+     */
+    public static void requireHonourable(String strategy, Params params) {
+        Kind kind = Kind.of(strategy);
+        for (String key : new java.util.TreeSet<>(params.asMap().keySet())) {
+            if (key.startsWith("move.") || (kind != Kind.OTHER && key.startsWith(strategy + "."))) {
+                throw new InputException("parameter " + key + " cannot be honoured under --semantics prototype"
+                        + " (the prototype's " + (key.startsWith("move.") ? "movement" : strategy) + " has no such setting)");
+            }
+        }
     }
 
     /** The three strategies the prototype has, by the project's registry names. */

@@ -15,6 +15,7 @@ import org.areaprotection.InputException;
 import org.areaprotection.Params;
 import org.areaprotection.grid.GridMap;
 import org.areaprotection.sim.Instance;
+import org.areaprotection.sim.Semantics;
 
 /**
  * An experiment read from a scenario file (format in README.md, "Maps and scenarios"): the maps, per
@@ -66,6 +67,7 @@ public final class Scenario {
     private final Map<String, String> mapFiles;
     private final List<String> placements;
     private final List<Cell> cells;
+    private Semantics semantics = Semantics.STANDARD;
 
     Scenario(String source, String name, String description, int attackers, int steps, long[] seeds, List<Ratio> ratios,
             List<String> strategies, String strategiesWhere, Params params, List<String> mapNames, Map<String, GridMap> maps,
@@ -167,6 +169,17 @@ public final class Scenario {
     /** Strategy names as written; see {@link #requireKnownStrategies}. */
     public List<String> strategies() {
         return strategies;
+    }
+
+    /** The {@code semantics = standard|prototype} line (default standard): the model every run plays under. */
+    public Semantics semantics() {
+        return semantics;
+    }
+
+    /** Sets the semantics; only the parser calls it, before the scenario is handed out. */
+    Scenario withSemantics(Semantics s) {
+        this.semantics = Objects.requireNonNull(s, "semantics");
+        return this;
     }
 
     /** The {@code param.KEY = VALUE} lines as parameters of every run. */

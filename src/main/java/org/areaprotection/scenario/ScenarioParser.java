@@ -14,6 +14,7 @@ import org.areaprotection.Params;
 import org.areaprotection.grid.GridMap;
 import org.areaprotection.grid.Rect;
 import org.areaprotection.sim.Placement;
+import org.areaprotection.sim.Semantics;
 import org.areaprotection.sim.Simulation;
 import org.areaprotection.strategy.Strategies;
 
@@ -31,8 +32,8 @@ final class ScenarioParser {
     private static final Pattern NAME = Pattern.compile("[A-Za-z0-9_-]+");
     private static final Pattern STRATEGY = Pattern.compile("[A-Za-z0-9_.-]+");
     private static final Set<String> TOP = Set.of("name", "description", "attackers", "steps", "seeds", "ratios",
-            "strategies", "placements", "maps");
-    private static final String KEYS = "name, description, attackers, steps, seeds, ratios, strategies, placements, maps, "
+            "strategies", "placements", "maps", "semantics");
+    private static final String KEYS = "name, description, attackers, steps, seeds, ratios, strategies, placements, maps, semantics, "
             + "map.NAME.file, map.NAME.PLACEMENT.attackers|defenders|targets, "
             + "sweep.PLACEMENT.distances|attackers|defenders|targets, param.KEY";
     /** Upper bound on the seeds or distances one line may expand to. */
@@ -133,8 +134,17 @@ final class ScenarioParser {
         Line nameLine = lines.get("name");
         String name = nameLine != null ? nameLine.value() : defaultName();
         Line descLine = lines.get("description");
+        Line semanticsLine = lines.get("semantics");
+        Semantics semantics = Semantics.STANDARD;
+        if (semanticsLine != null) {
+            try {
+                semantics = Semantics.parse(semanticsLine.value(), "semantics");
+            } catch (InputException e) {
+                throw at(semanticsLine, semanticsLine.valueColumn(), e.getMessage());
+            }
+        }
         return new Scenario(source, name, descLine == null ? "" : descLine.value(), attackers, steps, seeds, ratios,
-                strategies, where(strategyLine), params, mapNames, maps, mapFiles, placements, cells);
+                strategies, where(strategyLine), params, mapNames, maps, mapFiles, placements, cells).withSemantics(semantics);
     }
 
     private void readLines() {
