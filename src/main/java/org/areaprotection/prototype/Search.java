@@ -78,7 +78,8 @@ final class Search {
         board.drawBfs(target);
         int[] h = grid.field(target);
         long before = board.mapRandom.state();
-        int result = astar(agent, start, target, h, shortcut ? budget(h[start]) : Integer.MAX_VALUE);
+        int result = shortcut && sealed(agent, start, target) ? UNDECIDED
+                : astar(agent, start, target, h, shortcut ? budget(h[start]) : Integer.MAX_VALUE);
         if (result == UNDECIDED) {
             if (canReach(agent, start, target)) {
                 result = astar(agent, start, target, h, Integer.MAX_VALUE);
@@ -270,6 +271,23 @@ final class Search {
             }
         }
         return -1;
+    }
+
+    /**
+     * A sufficient condition for failure, O(1): the target is generated only from start (when it is an
+     * empty neighbour) or from an accepted cell next to it; no such cell means the search must fail.
+     */
+    private boolean sealed(int agent, int start, int target) {
+        int k = grid.map.neighbours(target, nb);
+        for (int i = 0; i < k; i++) {
+            int n = nb[i];
+            int occ = board.occupant[n];
+            if (n == start ? board.occupant[target] == Board.EMPTY
+                    : occ == Board.EMPTY || (board.sameTeam(occ, agent) && !board.isDestination(n))) {
+                return false;
+            }
+        }
+        return true;
     }
 
     /**
