@@ -49,13 +49,16 @@ final class PaperCommand implements Command {
                   --resume           keep finished rows of an interrupted earlier call
                   --semantics S      standard (default) or prototype: every run under the authors' 2017
                                      prototype's semantics, by default into results/prototype
+                  --report-only      play nothing: rewrite tables, figures and README.md from the runs.csv
+                                     files already in DIR (the README keeps its last run time); picks up
+                                     DIR/prototype and DIR/crosscheck.md for the side-by-side sections
                 """;
     }
 
     @Override
     public int run(List<String> argList, PrintStream out, PrintStream err) throws Exception {
         Args args = new Args("paper").option("--out").option("--threads").option("--scenarios").flag("--resume")
-                .option(SemanticsFlag.FLAG).parse(argList);
+                .option(SemanticsFlag.FLAG).flag("--report-only").parse(argList);
         if (!args.positional().isEmpty()) {
             throw new InputException("unexpected argument '" + args.positional().get(0) + "' (see: paper --help)");
         }
@@ -75,6 +78,12 @@ final class PaperCommand implements Command {
         out.println("paper: scenarios from " + (fromRepo ? Path.of(dir == null ? "scenarios" : dir) : "the jar") + ", results into " + outDir);
         for (Scenario s : scenarios.values()) {
             SemanticsFlag.check(semantics, s.strategies(), s.params());
+        }
+        if (args.has("--report-only")) {
+            double[] last = PaperReproduction.lastRun(outDir);
+            PaperReproduction.writeReport(scenarios, outDir, last[0], (int) last[1], semantics);
+            out.println("paper: report rewritten from " + outDir);
+            return 0;
         }
         double seconds = PaperReproduction.run(scenarios, outDir, threads, args.has("--resume"), err, Progress.stderrIsTerminal(),
                 semantics);

@@ -142,7 +142,54 @@ public final class PaperReproduction {
         readme.append("![One instance on orthogonal rooms](figures/single-orthogonal-rooms.svg)\n\n");
         readme.append(tables.toString().replaceFirst("# The paper's Tables 1-4 beside ours", "## Tables 1-4 beside the paper's").replace("\n## ", "\n### "));
         readme.append(Findings.markdown(stats, side, opposite, paper, matrixStrategies));
+        if (!prototype) {
+            SemanticsComparison.markdown(out, stats, paper).ifPresent(section -> readme.append('\n').append(section));
+            if (Files.isRegularFile(out.resolve("crosscheck.md"))) {
+                readme.append("\n## Cross-check against the authors' prototype\n\n")
+                        .append("Every run of the authors' own prototype in `scenarios/crosscheck/`, replayed under both semantics by ")
+                        .append("`java -jar target/area-protection.jar crosscheck --out results/crosscheck.md`: see ")
+                        .append("[crosscheck.md](crosscheck.md).\n\n").append(crossCheckSummary(out.resolve("crosscheck.md")));
+            }
+        }
         AtomicFile.writeText(out.resolve("README.md"), readme.toString());
+    }
+
+    /**
+     * The wall time in seconds and the thread count of the last full run, as its README states them.
+     *
+     * @throws InputException when {@code out/README.md} is missing or does not state them
+     */
+    public static double[] lastRun(Path out) {
+        Path readme = out.resolve("README.md");
+        try {
+            java.util.regex.Matcher m = java.util.regex.Pattern.compile("took \\*\\*([0-9.]+) s\\*\\* of wall time with (\\d+) worker")
+                    .matcher(Files.readString(readme, java.nio.charset.StandardCharsets.UTF_8));
+            if (!m.find()) {
+                throw new InputException(readme + ": no line 'took **S s** of wall time with N worker threads' (run paper first)");
+            }
+            return new double[] {Double.parseDouble(m.group(1)), Integer.parseInt(m.group(2))};
+        } catch (IOException e) {
+            throw new InputException(readme + ": cannot read (" + e.getMessage() + "); run paper first");
+        }
+    }
+
+    /** The first table of a crosscheck report (its summary), or nothing. */
+    private static String crossCheckSummary(Path report) {
+        try {
+            StringBuilder sb = new StringBuilder();
+            boolean inTable = false;
+            for (String line : Files.readAllLines(report, java.nio.charset.StandardCharsets.UTF_8)) {
+                if (line.startsWith("|")) {
+                    inTable = true;
+                    sb.append(line).append('\n');
+                } else if (inTable) {
+                    break;
+                }
+            }
+            return sb.toString();
+        } catch (IOException e) {
+            throw new InputException(report + ": cannot read (" + e.getMessage() + ")");
+        }
     }
 
     /** Strategies present in the rows, in the project's usual column order. */
