@@ -6,6 +6,7 @@ import java.nio.file.Path;
 import java.util.List;
 import org.areaprotection.InputException;
 import org.areaprotection.bench.Benchmark;
+import org.areaprotection.bench.PrototypeBenchmark;
 import org.areaprotection.grid.GridMap;
 import org.areaprotection.grid.Rect;
 import org.areaprotection.sim.Placement;
@@ -25,7 +26,7 @@ final class BenchCommand implements Command {
     @Override
     public String help() {
         return """
-                usage: bench [--quick] [--only run|mover] [--map FILE]
+                usage: bench [--quick] [--only run|mover|prototype] [--map FILE] [--crosscheck DIR]
 
                 Prints Markdown: the floor (one BFS distance field times the distinct goals of a run), one
                 paper-size run per placement and strategy on the whole 512 x 512 dark forest split into
@@ -36,17 +37,24 @@ final class BenchCommand implements Command {
 
                   --quick      fewer rounds; leaves out the lazy-exact tiles and the one crowd of 20,000
                                (under a minute)
-                  --only PART  only the floor and run figures (run) or only the mover figures (mover)
+                  --only PART  only the floor and run figures (run), only the mover figures (mover), or
+                               only --semantics prototype (prototype): every run of the cross-check set
+                               beside the prototype's own seconds, and RND, GRD and SIM with 100 + 100
+                               agents for 150 steps on the map (not part of the default)
+                  --crosscheck DIR  the cross-check folder for --only prototype (default scenarios/crosscheck)
                   --map FILE   the map (default maps/movingai/darkforest.map)
                 """;
     }
 
     @Override
     public int run(List<String> argList, PrintStream out, PrintStream err) {
-        Args args = new Args("bench").flag("--quick").option("--only").option("--map").parse(argList);
+        Args args = new Args("bench").flag("--quick").option("--only").option("--map").option("--crosscheck").parse(argList);
         String only = args.get("--only", "all");
-        if (!List.of("all", "run", "mover").contains(only)) {
-            throw new InputException("--only: expected run or mover, got " + only);
+        if (!List.of("all", "run", "mover", "prototype").contains(only)) {
+            throw new InputException("--only: expected run, mover or prototype, got " + only);
+        }
+        if (args.has("--crosscheck") && !only.equals("prototype")) {
+            throw new InputException("--crosscheck goes with --only prototype");
         }
         Path mapFile = Path.of(args.get("--map", "maps/movingai/darkforest.map"));
         if (!Files.exists(mapFile) && !args.has("--map")) {
@@ -75,6 +83,14 @@ final class BenchCommand implements Command {
             separated = new Placement(teams, new Rect(w - 1 - w / 3, 0, w - 1, h / 3), targets);
         }
         boolean quick = args.has("--quick");
+        if (only.equals("prototype")) {
+            PrototypeBenchmark b = new PrototypeBenchmark(1, quick ? 1 : 3, out);
+            out.println("# area-protection bench --only prototype");
+            out.println();
+            b.crossCheck(Path.of(args.get("--crosscheck", CrossCheckCommand.DEFAULT_DIR)));
+            b.largeRun(map, overlap, separated);
+            return 0;
+        }
         new Benchmark(map, overlap, separated, quick ? 1 : 3, quick ? 3 : 7, new int[] {200, 2_000, 20_000}, 150, quick, out)
                 .run(!only.equals("mover"), !only.equals("run"));
         return 0;

@@ -63,7 +63,7 @@ final class Board {
      * up, left, right, down (only unoccupied ones if asked), then shuffled by the map's generator.
      */
     int neighbours(int cell, boolean onlyEmpty, int[] out) {
-        int k = grid.map.neighbours(cell, out);
+        int k = grid.neighbours(cell, out);
         if (onlyEmpty) {
             int j = 0;
             for (int i = 0; i < k; i++) {

@@ -43,6 +43,15 @@ final class JavaRandom {
         if ((bound & m) == 0) {
             return (int) ((bound * (long) r) >> 31);
         }
+        if (bound == 3) {
+            // the shuffles' common case: u % 3 by multiplication (u is 31 bits); same rejection rule
+            for (int u = r; ; u = next(31)) {
+                r = u - 3 * (int) ((u * 0xAAAAAAABL) >>> 33);
+                if (u - r + 2 >= 0) {
+                    return r;
+                }
+            }
+        }
         for (int u = r; u - (r = u % bound) + m < 0; u = next(31)) {
             // rejection: u fell into the incomplete last block
         }

@@ -278,7 +278,7 @@ final class Search {
      * empty neighbour) or from an accepted cell next to it; no such cell means the search must fail.
      */
     private boolean sealed(int agent, int start, int target) {
-        int k = grid.map.neighbours(target, nb);
+        int k = grid.neighbours(target, nb);
         for (int i = 0; i < k; i++) {
             int n = nb[i];
             int occ = board.occupant[n];
@@ -303,7 +303,7 @@ final class Search {
         }
         int tail = 0;
         floodSeen[start] = floodStamp;
-        int k = grid.map.neighbours(start, nb);
+        int k = grid.neighbours(start, nb);
         int empty = 0;
         for (int i = 0; i < k; i++) {
             int n = nb[i];
@@ -322,7 +322,7 @@ final class Search {
         long draws = JavaRandom.shuffleDraws(empty);
         while (tail > 0) {
             int q = flood[--tail];
-            k = grid.map.neighbours(q, nb);
+            k = grid.neighbours(q, nb);
             draws += JavaRandom.shuffleDraws(k);
             for (int i = 0; i < k; i++) {
                 int n = nb[i];

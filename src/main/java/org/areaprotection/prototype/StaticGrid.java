@@ -33,12 +33,24 @@ final class StaticGrid {
     private final Map<Integer, int[]> fields;
     private final int[] queue;
     private final int[] nb = new int[4];
+    /** Per cell, which 4-neighbours are passable: bit 1 up, 2 left, 4 right, 8 down (no division in the loops). */
+    private final byte[] open;
 
     StaticGrid(GridMap map) {
         this.map = map;
         this.width = map.width();
         this.cells = map.cells();
         this.passable = map.passability();
+        this.open = new byte[cells];
+        for (int c = 0; c < cells; c++) {
+            int x = c % width;
+            int bits = 0;
+            bits |= c >= width && passable[c - width] ? 1 : 0;
+            bits |= x > 0 && passable[c - 1] ? 2 : 0;
+            bits |= x < width - 1 && passable[c + 1] ? 4 : 0;
+            bits |= c + width < cells && passable[c + width] ? 8 : 0;
+            open[c] = (byte) bits;
+        }
         this.component = new int[cells];
         this.queue = new int[cells + 1];
         Arrays.fill(component, -1);
@@ -58,7 +70,7 @@ final class StaticGrid {
             component[s] = labels;
             while (head < tail) {
                 int c = queue[head++];
-                int k = map.neighbours(c, nb);
+                int k = neighbours(c, nb);
                 total += JavaRandom.shuffleDraws(k);
                 for (int i = 0; i < k; i++) {
                     if (component[nb[i]] < 0) {
@@ -77,6 +89,28 @@ final class StaticGrid {
                 return size() > maxFields;
             }
         };
+    }
+
+    /**
+     * The passable 4-neighbours of {@code cell} in the order up, left, right, down, as
+     * {@link GridMap#neighbours}, written to {@code out}; returns how many.
+     */
+    int neighbours(int cell, int[] out) {
+        int bits = open[cell];
+        int k = 0;
+        if ((bits & 1) != 0) {
+            out[k++] = cell - width;
+        }
+        if ((bits & 2) != 0) {
+            out[k++] = cell - 1;
+        }
+        if ((bits & 4) != 0) {
+            out[k++] = cell + 1;
+        }
+        if ((bits & 8) != 0) {
+            out[k++] = cell + width;
+        }
+        return k;
     }
 
     /** Values a prototype BFS from {@code source} (target unset, or not yet reached) draws. */
@@ -125,7 +159,7 @@ final class StaticGrid {
         queue[tail++] = source;
         while (head < tail) {
             int c = queue[head++];
-            int k = map.neighbours(c, nb);
+            int k = neighbours(c, nb);
             for (int i = 0; i < k; i++) {
                 int n = nb[i];
                 if (dist[n] == INFINITY && n != source) {

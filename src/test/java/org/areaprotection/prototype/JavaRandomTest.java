@@ -79,6 +79,13 @@ class JavaRandomTest {
         assertFalse(LcgIndex.clean(earlier, 1001), "range ending on the rejecting state");
         assertTrue(LcgIndex.clean(earlier, 999), "range ending just before it");
         assertFalse(LcgIndex.clean(before, 1));
+        // the JDK's generator at the same state (its constructor scrambles with the multiplier) draws the same
+        Random jdk = new Random(before ^ JavaRandom.MULTIPLIER);
+        JavaRandom ours = new JavaRandom(0);
+        ours.restore(before);
+        for (int i = 0; i < 5; i++) {
+            assertEquals(jdk.nextInt(3), ours.nextInt(3));
+        }
         assertTrue(LcgIndex.clean(LcgIndex.advance(before, 1), 1000));
     }
 }
