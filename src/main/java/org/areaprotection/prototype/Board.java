@@ -103,10 +103,20 @@ final class Board {
      * @param out       receives the path; at least as long as the path, or null when target is -1
      */
     int bfsPath(int source, int target, int[] forbidden, int[] out) {
+        return bfsPath(source, target, forbidden, out, null);
+    }
+
+    /**
+     * As {@link #bfsPath(int, int, int[], int[])}; with {@code components} (of the same forbidden set)
+     * the search stops once the target is found and skips the rest of its draws by count, when exact.
+     */
+    int bfsPath(int source, int target, int[] forbidden, int[] out, ForbiddenComponents components) {
         if (target == source) {
             out[0] = target;
             return 1;
         }
+        long drawn = 0;
+        long total = skipping && components != null && target >= 0 ? components.bfsDraws(source) : -1;
         if (++stamp == 0) {
             Arrays.fill(seen, 0);
             stamp = 1;
@@ -118,6 +128,7 @@ final class Board {
         while (head < tail) {
             int c = queue[head++];
             int k = neighbours(c, false, nb);
+            drawn += JavaRandom.shuffleDraws(k);
             for (int i = 0; i < k; i++) {
                 int n = nb[i];
                 if (seen[n] != stamp && (forbidden == null || forbidden[n] == 0)) {
@@ -125,6 +136,11 @@ final class Board {
                     prev[n] = c;
                     queue[tail++] = n;
                 }
+            }
+            if (total >= 0 && seen[target] == stamp && LcgIndex.clean(mapRandom.state(), total - drawn)) {
+                // the path is fixed now; the rest of the search only draws
+                mapRandom.skip(total - drawn);
+                break;
             }
         }
         if (target < 0 || seen[target] != stamp) {
@@ -139,6 +155,51 @@ final class Board {
             out[--i] = c;
         }
         return len;
+    }
+
+    /**
+     * The length of the path {@link #bfsPath} would return (1 when source is target, 0 when the target
+     * cannot be reached avoiding the forbidden cells), with its draws, without its order: the length
+     * is a distance, so only the draws are counted, replayed one by one where a skip would not be exact.
+     */
+    int bfsLength(int source, int target, int[] forbidden, ForbiddenComponents components, int[] scratch) {
+        if (target == source) {
+            return 1;
+        }
+        long draws = components.bfsDraws(source);
+        if (!skipping || !LcgIndex.clean(mapRandom.state(), draws)) {
+            exactReplays++;
+            return bfsPath(source, target, forbidden, scratch);
+        }
+        mapRandom.skip(draws);
+        if (!components.reaches(source, target)) {
+            return 0;
+        }
+        if (++stamp == 0) {
+            Arrays.fill(seen, 0);
+            stamp = 1;
+        }
+        int head = 0;
+        int tail = 0;
+        queue[tail++] = source;
+        seen[source] = stamp;
+        prev[source] = 0; // distance
+        while (head < tail) {
+            int c = queue[head++];
+            int k = grid.neighbours(c, nb);
+            for (int i = 0; i < k; i++) {
+                int n = nb[i];
+                if (seen[n] != stamp && forbidden[n] == 0) {
+                    seen[n] = stamp;
+                    prev[n] = prev[c] + 1;
+                    if (n == target) {
+                        return prev[n];
+                    }
+                    queue[tail++] = n;
+                }
+            }
+        }
+        throw new IllegalStateException("components say reachable, BFS disagrees");
     }
 
     /**

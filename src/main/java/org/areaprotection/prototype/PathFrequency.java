@@ -42,6 +42,7 @@ final class PathFrequency {
     private final int[][] paths;
     private final int[] pathLength;
     private final int[] scratch;
+    private final ForbiddenComponents components;
     private final int[] freq;
     private final int[] centreDistance;
     private final int[] freqStamp;
@@ -61,6 +62,7 @@ final class PathFrequency {
         this.forbidden = new int[cells];
         this.paths = new int[m.attackers][16];
         this.scratch = new int[cells];
+        this.components = new ForbiddenComponents(board.grid);
         this.pathLength = new int[m.attackers];
         this.freq = new int[cells];
         this.centreDistance = new int[cells];
@@ -100,8 +102,7 @@ final class PathFrequency {
             for (int c : neck) {
                 forbidden[c]++;
             }
-            estimate();
-            if (Arrays.equals(before, pathLength)) {
+            if (sameLengths(before)) {
                 for (int c : neck) {
                     forbidden[c] = 0;
                 }
@@ -145,10 +146,25 @@ final class PathFrequency {
         return (int) (rows / n) * w + (int) (cols / n);
     }
 
-    private void estimate() {
+    /**
+     * The prototype's second estimate, which only compares path lengths: the lengths with their draws,
+     * without the paths. True when no length changed (a false bottleneck).
+     */
+    private boolean sameLengths(int[] before) {
+        components.update(forbidden);
+        boolean same = true;
         for (int i = 0; i < m.attackers; i++) {
             int a = m.attackerOrder[i];
-            int len = board.bfsPath(m.cell[a], m.instance.attackerTarget(i), forbidden, scratch);
+            same &= board.bfsLength(m.cell[a], m.instance.attackerTarget(i), forbidden, components, scratch) == before[i];
+        }
+        return same;
+    }
+
+    private void estimate() {
+        components.update(forbidden);
+        for (int i = 0; i < m.attackers; i++) {
+            int a = m.attackerOrder[i];
+            int len = board.bfsPath(m.cell[a], m.instance.attackerTarget(i), forbidden, scratch, components);
             if (paths[i].length < len) {
                 paths[i] = new int[Math.max(len, 2 * paths[i].length)];
             }

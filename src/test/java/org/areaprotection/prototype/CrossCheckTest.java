@@ -125,4 +125,16 @@ class CrossCheckTest {
         assertThrows(InputException.class, () -> Semantics.parse("protoype", "--semantics"));
         assertEquals(Semantics.PROTOTYPE, Semantics.parse("prototype", "--semantics"));
     }
+
+    @Test
+    void otherStrategiesAllocateAsUsualAndPlayUnderThePrototypesMovement() {
+        Instance inst = instance("ruins-overlap-10-s1");
+        for (String strategy : List.of("strict-greedy", "min-cut", "multi-stage")) {
+            RunResult a = PrototypeRun.play(inst, Strategies.create(strategy, Params.empty()), Params.empty(), 4, true);
+            RunResult b = PrototypeRun.play(inst, Strategies.create(strategy, Params.empty()), Params.empty(), 4, true);
+            assertArrayEquals(a.arrivalStep(), b.arrivalStep(), strategy);
+            assertEquals(List.of(), RunValidator.check(inst, a.trajectory()), strategy);
+            assertTrue(a.allocation().explanation().stream().anyMatch(l -> l.contains("prototype's movement")), strategy);
+        }
+    }
 }
