@@ -78,8 +78,9 @@ final class Search {
         board.drawBfs(target);
         int[] h = grid.field(target);
         long before = board.mapRandom.state();
-        int result = shortcut && sealed(agent, start, target) ? UNDECIDED
-                : astar(agent, start, target, h, shortcut ? budget(h[start]) : Integer.MAX_VALUE);
+        // an agent whose last search failed usually fails again (walled in): decide by the flood first
+        boolean floodFirst = shortcut && (failedLast(agent) || sealed(agent, start, target));
+        int result = floodFirst ? UNDECIDED : astar(agent, start, target, h, shortcut ? budget(h[start]) : Integer.MAX_VALUE);
         if (result == UNDECIDED) {
             if (canReach(agent, start, target)) {
                 result = astar(agent, start, target, h, Integer.MAX_VALUE);
@@ -96,6 +97,7 @@ final class Search {
                 }
             }
         }
+        setFailedLast(agent, result != FOUND);
         if (result == FOUND) {
             int len = 0;
             for (int c = target; c != start; c = prev[c]) {
@@ -118,6 +120,19 @@ final class Search {
         out[0] = pick < k ? nb[pick] : start;
         length = 1;
         return out;
+    }
+
+    private boolean[] failed = new boolean[0];
+
+    private boolean failedLast(int agent) {
+        return agent < failed.length && failed[agent];
+    }
+
+    private void setFailedLast(int agent, boolean value) {
+        if (agent >= failed.length) {
+            failed = Arrays.copyOf(failed, Math.max(agent + 1, 2 * failed.length));
+        }
+        failed[agent] = value;
     }
 
     /** Length of the path {@link #plan} returned last. */
