@@ -50,7 +50,7 @@ final class PaperCommand implements Command {
                   --semantics S      standard (default) or prototype: every run under the authors' 2017
                                      prototype's semantics, by default into results/prototype
                   --report-only      play nothing: rewrite tables, figures and README.md from the runs.csv
-                                     files already in DIR (the README keeps its last run time); picks up
+                                     files already in DIR (timings.md is left as it is); picks up
                                      DIR/prototype and DIR/crosscheck.md for the side-by-side sections
                 """;
     }
@@ -80,8 +80,7 @@ final class PaperCommand implements Command {
             SemanticsFlag.check(semantics, s.strategies(), s.params());
         }
         if (args.has("--report-only")) {
-            double[] last = PaperReproduction.lastRun(outDir);
-            PaperReproduction.writeReport(scenarios, outDir, last[0], (int) last[1], semantics);
+            PaperReproduction.writeReport(scenarios, outDir, Double.NaN, threads, semantics);
             out.println("paper: report rewritten from " + outDir);
             return 0;
         }

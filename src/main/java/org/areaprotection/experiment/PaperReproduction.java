@@ -16,7 +16,6 @@ import org.areaprotection.InputException;
 import org.areaprotection.Params;
 import org.areaprotection.scenario.Scenario;
 import org.areaprotection.sim.Semantics;
-import org.areaprotection.sim.PlanFile;
 
 /**
  * The project's main job: runs the paper's matrix, the two empty-map sweeps and the single
@@ -31,6 +30,8 @@ public final class PaperReproduction {
     public static final String OPPOSITE = "empty-opposite";
     public static final String SINGLE = "single-orthogonal-rooms";
     public static final List<String> SCENARIOS = List.of(MATRIX, SIDE_BY_SIDE, OPPOSITE, SINGLE);
+    /** The page with the wall time of the last run, beside README.md; ignored by git. */
+    public static final String TIMINGS_PAGE = "timings.md";
     private static final List<String> MAPS = List.of("orthogonal-rooms", "ruins", "waterfront", "dark-forest");
     private static final List<String> STRATEGY_ORDER = List.of("random", "greedy", "strict-greedy", "bottleneck", "min-cut", "multi-stage");
 
@@ -66,16 +67,18 @@ public final class PaperReproduction {
         Progress progress = new Progress("paper", all.size(), log, terminal);
         for (String name : SCENARIOS) {
             Path dir = out.resolve(name);
-            Path csv = dir.resolve(ExperimentRunner.RUNS_FILE);
-            try {
-                if (!resume) {
-                    Files.deleteIfExists(csv);
+            if (!resume) {
+                for (String file : List.of(ExperimentRunner.RUNS_FILE, ExperimentRunner.TIMINGS_FILE, ExperimentRunner.BATCH_FILE)) {
+                    Path p = dir.resolve(file);
+                    try {
+                        Files.deleteIfExists(p);
+                    } catch (IOException e) {
+                        throw new InputException(p + ": cannot replace (" + e.getMessage() + ")");
+                    }
                 }
-            } catch (IOException e) {
-                throw new InputException(csv + ": cannot replace (" + e.getMessage() + ")");
             }
             ExperimentRunner.run(ScenarioJobs.of(scenarios.get(name), List.of(), Params.empty()), dir,
-                    new ExperimentRunner.Options(threads, true, 1, 1, semantics), progress);
+                    new ExperimentRunner.Options(threads, true, 1, 1, semantics), progress, ScenarioJobs.origin(scenarios.get(name)));
         }
         progress.finish();
         double seconds = (System.nanoTime() - t0) / 1e9;
@@ -88,7 +91,10 @@ public final class PaperReproduction {
         writeReport(scenarios, out, seconds, threads, Semantics.STANDARD);
     }
 
-    /** As {@link #writeReport(Map, Path, double, int)} for runs played under {@code semantics}. */
+    /**
+     * As {@link #writeReport(Map, Path, double, int)} for runs played under {@code semantics}; a NaN
+     * {@code seconds} (a report rewritten without running) leaves the timings page as it is.
+     */
     public static void writeReport(Map<String, Scenario> scenarios, Path out, double seconds, int threads, Semantics semantics) {
         List<ResultsCsv.Row> matrix = ResultsCsv.read(out.resolve(MATRIX).resolve(ExperimentRunner.RUNS_FILE));
         List<ResultsCsv.Row> side = ResultsCsv.read(out.resolve(SIDE_BY_SIDE).resolve(ExperimentRunner.RUNS_FILE));
@@ -125,9 +131,9 @@ public final class PaperReproduction {
                     .append("The standard semantics' results, beside these, are in [../README.md](../README.md).\n\n");
         }
         readme.append("Written by `java -jar target/area-protection.jar paper" + (prototype ? " --semantics prototype" : "")
-                + "` (do not edit by hand: it is regenerated). ")
-                .append(String.format(Locale.ROOT, "The last full run took **%.1f s** of wall time with %d worker threads on a machine with %d cores (%s, Java %s).%n%n",
-                        seconds, threads, Runtime.getRuntime().availableProcessors(), System.getProperty("os.arch"), System.getProperty("java.version")));
+                + "` (do not edit by hand: it is regenerated, ")
+                .append("byte for byte the same on every machine). Wall times differ between runs, so they are kept out of the ")
+                .append("committed files: each experiment's `timings.csv` and `timings.md` here, both ignored by git.\n\n");
         readme.append("Maps: our own drawings of *orthogonal rooms* and *ruins*, a crop of MovingAI *darkforest* for *dark forest*, ")
                 .append("and a crop of MovingAI *mysticisles* as a **substitute** for *waterfront*, whose file could not be identified ")
                 .append("(see [maps/README.md](../maps/README.md)). Scenarios: [scenarios/](../scenarios/).\n\n");
@@ -152,25 +158,13 @@ public final class PaperReproduction {
             }
         }
         AtomicFile.writeText(out.resolve("README.md"), readme.toString());
-    }
-
-    /**
-     * The wall time in seconds and the thread count of the last full run, as its README states them.
-     *
-     * @throws InputException when {@code out/README.md} is missing or does not state them
-     */
-    public static double[] lastRun(Path out) {
-        Path readme = out.resolve("README.md");
-        try {
-            java.util.regex.Matcher m = java.util.regex.Pattern.compile("took \\*\\*([0-9.]+) s\\*\\* of wall time with (\\d+) worker")
-                    .matcher(Files.readString(readme, java.nio.charset.StandardCharsets.UTF_8));
-            if (!m.find()) {
-                throw new InputException(readme + ": no line 'took **S s** of wall time with N worker threads' (run paper first)");
-            }
-            return new double[] {Double.parseDouble(m.group(1)), Integer.parseInt(m.group(2))};
-        } catch (IOException e) {
-            throw new InputException(readme + ": cannot read (" + e.getMessage() + "); run paper first");
+        if (Double.isNaN(seconds)) {
+            return;
         }
+        AtomicFile.writeText(out.resolve(TIMINGS_PAGE), String.format(Locale.ROOT,
+                "# Wall time of the last paper run%n%nThe last run took %.1f s of wall time with %d worker threads on a machine "
+                        + "with %d cores (%s, Java %s). Per-run times: each experiment's timings.csv.%n",
+                seconds, threads, Runtime.getRuntime().availableProcessors(), System.getProperty("os.arch"), System.getProperty("java.version")));
     }
 
     /** The first table of a crosscheck report (its summary), or nothing. */
@@ -196,7 +190,7 @@ public final class PaperReproduction {
     static List<String> ordered(List<ResultsCsv.Row> rows) {
         Set<String> present = new LinkedHashSet<>();
         for (ResultsCsv.Row r : rows) {
-            present.add(r.field(5));
+            present.add(r.strategy());
         }
         List<String> out = new ArrayList<>();
         for (String s : STRATEGY_ORDER) {

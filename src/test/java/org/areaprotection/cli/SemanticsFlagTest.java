@@ -87,8 +87,8 @@ class SemanticsFlagTest {
         assertTrue(o.err().contains("unknown semantics 'fast'"), o.err());
     }
 
-    /** Rows without the two timing columns. */
+    /** Rows (results only: timings are kept in another file). */
     private static List<String> columns(Path csv) {
-        return ResultsCsv.read(csv).stream().map(r -> r.key() + "|" + r.field(8) + "|" + r.field(9) + "|" + r.field(13)).toList();
+        return ResultsCsv.read(csv).stream().map(ResultsCsv.Row::text).toList();
     }
 }
