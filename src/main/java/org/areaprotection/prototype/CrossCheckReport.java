@@ -86,7 +86,10 @@ public final class CrossCheckReport {
         return lines;
     }
 
-    /** The report as Markdown: a summary, a table, and the per-round counts as change points. */
+    /**
+     * The report as Markdown: a summary, a table, and the per-round counts as change points; the same
+     * text for the same folder on every machine (our wall times are in {@link Line}, not in the text).
+     */
     public static String markdown(Path dir, List<Line> lines) {
         StringBuilder sb = new StringBuilder();
         int[] equal = new int[3];
@@ -112,14 +115,14 @@ public final class CrossCheckReport {
             sb.append("| ").append(CrossCheckRuns.PROTOTYPE_NAMES.get(s)).append(" (").append(CrossCheckRuns.REGISTRY_NAMES.get(s))
                     .append(") | ").append(compared[s]).append(" | ").append(equal[s]).append(" | ").append(standardEqualFinal[s]).append(" |\n");
         }
-        sb.append("\n| instance | strategy | prototype: arrived (rounds) | prototype semantics | standard semantics | prototype s | ours ms (prototype / standard) |\n");
-        sb.append("|---|---|---|---|---|---|---|\n");
+        sb.append("\n| instance | strategy | prototype: arrived (rounds) | prototype semantics | standard semantics | prototype s |\n");
+        sb.append("|---|---|---|---|---|---|\n");
         for (Line l : lines) {
             CrossCheckRuns.Row p = l.prototype();
             sb.append("| ").append(p.instance()).append(" | ").append(p.strategy()).append(" | ");
             if (p.failure() != null) {
                 sb.append("failed: ").append(p.failure()).append(" | ").append(l.ours().arrived()).append(", our run completes | ")
-                        .append(l.standard().arrived()).append(" | - | ");
+                        .append(l.standard().arrived()).append(" | - |");
             } else {
                 sb.append(p.after(150)).append(" (").append(p.perRound().length).append(") | ");
                 sb.append(verdict(l.ours(), l.firstDifference(), p));
@@ -132,9 +135,9 @@ public final class CrossCheckReport {
                     }
                 }
                 sb.append(" | ").append(verdict(l.standard(), l.firstStandardDifference(), p)).append(" | ")
-                        .append(String.format(Locale.ROOT, "%.1f", p.seconds())).append(" | ");
+                        .append(String.format(Locale.ROOT, "%.1f", p.seconds())).append(" |");
             }
-            sb.append(String.format(Locale.ROOT, "%.1f / %.1f", l.oursMillis(), l.standardMillis())).append(" |\n");
+            sb.append('\n');
         }
         sb.append("\nPer-round counts as change points `count@round` (0 before the first), prototype / ours under\n");
         sb.append("prototype semantics / ours under standard semantics:\n\n```\n");

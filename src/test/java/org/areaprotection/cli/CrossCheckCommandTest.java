@@ -48,6 +48,7 @@ class CrossCheckCommandTest {
         assertTrue(o.out().contains("| empty-32-32-overlap-10-s1 | GRD | 15 (150) | 14, differs from round 150 (15 vs 14) |"), o.out());
         assertTrue(o.out().contains("| empty-32-32-overlap-10-s1 | SIM | failed: prototype exited |"), o.out());
         assertEquals(o.out(), Files.readString(out));
+        assertEquals(o.out(), RunCommandTest.cli("crosscheck", dir.toString()).out(), "the report is the same text on every run");
     }
 
     @Test
