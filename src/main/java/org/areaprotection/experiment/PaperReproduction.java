@@ -124,6 +124,7 @@ public final class PaperReproduction {
 
         StringBuilder readme = new StringBuilder();
         boolean prototype = semantics == Semantics.PROTOTYPE;
+        String up = prototype ? "../../" : "../"; // results/prototype/ is one level deeper
         readme.append(prototype ? "# Results under the prototype's semantics\n\n" : "# Results: the paper reproduced\n\n");
         if (prototype) {
             readme.append("Every run here played under `--semantics prototype`: the authors' 2017 prototype reproduced run for run ")
@@ -136,7 +137,7 @@ public final class PaperReproduction {
                 .append("committed files: each experiment's `timings.csv` and `timings.md` here, both ignored by git.\n\n");
         readme.append("Maps: our own drawings of *orthogonal rooms* and *ruins*, a crop of MovingAI *darkforest* for *dark forest*, ")
                 .append("and a crop of MovingAI *mysticisles* as a **substitute** for *waterfront*, whose file could not be identified ")
-                .append("(see [maps/README.md](../maps/README.md)). Scenarios: [scenarios/](../scenarios/).\n\n");
+                .append("(see [maps/README.md](" + up + "maps/README.md)). Scenarios: [scenarios/](" + up + "scenarios/).\n\n");
         readme.append("| experiment | runs | file |\n|---|---:|---|\n");
         readme.append("| the paper's matrix (Tables 1-4) | ").append(matrix.size()).append(" | [paper/runs.csv](paper/runs.csv) |\n");
         readme.append("| empty map, teams side by side | ").append(side.size()).append(" | [empty-side-by-side/runs.csv](empty-side-by-side/runs.csv) |\n");
