@@ -67,6 +67,14 @@ final class SemanticsComparison {
         }
         String findings = Findings.markdown(prototype, ResultsCsv.read(side), ResultsCsv.read(opposite), paper,
                 PaperReproduction.ordered(rows));
+        // the closing prose of the findings is about the standard semantics' runs: said once, above
+        int why = findings.indexOf("Where min-cut and multi-stage lose");
+        if (why < 0) {
+            why = findings.indexOf("### Why our numbers differ");
+        }
+        if (why > 0) {
+            findings = findings.substring(0, why);
+        }
         sb.append(findings.replaceFirst("## Agreement with the paper's findings",
                 "### The paper's findings under the prototype's semantics")
                 .replaceFirst("checked on our numbers by the `paper` command itself\\.",
