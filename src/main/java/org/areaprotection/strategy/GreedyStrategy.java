@@ -3,12 +3,21 @@ package org.areaprotection.strategy;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.SplittableRandom;
+import org.areaprotection.grid.DistanceFields;
 import org.areaprotection.grid.GridMap;
+import org.areaprotection.grid.LayeredBfs;
 
 /**
  * Greedy (SPEC §5): defenders in index order each take the nearest still-free target by static-map
- * shortest-path distance, ties to the lower cell index. Defenders beyond the number of targets go to the
- * free cells nearest the target area. O(n * m) lookups in cached distance fields.
+ * shortest-path distance, ties to the lower cell index; a defender that reaches no free target takes the
+ * free target of lowest cell index. Defenders beyond the number of targets go to the free cells nearest
+ * the target area.
+ *
+ * <p>Each defender searches outwards from its start ({@link LayeredBfs}) and stops at the first distance
+ * layer holding a free target, so the cost is the cells within that distance, not a distance field per
+ * target: memory is two int arrays and one byte array of the map's size, whatever the number of
+ * targets. A search that runs out of cells marks its component as holding no free target, so the
+ * defenders after it there do not search again.
  */
 final class GreedyStrategy implements Strategy {
     static final String NAME = "greedy";
@@ -24,28 +33,41 @@ final class GreedyStrategy implements Strategy {
         int n = view.defenders();
         int m = view.targetCount();
         int[] goals = new int[n];
-        boolean[] taken = new boolean[m];
         List<String> notes = new ArrayList<>();
         int assigned = Math.min(n, m);
-        for (int d = 0; d < assigned; d++) {
-            int start = view.defenderStart(d);
-            int best = -1;
-            int bestDist = 0;
-            for (int t = 0; t < m; t++) {
-                if (taken[t]) {
-                    continue;
+        FreeTargets free = new FreeTargets(map, view.targets());
+        LayeredBfs bfs = map.scratch().take(LayeredBfs.class, () -> new LayeredBfs(map));
+        try {
+            for (int d = 0; d < assigned; d++) {
+                int start = view.defenderStart(d);
+                int best = -1;
+                int bestDist = DistanceFields.UNREACHABLE;
+                if (!free.knownDry(start)) {
+                    bfs.start(start);
+                    do {
+                        for (int i = 0; i < bfs.layerSize(); i++) {
+                            int c = bfs.layerCell(i);
+                            if (free.freeAt(c) && (best < 0 || c < best)) {
+                                best = c; // the layer is not sorted: keep the lowest cell of the nearest layer
+                            }
+                        }
+                    } while (best < 0 && bfs.nextLayer());
+                    if (best < 0) {
+                        free.markDry(bfs);
+                    } else {
+                        bestDist = bfs.distance();
+                    }
                 }
-                int dist = view.distance(start, view.target(t));
-                // targets are sorted by cell, so strict '<' keeps the lower cell on ties
-                if (best < 0 || Integer.compareUnsigned(dist, bestDist) < 0) {
-                    best = t;
-                    bestDist = dist;
+                if (best < 0) {
+                    best = free.lowestFree(); // every free target is unreachable: the lowest cell, as for equal distances
                 }
+                free.take(best);
+                goals[d] = best;
+                notes.add("defender " + d + " at " + map.format(start) + " -> target " + map.format(goals[d])
+                        + " " + Goals.distanceNote(bestDist));
             }
-            taken[best] = true;
-            goals[d] = view.target(best);
-            notes.add("defender " + d + " at " + map.format(start) + " -> target " + map.format(goals[d])
-                    + " " + Goals.distanceNote(bestDist));
+        } finally {
+            map.scratch().give(bfs); // idle between searches by construction
         }
         if (n > m) {
             boolean[] used = new boolean[map.cells()];
