@@ -5,12 +5,17 @@ import java.util.HashMap;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
+import org.areaprotection.Echo;
 import org.areaprotection.InputException;
 
 /**
  * Command-line flags of one subcommand: {@code --flag value}, {@code --flag=value}, switches without a
  * value, repeatable flags, and positional arguments. Every flag must be declared, so an unknown or
  * misspelt flag is an {@link InputException} (exit code 2) rather than a silently ignored option.
+ *
+ * <p>A value is never empty, and a separate value never starts with {@code --}: {@code --plan-out
+ * --verbose} is a forgotten value, not a file named {@code --verbose}; such a value must be written
+ * {@code --plan-out=--verbose}. Values echoed in messages go through {@link Echo#quote}.
  */
 final class Args {
     private final String command;
@@ -62,6 +67,13 @@ final class Args {
                         throw new InputException(flag + " needs a value (see: " + command + " --help)");
                     }
                     value = args.get(++i);
+                    if (value.startsWith("--")) {
+                        throw new InputException(flag + " needs a value, found the flag " + Echo.quote(value)
+                                + " (a value starting with -- is written " + flag + "=VALUE)");
+                    }
+                }
+                if (value.isEmpty()) {
+                    throw new InputException(flag + " needs a value, got an empty one");
                 }
             } else if (value != null) {
                 throw new InputException(flag + " takes no value");
@@ -105,10 +117,10 @@ final class Args {
         try {
             n = Integer.parseInt(v.trim());
         } catch (NumberFormatException e) {
-            throw new InputException(flag + " " + v + ": not an integer");
+            throw new InputException(flag + " " + Echo.quote(v) + ": not an integer");
         }
         if (n < min) {
-            throw new InputException(flag + " " + v + ": must be at least " + min);
+            throw new InputException(flag + " " + Echo.quote(v) + ": must be at least " + min);
         }
         return n;
     }
@@ -121,7 +133,7 @@ final class Args {
         try {
             return Long.parseLong(v.trim());
         } catch (NumberFormatException e) {
-            throw new InputException(flag + " " + v + ": not an integer");
+            throw new InputException(flag + " " + Echo.quote(v) + ": not an integer");
         }
     }
 }

@@ -4,6 +4,7 @@ import java.io.PrintStream;
 import java.nio.file.Path;
 import java.util.Arrays;
 import java.util.List;
+import org.areaprotection.Echo;
 import org.areaprotection.InputException;
 import org.areaprotection.experiment.ExperimentRunner;
 import org.areaprotection.experiment.Job;
@@ -53,7 +54,7 @@ final class ExperimentCommand implements Command {
         Path outDir = Path.of(args.require("--out"));
         int threads = args.getInt("--threads", Runtime.getRuntime().availableProcessors(), 1);
         int[] shard = shard(args.get("--shard", "1/1"));
-        List<String> strategies = args.has("--strategy") ? Arrays.asList(args.get("--strategy", "").split(",")) : List.of();
+        List<String> strategies = args.has("--strategy") ? strategyList(args.get("--strategy", "")) : List.of();
         List<Job> jobs = ScenarioJobs.of(scenario, strategies, RunCommand.params(args));
         ExperimentRunner.Options options = new ExperimentRunner.Options(threads, args.has("--resume"), shard[0], shard[1]);
         int mine = ExperimentRunner.shard(jobs, shard[0], shard[1]).size();
@@ -63,6 +64,20 @@ final class ExperimentCommand implements Command {
         out.printf(java.util.Locale.ROOT, "%s: %d runs (%d new, %d already done) in %.1f s -> %s%n", scenario.name(), s.jobs(), s.ran(),
                 s.skipped(), (System.nanoTime() - t0) / 1e9, s.file());
         return 0;
+    }
+
+    /** The names of {@code --strategy A,B}: none empty, none twice (each run's key names its strategy). */
+    static List<String> strategyList(String text) {
+        List<String> names = Arrays.asList(text.split(",", -1));
+        for (int i = 0; i < names.size(); i++) {
+            if (names.get(i).isBlank()) {
+                throw new InputException("--strategy " + Echo.quote(text) + ": empty name in the list");
+            }
+            if (names.subList(0, i).contains(names.get(i))) {
+                throw new InputException("--strategy " + Echo.quote(text) + ": strategy " + Echo.quote(names.get(i)) + " listed twice");
+            }
+        }
+        return names;
     }
 
     static int[] shard(String text) {
@@ -78,6 +93,6 @@ final class ExperimentCommand implements Command {
         } catch (NumberFormatException e) {
             // fall through to the message
         }
-        throw new InputException("--shard " + text + ": expected i/n with 1 <= i <= n, e.g. 2/8");
+        throw new InputException("--shard " + Echo.quote(text) + ": expected i/n with 1 <= i <= n, e.g. 2/8");
     }
 }

@@ -4,6 +4,7 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.SplittableRandom;
 import org.areaprotection.InputException;
+import org.areaprotection.OutputSet;
 import org.areaprotection.grid.GridMap;
 import org.areaprotection.grid.Rect;
 import org.areaprotection.instance.InstanceBuilder;
@@ -107,16 +108,16 @@ final class InstanceFlags {
         return map;
     }
 
-    /** Writes {@code --save-instance}, if given, recording the map relative to the instance file. */
-    void save(Args args, Instance played) {
+    /** Stages {@code --save-instance}, if given, in {@code outputs}, recording the map relative to the instance file. */
+    void save(Args args, Instance played, OutputSet outputs) {
         if (!args.has("--save-instance")) {
             return;
         }
         Path file = Path.of(args.get("--save-instance", null));
         if (mapFile != null) {
-            InstanceFile.save(played, mapFile, file);
+            InstanceFile.save(played, mapFile, file, outputs);
         } else {
-            InstanceFile.save(played, file);
+            InstanceFile.save(played, file, outputs);
         }
     }
 

@@ -5,6 +5,7 @@ import java.util.Arrays;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
+import org.areaprotection.Echo;
 import org.areaprotection.InputException;
 
 /**
@@ -56,7 +57,7 @@ public final class Main {
         }
         Command c = commands.get(args[0]);
         if (c == null) {
-            err.println(PROGRAM + ": unknown command '" + args[0] + "' (commands: " + String.join(", ", commands.keySet()) + ")");
+            err.println(PROGRAM + ": unknown command " + Echo.quote(args[0]) + " (commands: " + String.join(", ", commands.keySet()) + ")");
             return 2;
         }
         List<String> rest = Arrays.asList(args).subList(1, args.length);
@@ -67,7 +68,8 @@ public final class Main {
         try {
             return c.run(rest, out, err);
         } catch (InputException e) {
-            err.println(PROGRAM + " " + c.name() + ": " + e.getMessage());
+            // the message echoes flags and file contents; whatever they hold, it stays one line
+            err.println(PROGRAM + " " + c.name() + ": " + Echo.oneLine(e.getMessage()));
             return 2;
         } catch (OutOfMemoryError e) {
             err.println(PROGRAM + " " + c.name() + ": out of memory; give the JVM more with java -Xmx8g -jar ...");

@@ -4,6 +4,7 @@ import java.io.PrintStream;
 import java.nio.file.Path;
 import java.util.List;
 import org.areaprotection.InputException;
+import org.areaprotection.OutputSet;
 import org.areaprotection.grid.GridMap;
 import org.areaprotection.render.RunScene;
 import org.areaprotection.sim.PlanFile;
@@ -63,7 +64,10 @@ final class ReplayCommand implements Command {
         }
         out.println("plan " + planFile + ": map " + map + ", " + plan.attackers() + " attackers, " + plan.defenders()
                 + " defenders, " + plan.steps() + " steps");
-        Watching.write(args, scene, out);
+        try (OutputSet outputs = new OutputSet()) { // the GIF and the PNG appear together or not at all
+            Watching.write(args, scene, outputs, out);
+            outputs.commit();
+        }
         out.println("replay arrived=" + scene.arrivedBy(scene.steps()) + " attackers=" + plan.attackers() + " defenders="
                 + plan.defenders() + " steps=" + plan.steps());
         return 0;

@@ -6,6 +6,8 @@ import java.util.HashSet;
 import java.util.List;
 import java.util.Set;
 import org.areaprotection.InputException;
+import org.areaprotection.OutputSet;
+import org.areaprotection.RecordedName;
 import org.areaprotection.Params;
 import org.areaprotection.grid.GridMap;
 import org.areaprotection.grid.Rect;
@@ -95,9 +97,17 @@ final class RunCommand implements Command {
         Params params = params(args);
         String strategyName = args.get("--strategy", Strategies.defaultName());
         Strategies.create(strategyName, params); // an unknown strategy or parameter fails before any work
+        // every file goes through one set: nothing appears unless the whole command succeeds
+        try (OutputSet outputs = new OutputSet()) {
+            return play(args, params, strategyName, outputs, out);
+        }
+    }
+
+    private static int play(Args args, Params params, String strategyName, OutputSet outputs, PrintStream out) {
         GridMap map;
         long seed;
         Instance instance;
+        InstanceFlags files = null;
         if (args.has(ScenarioFlags.SCENARIO)) {
             Scenario scenario = ScenarioFlags.scenario(args);
             Cell cell = ScenarioFlags.cell(args, scenario);
@@ -108,7 +118,7 @@ final class RunCommand implements Command {
             instance = cell.instance(seed);
         } else {
             seed = args.getLong("--seed", 1);
-            InstanceFlags files = InstanceFlags.read(args, seed); // --instance, --scen
+            files = InstanceFlags.read(args, seed); // --instance, --scen
             map = files.map(args);
             if (files.instance() != null) {
                 instance = files.instance();
@@ -123,16 +133,21 @@ final class RunCommand implements Command {
                 instance = InstanceGenerator.generate(map, new Placement(attackerArea, defenderArea, targetArea),
                         attackers, defenders, steps, seed);
             }
-            files.save(args, instance);
         }
         Strategy strategy = Strategies.create(strategyName, params);
         boolean watch = Watching.check(args, map, instance.steps());
-        boolean record = args.has("--plan-out") || watch;
+        Path planOut = args.has("--plan-out") ? Path.of(args.get("--plan-out", null)) : null;
+        if (planOut != null) {
+            RecordedName.require(map.name(), planOut); // before the run, not after it
+        }
+        if (files != null) {
+            files.save(args, instance, outputs);
+        }
+        boolean record = planOut != null || watch;
         RunResult result = new Simulation(instance, strategy, seed).params(params).recording(record).run();
-        if (args.has("--plan-out")) {
-            Path planOut = Path.of(args.get("--plan-out", null));
-            PlanFile.write(result, planOut);
-            PlanFile.writeGroups(result, planOut); // bottlenecks and cuts, for replay's pictures
+        if (planOut != null) {
+            PlanFile.write(result, planOut, outputs);
+            PlanFile.writeGroups(result, planOut, outputs); // bottlenecks and cuts, for replay's pictures
         }
         out.println("map " + map + ", strategy " + result.strategy() + ", seed " + seed);
         if (args.has("--explain")) {
@@ -147,8 +162,9 @@ final class RunCommand implements Command {
             out.println("search a*-searches=" + result.searches() + " expansions=" + result.expansions());
         }
         if (watch) {
-            Watching.write(args, RunScene.of(result), out);
+            Watching.write(args, RunScene.of(result), outputs, out);
         }
+        outputs.commit();
         out.println(result.summaryLine());
         return 0;
     }

@@ -1,10 +1,9 @@
 package org.areaprotection.cli;
 
-import java.io.IOException;
 import java.io.PrintStream;
-import java.nio.file.Files;
 import java.nio.file.Path;
 import org.areaprotection.InputException;
+import org.areaprotection.OutputSet;
 import org.areaprotection.grid.GridMap;
 import org.areaprotection.render.AsciiView;
 import org.areaprotection.render.GifWriter;
@@ -92,38 +91,38 @@ final class Watching {
         return args.getInt("--cell-size", RunPainter.autoCellSize(map.width(), map.height()), 1);
     }
 
-    /** Writes the GIF and PNG and prints the terminal view the flags ask for; call after {@link #check}. */
-    static void write(Args args, RunScene scene, PrintStream out) {
+    /**
+     * Stages the GIF and PNG in {@code outputs} and prints the terminal view the flags ask for; call after
+     * {@link #check}. The files are in place once the caller commits the set.
+     */
+    static void write(Args args, RunScene scene, OutputSet outputs, PrintStream out) {
         GridMap map = scene.map();
         int at = args.getInt("--at", scene.steps(), 0);
         RunPainter painter = null;
         if (args.has("--gif")) {
-            painter = new RunPainter(scene, cellSize(args, map));
+            RunPainter gifPainter = new RunPainter(scene, cellSize(args, map));
+            painter = gifPainter;
             Path file = Path.of(args.get("--gif", null));
             int[] steps = scene.keptSteps(args.getInt("--gif-every", 1, 1));
-            GifWriter.write(painter, steps, args.getInt("--gif-delay", GifWriter.DEFAULT_DELAY_MS, 10), file);
+            int delay = args.getInt("--gif-delay", GifWriter.DEFAULT_DELAY_MS, 10);
+            long bytes = outputs.write(file, o -> GifWriter.write(gifPainter, steps, delay, o));
             out.println("gif " + file + ": " + steps.length + " frames, " + painter.width() + " x " + painter.height()
-                    + " pixels, " + size(file));
+                    + " pixels, " + size(bytes));
         }
         if (args.has("--png")) {
-            if (painter == null) {
-                painter = new RunPainter(scene, cellSize(args, map));
-            }
+            RunPainter pngPainter = painter != null ? painter : new RunPainter(scene, cellSize(args, map));
             Path file = Path.of(args.get("--png", null));
-            painter.writePng(at, file);
-            out.println("png " + file + ": step " + at + ", " + painter.width() + " x " + painter.height() + " pixels, " + size(file));
+            long bytes = outputs.write(file, o -> pngPainter.writePng(at, o));
+            out.println("png " + file + ": step " + at + ", " + pngPainter.width() + " x " + pngPainter.height() + " pixels, "
+                    + size(bytes));
         }
         if (args.has("--ascii")) {
             out.print(AsciiView.draw(scene, at));
         }
     }
 
-    private static String size(Path file) {
-        try {
-            long b = Files.size(file);
-            return b >= 1 << 20 ? String.format(java.util.Locale.ROOT, "%.1f MB", b / (double) (1 << 20)) : String.format(java.util.Locale.ROOT, "%.1f kB", b / 1024.0);
-        } catch (IOException e) {
-            return "size unknown";
-        }
+    private static String size(long b) {
+        return b >= 1 << 20 ? String.format(java.util.Locale.ROOT, "%.1f MB", b / (double) (1 << 20))
+                : String.format(java.util.Locale.ROOT, "%.1f kB", b / 1024.0);
     }
 }

@@ -19,6 +19,9 @@ public final class ScenarioJobs {
      */
     public static List<Job> of(Scenario scenario, List<String> strategies, Params extra) {
         Objects.requireNonNull(scenario, "scenario");
+        if (strategies.isEmpty()) {
+            scenario.requireKnownStrategies(Strategies.names()); // names the scenario's line
+        }
         List<String> names = strategies.isEmpty() ? scenario.strategies() : strategies;
         Params params = scenario.params();
         for (var e : extra.asMap().entrySet()) {

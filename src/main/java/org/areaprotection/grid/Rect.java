@@ -1,5 +1,6 @@
 package org.areaprotection.grid;
 
+import org.areaprotection.Echo;
 import org.areaprotection.InputException;
 
 /**
@@ -23,18 +24,18 @@ public record Rect(int x0, int y0, int x1, int y1) {
     public static Rect parse(String text, String what) {
         String[] parts = text.split(",", -1);
         if (parts.length != 4) {
-            throw new InputException(what + " " + text + ": expected x0,y0,x1,y1 (inclusive corners)");
+            throw new InputException(what + " " + Echo.quote(text) + ": expected x0,y0,x1,y1 (inclusive corners)");
         }
         int[] v = new int[4];
         for (int i = 0; i < 4; i++) {
             try {
                 v[i] = Integer.parseInt(parts[i].trim());
             } catch (NumberFormatException e) {
-                throw new InputException(what + " " + text + ": '" + parts[i].trim() + "' is not an integer");
+                throw new InputException(what + " " + Echo.quote(text) + ": " + Echo.quote(parts[i].trim()) + " is not an integer");
             }
         }
         if (v[2] < v[0] || v[3] < v[1]) {
-            throw new InputException(what + " " + text + ": x1,y1 must not be smaller than x0,y0");
+            throw new InputException(what + " " + Echo.quote(text) + ": x1,y1 must not be smaller than x0,y0");
         }
         return new Rect(v[0], v[1], v[2], v[3]);
     }

@@ -9,7 +9,8 @@ import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
 import java.util.Objects;
-import org.areaprotection.AtomicFile;
+import org.areaprotection.OutputSet;
+import org.areaprotection.RecordedName;
 import org.areaprotection.InputException;
 import org.areaprotection.grid.GridMap;
 import org.areaprotection.sim.Instance;
@@ -92,18 +93,38 @@ public final class InstanceFile {
     /**
      * Writes the instance to {@code file} (atomically), recording the map as {@code mapFile}'s path
      * relative to {@code file}'s folder, so the pair can be moved together.
+     *
+     * @throws InputException when that path cannot be recorded ({@link RecordedName}) or the file not written
      */
     public static void save(Instance instance, Path mapFile, Path file) {
+        try (OutputSet one = new OutputSet()) {
+            save(instance, mapFile, file, one);
+            one.commit();
+        }
+    }
+
+    /** As {@link #save(Instance, Path, Path)}, staged in {@code outputs} (in place at its commit). */
+    public static void save(Instance instance, Path mapFile, Path file, OutputSet outputs) {
         Objects.requireNonNull(mapFile, "mapFile");
         Objects.requireNonNull(file, "file");
-        AtomicFile.writeText(file, format(instance, relative(file, mapFile)));
+        // the name is formed once the folder is known to be one, so "x.map/y.inst" is named as such
+        outputs.write(file, out -> out.write(format(instance, RecordedName.require(relative(file, mapFile), file))
+                .getBytes(java.nio.charset.StandardCharsets.UTF_8)));
     }
 
     /** Writes the instance to {@code file}, recording the map by its name (a map file beside the instance file). */
     public static void save(Instance instance, Path file) {
+        try (OutputSet one = new OutputSet()) {
+            save(instance, file, one);
+            one.commit();
+        }
+    }
+
+    /** As {@link #save(Instance, Path)}, staged in {@code outputs}. */
+    public static void save(Instance instance, Path file, OutputSet outputs) {
         Objects.requireNonNull(instance, "instance");
         Objects.requireNonNull(file, "file");
-        AtomicFile.writeText(file, format(instance, instance.map().name()));
+        outputs.writeText(file, format(instance, RecordedName.require(instance.map().name(), file)));
     }
 
     /**

@@ -201,10 +201,10 @@ public final class ScenFile {
         if (from < 0 || count < 0) {
             throw new IllegalArgumentException("from and count must not be negative, got " + from + ", " + count);
         }
-        if (from + count > entries.size()) {
+        if ((long) from + count > entries.size()) {
             int last = entries.isEmpty() ? 1 : entries.get(entries.size() - 1).line();
             throw InputException.at(name, last, 0, count + " " + agents + " need scenario lines " + (from + 1) + ".."
-                    + (from + count) + ", but the file has " + entries.size());
+                    + ((long) from + count) + ", but the file has " + entries.size());
         }
         GridMap map = builder.map();
         for (int i = from; i < from + count; i++) {

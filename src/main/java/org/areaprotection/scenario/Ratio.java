@@ -1,5 +1,6 @@
 package org.areaprotection.scenario;
 
+import org.areaprotection.Echo;
 import org.areaprotection.InputException;
 
 /**
@@ -36,7 +37,7 @@ public record Ratio(int defenders, int attackers) {
                 // reported below
             }
         }
-        throw new InputException(what + " '" + text + "': expected defenders:attackers such as 1:2");
+        throw new InputException(what + " " + Echo.quote(text) + ": expected defenders:attackers such as 1:2");
     }
 
     /**

@@ -9,7 +9,9 @@ import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Objects;
-import org.areaprotection.AtomicFile;
+import org.areaprotection.Echo;
+import org.areaprotection.OutputSet;
+import org.areaprotection.RecordedName;
 import org.areaprotection.InputException;
 import org.areaprotection.grid.GridMap;
 
@@ -84,7 +86,20 @@ public final class PlanFile {
 
     /** Writes the plan of a recorded run to {@code file} atomically (temporary file, then rename). */
     public static void write(RunResult result, Path file) {
-        AtomicFile.writeText(file, format(result));
+        try (OutputSet one = new OutputSet()) {
+            write(result, file, one);
+            one.commit();
+        }
+    }
+
+    /**
+     * Stages the plan of a recorded run in {@code outputs} (in place at its commit).
+     *
+     * @throws InputException when the map's name cannot be recorded ({@link RecordedName})
+     */
+    public static void write(RunResult result, Path file, OutputSet outputs) {
+        RecordedName.require(result.instance().map().name(), file);
+        outputs.writeText(file, format(result));
     }
 
     /**
@@ -99,14 +114,18 @@ public final class PlanFile {
 
     /** Writes the run's groups beside the plan, or removes a stale groups file when there are none. */
     public static void writeGroups(RunResult result, Path plan) {
+        try (OutputSet one = new OutputSet()) {
+            writeGroups(result, plan, one);
+            one.commit();
+        }
+    }
+
+    /** As {@link #writeGroups(RunResult, Path)}, staged in {@code outputs}: the write or the removal happens at its commit. */
+    public static void writeGroups(RunResult result, Path plan, OutputSet outputs) {
         Path file = groupsFile(plan);
         GridMap map = result.instance().map();
         if (result.allocation().groups().isEmpty()) {
-            try {
-                Files.deleteIfExists(file);
-            } catch (IOException e) {
-                throw new InputException(file + ": cannot remove (" + e.getMessage() + ")");
-            }
+            outputs.remove(file);
             return;
         }
         StringBuilder sb = new StringBuilder();
@@ -114,7 +133,7 @@ public final class PlanFile {
             sb.append("group=");
             pairs(sb, map, g, false);
         }
-        AtomicFile.writeText(file, sb.toString());
+        outputs.writeText(file, sb.toString());
     }
 
     /**
@@ -183,18 +202,20 @@ public final class PlanFile {
         int attackers = intValue(name, lines, 2, "attackers");
         int defenders = intValue(name, lines, 3, "defenders");
         int steps = intValue(name, lines, 4, "steps");
-        if (attackers + defenders != agents) {
-            throw InputException.at(name, 2, 0, "agents=" + agents + " but attackers + defenders = " + (attackers + defenders));
+        if ((long) attackers + defenders != agents) {
+            throw InputException.at(name, 2, 0, "agents=" + agents + " but attackers + defenders = " + ((long) attackers + defenders));
         }
         int[] starts = cells(name, 6, value(name, lines, 5, "starts"), "starts=".length(), agents, map, false);
         int[] goals = cells(name, 7, value(name, lines, 6, "goals"), "goals=".length(), agents, map, false);
         if (lines.size() < 8 || !lines.get(7).trim().equals("solution=")) {
             throw InputException.at(name, 8, 0, "expected 'solution='");
         }
-        int frames = 2 * steps + 1;
+        long frames = 2L * steps + 1;
         int present = lines.size() - 8;
-        Trajectory tr = new Trajectory(attackers, agents, frames);
-        // Numbering first, so that a missing or repeated line is named where it happens, not at the end.
+        // The claimed sizes are checked against the lines present before the frames are allocated, so a
+        // small file claiming steps=1000000000 costs no memory; numbering still comes first, so that a
+        // missing or repeated line is named where it happens, not at the end.
+        Trajectory tr = present == frames ? new Trajectory(attackers, agents, (int) frames) : null;
         for (int f = 0; f < Math.min(frames, present); f++) {
             int lineNo = 9 + f;
             String line = lines.get(8 + f);
@@ -204,16 +225,19 @@ public final class PlanFile {
             }
             String index = line.substring(0, colon).trim();
             if (!index.equals(Integer.toString(f))) {
-                throw InputException.at(name, lineNo, 1, "configuration numbered '" + index + "', expected " + f + " (lines must be in order)");
+                throw InputException.at(name, lineNo, 1, "configuration numbered " + Echo.quote(index) + ", expected " + f + " (lines must be in order)");
             }
-            tr.add(cells(name, lineNo, line.substring(colon + 1), colon + 1, agents, map, true));
+            int[] cells = cells(name, lineNo, line.substring(colon + 1), colon + 1, agents, map, true);
+            if (tr != null) {
+                tr.add(cells);
+            }
         }
         if (present < frames) {
             throw InputException.at(name, lines.size() + 1, 0, "plan ends after " + present
                     + " configuration lines, steps=" + steps + " needs " + frames);
         }
         if (present > frames) {
-            throw InputException.at(name, 8 + frames + 1, 0, "more configuration lines than steps=" + steps + " allows (" + frames + ")");
+            throw InputException.at(name, (int) (8 + frames + 1), 0, "more configuration lines than steps=" + steps + " allows (" + frames + ")");
         }
         return new Plan(mapFile, attackers, defenders, steps, starts, goals, tr);
     }
@@ -224,7 +248,7 @@ public final class PlanFile {
         }
         String line = lines.get(index);
         if (!line.startsWith(key + "=")) {
-            throw InputException.at(name, index + 1, 1, "expected '" + key + "=...', found '" + abbreviate(line) + "'");
+            throw InputException.at(name, index + 1, 1, "expected '" + key + "=...', found " + Echo.quote(line));
         }
         return line.substring(key.length() + 1).trim();
     }
@@ -238,7 +262,7 @@ public final class PlanFile {
             }
             return n;
         } catch (NumberFormatException e) {
-            throw InputException.at(name, index + 1, key.length() + 2, key + " '" + v + "' is not a number");
+            throw InputException.at(name, index + 1, key.length() + 2, key + " " + Echo.quote(v) + " is not a number");
         }
     }
 
@@ -247,7 +271,8 @@ public final class PlanFile {
      * {@code column0} is where {@code text} starts in its line, so that messages name the line's column.
      */
     private static int[] cells(String name, int lineNo, String text, int column0, int count, GridMap map, boolean trailingComma) {
-        int[] out = new int[count];
+        // a pair takes at least "(x,y)" and a separator: a short line cannot hold a huge claimed count
+        int[] out = new int[Math.min(count, text.length() / 6 + 1)];
         int n = 0;
         int i = 0;
         int len = text.length();
@@ -258,7 +283,7 @@ public final class PlanFile {
                 continue;
             }
             if (c != '(') {
-                throw InputException.at(name, lineNo, column0 + i + 1, "expected '(' of a pair (x,y), found '" + c + "'");
+                throw InputException.at(name, lineNo, column0 + i + 1, "expected '(' of a pair (x,y), found " + Echo.quote(String.valueOf(c)));
             }
             int close = text.indexOf(')', i);
             if (close < 0) {
@@ -266,7 +291,7 @@ public final class PlanFile {
             }
             String[] xy = text.substring(i + 1, close).split(",", -1);
             if (xy.length != 2) {
-                throw InputException.at(name, lineNo, column0 + i + 1, "bad pair '" + text.substring(i, close + 1) + "': expected (x,y)");
+                throw InputException.at(name, lineNo, column0 + i + 1, "bad pair " + Echo.quote(text.substring(i, close + 1)) + ": expected (x,y)");
             }
             int x;
             int y;
@@ -274,13 +299,16 @@ public final class PlanFile {
                 x = Integer.parseInt(xy[0].trim());
                 y = Integer.parseInt(xy[1].trim());
             } catch (NumberFormatException e) {
-                throw InputException.at(name, lineNo, column0 + i + 1, "bad pair '" + text.substring(i, close + 1) + "': not two integers");
+                throw InputException.at(name, lineNo, column0 + i + 1, "bad pair " + Echo.quote(text.substring(i, close + 1)) + ": not two integers");
             }
             if (!map.inside(x, y)) {
                 throw InputException.at(name, lineNo, column0 + i + 1, "pair (" + x + "," + y + ") is off the " + map.width() + " x " + map.height() + " map");
             }
             if (n == count) {
                 throw InputException.at(name, lineNo, column0 + i + 1, "more than " + count + " pairs (agents=" + count + ")");
+            }
+            if (n == out.length) {
+                out = java.util.Arrays.copyOf(out, Math.min(count, 2 * n + 1));
             }
             out[n++] = map.cell(x, y);
             i = close + 1;
@@ -289,9 +317,5 @@ public final class PlanFile {
             throw InputException.at(name, lineNo, 0, n + " pairs, expected " + count + " (agents=" + count + ")");
         }
         return out;
-    }
-
-    private static String abbreviate(String s) {
-        return s.length() > 40 ? s.substring(0, 40) + "..." : s;
     }
 }

@@ -76,7 +76,7 @@ class ExperimentCommandTest {
         Path s = scenario(dir);
         RunCommandTest.Outcome o = RunCommandTest.cli("experiment", s.toString(), "--out", dir.resolve("x").toString(), "--shard", "3/2");
         assertEquals(2, o.code());
-        assertEquals("area-protection experiment: --shard 3/2: expected i/n with 1 <= i <= n, e.g. 2/8", o.err().strip());
+        assertEquals("area-protection experiment: --shard '3/2': expected i/n with 1 <= i <= n, e.g. 2/8", o.err().strip());
         o = RunCommandTest.cli("experiment", s.toString(), "--out", dir.resolve("x").toString(), "--strategy", "nope");
         assertEquals(2, o.code());
         assertTrue(o.err().contains("unknown strategy 'nope'"), o.err());

@@ -116,7 +116,7 @@ class RunCommandTest {
         assertBadInput(cli("run", "--map", rooms.toString(), "--strategy", "nope"), "unknown strategy 'nope'");
         assertBadInput(cli("run", "--map", rooms.toString(), "--frobnicate"), "unknown flag --frobnicate");
         assertBadInput(cli("run", "--map", rooms.toString(), "--param", "nope.x=1"), "unknown parameter nope.x");
-        assertBadInput(cli("run", "--map", rooms.toString(), "--steps", "many"), "--steps many: not an integer");
+        assertBadInput(cli("run", "--map", rooms.toString(), "--steps", "many"), "--steps 'many': not an integer");
         assertBadInput(cli("frobnicate"), "unknown command 'frobnicate'");
     }
 

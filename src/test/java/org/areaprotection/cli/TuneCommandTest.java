@@ -229,7 +229,7 @@ class TuneCommandTest {
         cases.put(List.of("--grid", "bottleneck.radius=4,x"), "parameter bottleneck.radius=x: not an integer");
         cases.put(List.of("--grid", "bottleneck.radius=4,500"), "parameter bottleneck.radius=500: must be in 1..100");
         cases.put(List.of("--train", "1..5", "--test", "4..8"), "--train and --test overlap in seeds 4, 5");
-        cases.put(List.of("--train", ""), "--train : expected seeds such as 1..5 or 1,3,5");
+        cases.put(List.of("--train", ""), "--train needs a value, got an empty one");
         cases.put(List.of("--test", "6..3"), "--test 6..3: range 6..3 is empty");
         cases.put(List.of("--strategy", "nope"), "unknown strategy 'nope'");
         cases.put(List.of("--strategy", "greedy"), "no default grid for strategy greedy");

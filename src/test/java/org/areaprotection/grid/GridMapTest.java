@@ -115,9 +115,9 @@ class GridMapTest {
         assertTrue(r.fits(map));
         assertArrayEquals(new int[] {1, 2, 6}, r.freeCells(map));
         assertFalse(Rect.parse("0,0,4,1", "--area").fits(map));
-        assertEquals("--area 1,2,3: expected x0,y0,x1,y1 (inclusive corners)",
+        assertEquals("--area '1,2,3': expected x0,y0,x1,y1 (inclusive corners)",
                 assertThrows(InputException.class, () -> Rect.parse("1,2,3", "--area")).getMessage());
-        assertEquals("--area 3,0,1,1: x1,y1 must not be smaller than x0,y0",
+        assertEquals("--area '3,0,1,1': x1,y1 must not be smaller than x0,y0",
                 assertThrows(InputException.class, () -> Rect.parse("3,0,1,1", "--area")).getMessage());
     }
 }
