@@ -71,6 +71,9 @@ public final class Main {
             // the message echoes flags and file contents; whatever they hold, it stays one line
             err.println(PROGRAM + " " + c.name() + ": " + Echo.oneLine(e.getMessage()));
             return 2;
+        } catch (java.nio.file.InvalidPathException e) { // a flag's file name the file system refuses (a NUL byte)
+            err.println(PROGRAM + " " + c.name() + ": " + Echo.quote(e.getInput()) + " is not a usable file name (" + e.getReason() + ")");
+            return 2;
         } catch (OutOfMemoryError e) {
             err.println(PROGRAM + " " + c.name() + ": out of memory; give the JVM more with java -Xmx8g -jar ...");
             return 1;
