@@ -28,11 +28,15 @@ final class PathEstimator {
     private final int[] queue;
     private final int[] queueF;
     private final int[] queueB;
-    private final int[] parentF;
-    private final int[] parentB;
-    private final int[] seenF;
-    private final int[] seenB;
-    private final int[] nbr = new int[4];
+    private final int[] columnF; // column of each queueF entry: no division per cell
+    private final int[] columnB;
+    // Per cell, side by side so that one cache line answers both sides: state[2c] for the start side,
+    // state[2c + 1] for the goal side, each (search id << 2) | the direction it was reached by (0 up,
+    // 1 left, 2 right, 3 down: the parent is the cell one step back), so one int holds "seen" and "parent".
+    private final int[] state;
+    // bit per cell: impassable or in F; the inner loop reads this (cells / 8 bytes) instead of two arrays
+    private final long[] closed;
+    private final int[] back; // cell offset from a cell to its parent, per direction
     private int meetU;
     private int meetV;
     private int searchId;
@@ -46,10 +50,17 @@ final class PathEstimator {
         queue = new int[cells];
         queueF = new int[cells];
         queueB = new int[cells];
-        parentF = new int[cells];
-        parentB = new int[cells];
-        seenF = new int[cells];
-        seenB = new int[cells];
+        columnF = new int[cells];
+        columnB = new int[cells];
+        state = new int[2 * cells];
+        closed = new long[(cells + 63) >>> 6];
+        for (int c = 0; c < cells; c++) {
+            if (!map.isPassable(c)) {
+                closed[c >>> 6] |= 1L << c;
+            }
+        }
+        int w = map.width();
+        back = new int[] {w, 1, -1, -w};
     }
 
     boolean isForbidden(int cell) {
@@ -60,6 +71,11 @@ final class PathEstimator {
     void setForbidden(int[] cells, boolean on) {
         for (int c : cells) {
             forbidden[c] = on;
+            if (on || !map.isPassable(c)) {
+                closed[c >>> 6] |= 1L << c;
+            } else {
+                closed[c >>> 6] &= ~(1L << c);
+            }
         }
         version++;
     }
@@ -91,32 +107,37 @@ final class PathEstimator {
         }
         // meetU was reached from the start side, meetV from the goal side, and they are adjacent
         int len = 1;
-        for (int c = meetU; c != start; c = parentF[c]) {
+        for (int c = meetU; c != start; c = parent(c, 0)) {
             len++;
         }
-        for (int c = meetV; c != goal; c = parentB[c]) {
+        for (int c = meetV; c != goal; c = parent(c, 1)) {
             len++;
         }
         int[] out = new int[len + 1];
         int i = 0;
-        for (int c = meetU; c != start; c = parentF[c]) {
+        for (int c = meetU; c != start; c = parent(c, 0)) {
             i++;
         }
         int j = i;
-        for (int c = meetU; ; c = parentF[c]) {
+        for (int c = meetU; ; c = parent(c, 0)) {
             out[j--] = c;
             if (c == start) {
                 break;
             }
         }
         j = i + 1;
-        for (int c = meetV; ; c = parentB[c]) {
+        for (int c = meetV; ; c = parent(c, 1)) {
             out[j++] = c;
             if (c == goal) {
                 break;
             }
         }
         return out;
+    }
+
+    /** The cell that reached {@code c} in the current search, on side 0 (start) or 1 (goal). */
+    private int parent(int c, int side) {
+        return c + back[state[2 * c + side] & 3];
     }
 
     /**
@@ -126,63 +147,80 @@ final class PathEstimator {
      * and the new edge gives exactly a + b + 1. Sets meetU (start side) and meetV (goal side).
      */
     private boolean search(int start, int goal) {
-        int id = nextId();
+        int id = nextId() << 2;
         int fHead = 0;
         int fTail = 0;
         int bHead = 0;
         int bTail = 0;
-        seenF[start] = id;
+        int w = map.width();
+        int cells = map.cells();
+        state[2 * start] = id;
+        columnF[fTail] = start % w;
         queueF[fTail++] = start;
-        seenB[goal] = id;
+        state[2 * goal + 1] = id;
+        columnB[bTail] = goal % w;
         queueB[bTail++] = goal;
         while (fHead < fTail && bHead < bTail) {
             boolean forward = fTail - fHead <= bTail - bHead;
+            // the same loop for either side: own = 0 (start side) or 1, other = 1 - own
+            int own = forward ? 0 : 1;
+            int[] q = forward ? queueF : queueB;
+            int[] col = forward ? columnF : columnB;
+            int head = forward ? fHead : bHead;
+            int tail = forward ? fTail : bTail;
+            int end = tail;
+            for (; head < end; head++) {
+                int c = q[head];
+                int x = col[head];
+                // neighbours in the fixed order up, left, right, down, as GridMap.neighbours gives them
+                for (int dir = 0; dir < 4; dir++) {
+                    int v;
+                    int vx = x;
+                    if (dir == 0) {
+                        if (c < w) {
+                            continue;
+                        }
+                        v = c - w;
+                    } else if (dir == 1) {
+                        if (x == 0) {
+                            continue;
+                        }
+                        v = c - 1;
+                        vx = x - 1;
+                    } else if (dir == 2) {
+                        if (x == w - 1) {
+                            continue;
+                        }
+                        v = c + 1;
+                        vx = x + 1;
+                    } else {
+                        if (c + w >= cells) {
+                            continue;
+                        }
+                        v = c + w;
+                    }
+                    if ((closed[v >>> 6] & (1L << v)) != 0) {
+                        continue; // blocked or forbidden
+                    }
+                    if ((state[2 * v + 1 - own] & ~3) == id) {
+                        meetU = forward ? c : v;
+                        meetV = forward ? v : c;
+                        visited += (forward ? tail : fTail) + (forward ? bTail : tail);
+                        return true;
+                    }
+                    if ((state[2 * v + own] & ~3) != id) {
+                        state[2 * v + own] = id | dir;
+                        col[tail] = vx;
+                        q[tail++] = v;
+                    }
+                }
+            }
             if (forward) {
-                int end = fTail;
-                for (; fHead < end; fHead++) {
-                    int c = queueF[fHead];
-                    int k = map.neighbours(c, nbr);
-                    for (int i = 0; i < k; i++) {
-                        int v = nbr[i];
-                        if (forbidden[v]) {
-                            continue;
-                        }
-                        if (seenB[v] == id) {
-                            meetU = c;
-                            meetV = v;
-                            visited += fTail + bTail;
-                            return true;
-                        }
-                        if (seenF[v] != id) {
-                            seenF[v] = id;
-                            parentF[v] = c;
-                            queueF[fTail++] = v;
-                        }
-                    }
-                }
+                fHead = head;
+                fTail = tail;
             } else {
-                int end = bTail;
-                for (; bHead < end; bHead++) {
-                    int c = queueB[bHead];
-                    int k = map.neighbours(c, nbr);
-                    for (int i = 0; i < k; i++) {
-                        int v = nbr[i];
-                        if (forbidden[v]) {
-                            continue;
-                        }
-                        if (seenF[v] == id) {
-                            meetU = v;
-                            meetV = c;
-                            visited += fTail + bTail;
-                            return true;
-                        }
-                        if (seenB[v] != id) {
-                            seenB[v] = id;
-                            parentB[v] = c;
-                            queueB[bTail++] = v;
-                        }
-                    }
-                }
+                bHead = head;
+                bTail = tail;
             }
         }
         visited += fTail + bTail;
@@ -232,10 +270,10 @@ final class PathEstimator {
         return tail;
     }
 
+    /** The next search id, below 2^29 so that it fits beside a direction; the states are cleared on wrap. */
     private int nextId() {
-        if (++searchId == Integer.MAX_VALUE) {
-            Arrays.fill(seenF, 0);
-            Arrays.fill(seenB, 0);
+        if (++searchId == 1 << 29) {
+            Arrays.fill(state, 0);
             searchId = 1;
         }
         return searchId;
