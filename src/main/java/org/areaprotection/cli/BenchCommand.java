@@ -4,11 +4,14 @@ import java.io.PrintStream;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
+import org.areaprotection.Echo;
 import org.areaprotection.InputException;
 import org.areaprotection.bench.Benchmark;
+import org.areaprotection.bench.ScaleBench;
 import org.areaprotection.grid.GridMap;
 import org.areaprotection.grid.Rect;
 import org.areaprotection.sim.Placement;
+import org.areaprotection.strategy.Strategies;
 
 /** {@code bench}: the speed figures (floor, run, mover, memory) as a Markdown report. */
 final class BenchCommand implements Command {
@@ -25,7 +28,7 @@ final class BenchCommand implements Command {
     @Override
     public String help() {
         return """
-                usage: bench [--quick] [--only run|mover] [--map FILE]
+                usage: bench [--quick] [--only run|mover|scale] [--map FILE] [--strategy A,B]
 
                 Prints Markdown: the floor (one BFS distance field times the distinct goals of a run), one
                 paper-size run per placement and strategy on the whole 512 x 512 dark forest split into
@@ -38,15 +41,32 @@ final class BenchCommand implements Command {
                                (under a minute)
                   --only PART  only the floor and run figures (run) or only the mover figures (mover)
                   --map FILE   the map (default maps/movingai/darkforest.map)
+                  --strategy A,B  with --only scale: these strategies (default all)
+
+                The scale part (--only scale, not in the default set: it takes minutes) plays one run per
+                strategy on an empty 2000 x 2000 map with 2,000 attackers and 2,000 defenders and 50 steps
+                and reports allocation time and peak heap; run it as java -Xmx1g -jar ... to check that
+                every strategy fits in 1 GB.
                 """;
     }
 
     @Override
     public int run(List<String> argList, PrintStream out, PrintStream err) {
-        Args args = new Args("bench").flag("--quick").option("--only").option("--map").parse(argList);
+        Args args = new Args("bench").flag("--quick").option("--only").option("--map").option("--strategy").parse(argList);
         String only = args.get("--only", "all");
-        if (!List.of("all", "run", "mover").contains(only)) {
-            throw new InputException("--only: expected run or mover, got " + only);
+        if (!List.of("all", "run", "mover", "scale").contains(only)) {
+            throw new InputException("--only: expected run, mover or scale, got " + Echo.quote(only));
+        }
+        if (args.has("--strategy") && !only.equals("scale")) {
+            throw new InputException("--strategy needs --only scale");
+        }
+        if (only.equals("scale")) {
+            List<String> names = args.has("--strategy") ? ExperimentCommand.strategyList(args.get("--strategy", "")) : Strategies.names();
+            for (String s : names) {
+                Strategies.create(s, org.areaprotection.Params.empty()); // an unknown name fails before any run
+            }
+            ScaleBench.run(names, out);
+            return 0;
         }
         Path mapFile = Path.of(args.get("--map", "maps/movingai/darkforest.map"));
         if (!Files.exists(mapFile) && !args.has("--map")) {

@@ -1,0 +1,71 @@
+package org.areaprotection.bench;
+
+import java.io.PrintStream;
+import java.lang.management.ManagementFactory;
+import java.lang.management.MemoryPoolMXBean;
+import java.lang.management.MemoryType;
+import java.lang.management.ThreadMXBean;
+import java.util.Arrays;
+import java.util.List;
+import java.util.Locale;
+import java.util.Objects;
+import org.areaprotection.Params;
+import org.areaprotection.grid.GridMap;
+import org.areaprotection.grid.Rect;
+import org.areaprotection.sim.Instance;
+import org.areaprotection.sim.InstanceGenerator;
+import org.areaprotection.sim.Placement;
+import org.areaprotection.sim.RunResult;
+import org.areaprotection.sim.Simulation;
+import org.areaprotection.strategy.Strategies;
+
+/**
+ * The scale figure of issue 19: one run per strategy on an empty {@value #SIDE} x {@value #SIDE} map with
+ * {@value #AGENTS} attackers and {@value #AGENTS} defenders drawn over the whole map (seed 1) and
+ * {@value #STEPS} steps. Prints, per strategy, the wall time of the allocation and of the simulation,
+ * the CPU time of the whole run (the steadier figure on a shared machine: the run is single-threaded)
+ * and its peak heap; run it under {@code java -Xmx1g} to check that every strategy fits in 1 GB. One
+ * round each: a run takes seconds to minutes.
+ */
+public final class ScaleBench {
+    static final int SIDE = 2000;
+    static final int AGENTS = 2000;
+    static final int STEPS = 50;
+
+    private ScaleBench() {
+    }
+
+    /** The empty square map of the figure. */
+    public static GridMap emptyMap(int side) {
+        boolean[] open = new boolean[side * side];
+        Arrays.fill(open, true);
+        return new GridMap("empty-" + side + ".map", side, side, open);
+    }
+
+    /** Runs the figure for {@code strategies} (registered names) and prints a Markdown table to {@code out}. */
+    public static void run(List<String> strategies, PrintStream out) {
+        Objects.requireNonNull(strategies, "strategies");
+        GridMap map = emptyMap(SIDE);
+        Rect whole = new Rect(0, 0, SIDE - 1, SIDE - 1);
+        Instance inst = InstanceGenerator.generate(map, new Placement(whole, whole, whole), AGENTS, AGENTS, STEPS, 1);
+        out.printf(Locale.ROOT, "## scale (%d x %d empty map, %d + %d agents over the whole map, %d steps, seed 1; max heap %d MB)%n%n",
+                SIDE, SIDE, AGENTS, AGENTS, STEPS, Runtime.getRuntime().maxMemory() >> 20);
+        out.println("| strategy | allocation | simulation | CPU of the run | peak heap | result |");
+        out.println("|---|---:|---:|---:|---:|---|");
+        ThreadMXBean threads = ManagementFactory.getThreadMXBean();
+        for (String s : strategies) {
+            System.gc();
+            List<MemoryPoolMXBean> heap = ManagementFactory.getMemoryPoolMXBeans().stream()
+                    .filter(p -> p.getType() == MemoryType.HEAP).toList();
+            heap.forEach(MemoryPoolMXBean::resetPeakUsage);
+            long cpu0 = threads.getCurrentThreadCpuTime();
+            RunResult r = new Simulation(inst, Strategies.create(s, Params.empty()), 1).run(); // on this thread
+            double cpu = (threads.getCurrentThreadCpuTime() - cpu0) / 1e9;
+            long peak = heap.stream().mapToLong(p -> p.getPeakUsage().getUsed()).sum();
+            out.printf(Locale.ROOT, "| %s | %.1f s | %.1f s | %.1f s | %d MB | %s |%n", s, r.allocationNanos() / 1e9,
+                    r.simulationNanos() / 1e9, cpu, peak >> 20, r.summaryLine());
+            out.flush();
+        }
+        out.println();
+    }
+}
