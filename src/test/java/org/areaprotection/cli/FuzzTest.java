@@ -47,6 +47,25 @@ class FuzzTest {
             """;
     private static final String PROTOTYPE = ".....\n.@...\n..G..\nAgents: \n3\n0,0,4,2,0\n1,2,3\n2,1,0,0,1\n";
 
+    private static List<String> workingDirBefore;
+
+    @org.junit.jupiter.api.BeforeAll
+    static void rememberWorkingDir() throws IOException {
+        workingDirBefore = listing(Path.of(""));
+    }
+
+    /** No mutation may make a run write into the working directory (the checkout). */
+    @org.junit.jupiter.api.AfterAll
+    static void nothingWrittenIntoTheWorkingDir() throws IOException {
+        assertEquals(workingDirBefore, listing(Path.of("")));
+    }
+
+    private static List<String> listing(Path dir) throws IOException {
+        try (var s = Files.list(dir.toAbsolutePath())) {
+            return s.map(p -> p.getFileName().toString()).sorted().toList();
+        }
+    }
+
     /** A random mutation of {@code text}; the kinds of damage a hostile or careless user brings. */
     static String mutate(String text, SplittableRandom rng) {
         String[] numbers = {"2147483647", "2147483648", "-1", "-2147483648", "99999999999999999999", "NaN", "0", "1e9", "-0", "+5"};
@@ -233,6 +252,34 @@ class FuzzTest {
         }
     }
 
+    private static final List<String> OUTPUTS = List.of("--plan-out", "--gif", "--png", "--save-instance");
+
+    /**
+     * A mutated output name may have become relative, or an output flag may have taken another value:
+     * every value of an output flag is put back under {@code out}, so that a run that succeeds writes
+     * nothing into the working directory (the checkout). The name itself stays mutated.
+     */
+    private static void keepOutputsInside(List<String> args, Path out) {
+        for (int i = 0; i < args.size(); i++) {
+            String a = args.get(i);
+            int eq = a.indexOf('=');
+            String flag = eq > 0 ? a.substring(0, eq) : a;
+            if (!OUTPUTS.contains(flag)) {
+                continue;
+            }
+            if (eq > 0) {
+                args.set(i, flag + "=" + inside(a.substring(eq + 1), out));
+            } else if (i + 1 < args.size()) {
+                args.set(i + 1, inside(args.get(i + 1), out));
+            }
+        }
+    }
+
+    private static String inside(String value, Path out) {
+        String name = value.replace('/', '_').replace('\\', '_');
+        return out + "/" + (name.isEmpty() || name.equals(".") || name.equals("..") ? "x" : name);
+    }
+
     @Test
     void commandLineFlags(@TempDir Path dir) throws IOException {
         Path map = Files.writeString(dir.resolve("rooms.map"), MAP);
@@ -251,6 +298,7 @@ class FuzzTest {
                 case 2 -> args.set(k, mutate(args.get(k), rng));
                 default -> args.set(k, args.get(k) + "=" + mutate(args.get(Math.min(k + 1, args.size() - 1)), rng));
             }
+            keepOutputsInside(args, out);
             List<String> before = HardeningTest.files(out);
             check(RunCommandTest.cli(args.toArray(new String[0])), out, before, "flags round " + i + " " + escape(String.join(" ", args)));
             clear(out);
