@@ -14,7 +14,7 @@ import org.junit.jupiter.api.io.TempDir;
 class ExperimentCommandTest {
     private static final String MAP = "type octile\nheight 5\nwidth 11\nmap\n"
             + "@@@@@@@@@@@\n@.........@\n@....@....@\n@....@....@\n@@@@@@@@@@@\n";
-    private static final String SCENARIO = """
+    static final String SCENARIO = """
             name = tiny
             attackers = 4
             steps = 20

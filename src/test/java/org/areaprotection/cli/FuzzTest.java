@@ -31,20 +31,7 @@ class FuzzTest {
     private static final String MAP = HardeningTest.ROOMS;
     private static final String SCEN = "version 1\n0\trooms.map\t11\t5\t1\t1\t7\t2\t6\n0\trooms.map\t11\t5\t2\t1\t8\t3\t6\n"
             + "0\trooms.map\t11\t5\t3\t3\t6\t1\t6\n";
-    private static final String SCENARIO = """
-            name = tiny
-            attackers = 2
-            steps = 3
-            seeds = 1..2
-            ratios = 1:2 1:1
-            strategies = random greedy
-            placements = overlap
-            maps = rooms
-            map.rooms.file = rooms.map
-            map.rooms.overlap.attackers = 1,1,4,3
-            map.rooms.overlap.defenders = 1,1,4,3
-            map.rooms.overlap.targets = 6,1,9,3
-            """;
+    private static final String SCENARIO = ExperimentCommandTest.SCENARIO;
     private static final String PROTOTYPE = ".....\n.@...\n..G..\nAgents: \n3\n0,0,4,2,0\n1,2,3\n2,1,0,0,1\n";
 
     private static List<String> workingDirBefore;

@@ -20,8 +20,7 @@ import org.junit.jupiter.api.io.TempDir;
  * trace, and no file left behind, not even one of the outputs that could have been written.
  */
 class HardeningTest {
-    static final String ROOMS = "type octile\nheight 5\nwidth 11\nmap\n"
-            + "@@@@@@@@@@@\n@.........@\n@....@....@\n@....@....@\n@@@@@@@@@@@\n";
+    static final String ROOMS = RunCommandTest.ROOMS;
 
     /** Exit 2, one line containing {@code fragment}, no trace. */
     static String refused(Outcome o, String fragment) {

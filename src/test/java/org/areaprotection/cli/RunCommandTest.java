@@ -37,7 +37,7 @@ class RunCommandTest {
         return p;
     }
 
-    private static final String ROOMS = "type octile\nheight 5\nwidth 11\nmap\n"
+    static final String ROOMS = "type octile\nheight 5\nwidth 11\nmap\n"
             + "@@@@@@@@@@@\n@.........@\n@....@....@\n@....@....@\n@@@@@@@@@@@\n";
 
     @Test
