@@ -17,11 +17,13 @@ public final class Echo {
      * O(min(length, MAX)).
      */
     public static String quote(String text) {
-        if (text == null) {
-            return "(none)";
-        }
+        return text == null ? "(none)" : "'" + shown(text) + "'";
+    }
+
+    /** {@code text} escaped by {@link #escape} and cut to {@value #MAX} characters, without quotes. */
+    public static String shown(String text) {
         boolean cut = text.length() > MAX;
-        return "'" + escape(cut ? text.substring(0, MAX) : text) + (cut ? "...'" : "'");
+        return escape(cut ? text.substring(0, MAX) : text) + (cut ? "..." : "");
     }
 
     /**
