@@ -9,6 +9,7 @@ import java.util.Arrays;
 import java.util.List;
 import java.util.Locale;
 import java.util.Objects;
+import java.util.SplittableRandom;
 import org.areaprotection.Params;
 import org.areaprotection.grid.GridMap;
 import org.areaprotection.grid.Rect;
@@ -17,13 +18,18 @@ import org.areaprotection.sim.InstanceGenerator;
 import org.areaprotection.sim.Placement;
 import org.areaprotection.sim.RunResult;
 import org.areaprotection.sim.Simulation;
+import org.areaprotection.strategy.Allocation;
+import org.areaprotection.strategy.DefenderView;
+import org.areaprotection.strategy.Observation;
 import org.areaprotection.strategy.Strategies;
+import org.areaprotection.strategy.Strategy;
 
 /**
  * The scale figure of issue 19: one run per strategy on an empty {@value #SIDE} x {@value #SIDE} map with
  * {@value #AGENTS} attackers and {@value #AGENTS} defenders drawn over the whole map (seed 1) and
- * {@value #STEPS} steps. Prints, per strategy, the wall time of the allocation and of the simulation,
- * the CPU time of the whole run (the steadier figure on a shared machine: the run is single-threaded)
+ * {@value #STEPS} steps. Prints, per strategy, the wall and CPU time of the allocation, the wall time of
+ * the simulation, the CPU time of the whole run (CPU times are the steadier figures on a shared machine:
+ * the run is single-threaded)
  * and its peak heap; run it under {@code java -Xmx1g} to check that every strategy fits in 1 GB. One
  * round each: a run takes seconds to minutes.
  */
@@ -33,6 +39,43 @@ public final class ScaleBench {
     static final int STEPS = 50;
 
     private ScaleBench() {
+    }
+
+    /** A strategy that measures the CPU time of its first allocation; everything else passes through. */
+    private static final class CpuTimed implements Strategy {
+        private final Strategy inner;
+        private final ThreadMXBean threads;
+        long allocationCpu = -1;
+
+        CpuTimed(Strategy inner, ThreadMXBean threads) {
+            this.inner = inner;
+            this.threads = threads;
+        }
+
+        @Override
+        public String name() {
+            return inner.name();
+        }
+
+        @Override
+        public Allocation allocate(DefenderView view, SplittableRandom rng) {
+            long t0 = threads.getCurrentThreadCpuTime();
+            Allocation a = inner.allocate(view, rng);
+            if (allocationCpu < 0) {
+                allocationCpu = threads.getCurrentThreadCpuTime() - t0;
+            }
+            return a;
+        }
+
+        @Override
+        public int[] reallocate(Observation now) {
+            return inner.reallocate(now);
+        }
+
+        @Override
+        public boolean reallocates() {
+            return inner.reallocates();
+        }
     }
 
     /** The empty square map of the figure. */
@@ -50,8 +93,8 @@ public final class ScaleBench {
         Instance inst = InstanceGenerator.generate(map, new Placement(whole, whole, whole), AGENTS, AGENTS, STEPS, 1);
         out.printf(Locale.ROOT, "## scale (%d x %d empty map, %d + %d agents over the whole map, %d steps, seed 1; max heap %d MB)%n%n",
                 SIDE, SIDE, AGENTS, AGENTS, STEPS, Runtime.getRuntime().maxMemory() >> 20);
-        out.println("| strategy | allocation | simulation | CPU of the run | peak heap | result |");
-        out.println("|---|---:|---:|---:|---:|---|");
+        out.println("| strategy | allocation | allocation CPU | simulation | CPU of the run | peak heap | result |");
+        out.println("|---|---:|---:|---:|---:|---:|---|");
         ThreadMXBean threads = ManagementFactory.getThreadMXBean();
         for (String s : strategies) {
             System.gc();
@@ -59,11 +102,12 @@ public final class ScaleBench {
                     .filter(p -> p.getType() == MemoryType.HEAP).toList();
             heap.forEach(MemoryPoolMXBean::resetPeakUsage);
             long cpu0 = threads.getCurrentThreadCpuTime();
-            RunResult r = new Simulation(inst, Strategies.create(s, Params.empty()), 1).run(); // on this thread
+            CpuTimed timed = new CpuTimed(Strategies.create(s, Params.empty()), threads);
+            RunResult r = new Simulation(inst, timed, 1).run(); // on this thread
             double cpu = (threads.getCurrentThreadCpuTime() - cpu0) / 1e9;
             long peak = heap.stream().mapToLong(p -> p.getPeakUsage().getUsed()).sum();
-            out.printf(Locale.ROOT, "| %s | %.1f s | %.1f s | %.1f s | %d MB | %s |%n", s, r.allocationNanos() / 1e9,
-                    r.simulationNanos() / 1e9, cpu, peak >> 20, r.summaryLine());
+            out.printf(Locale.ROOT, "| %s | %.1f s | %.1f s | %.1f s | %.1f s | %d MB | %s |%n", s, r.allocationNanos() / 1e9,
+                    timed.allocationCpu / 1e9, r.simulationNanos() / 1e9, cpu, peak >> 20, r.summaryLine());
             out.flush();
         }
         out.println();
