@@ -167,4 +167,11 @@ class HardeningTest {
         err = refused(RunCommandTest.cli("run", "--map", binary.toString()), "bin.map");
         assertFalse(err.chars().anyMatch(c -> c < 0x20 && c != '\n'), err);
     }
+
+    @Test
+    void theScaleBenchRefusesBadStrategiesBeforeAnyRun() {
+        refused(RunCommandTest.cli("bench", "--only", "scale", "--strategy", "greedy,nope"), "unknown strategy 'nope'");
+        refused(RunCommandTest.cli("bench", "--only", "scale", "--strategy", "greedy,greedy"), "listed twice");
+        refused(RunCommandTest.cli("bench", "--strategy", "greedy"), "--strategy needs --only scale");
+    }
 }
