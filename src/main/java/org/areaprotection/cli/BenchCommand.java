@@ -8,6 +8,7 @@ import org.areaprotection.Echo;
 import org.areaprotection.InputException;
 import org.areaprotection.bench.Benchmark;
 import org.areaprotection.bench.ScaleBench;
+import org.areaprotection.bench.StrategyBenchmark;
 import org.areaprotection.grid.GridMap;
 import org.areaprotection.grid.Rect;
 import org.areaprotection.sim.Placement;
@@ -28,7 +29,10 @@ final class BenchCommand implements Command {
     @Override
     public String help() {
         return """
-                usage: bench [--quick] [--only run|mover|scale] [--map FILE] [--strategy A,B]
+                usage: bench [--quick] [--only run|mover] [--map FILE]
+                       bench --only allocation [--strategy NAME] [--param KEY=VALUE] [--seeds K] [--map FILE]
+                       bench --only two-rooms
+                       java -Xmx1g -jar ... bench --only scale [--strategy A,B]
 
                 Prints Markdown: the floor (one BFS distance field times the distinct goals of a run), one
                 paper-size run per placement and strategy on the whole 512 x 512 dark forest split into
@@ -39,26 +43,37 @@ final class BenchCommand implements Command {
 
                   --quick      fewer rounds; leaves out the lazy-exact tiles and the one crowd of 20,000
                                (under a minute)
-                  --only PART  only the floor and run figures (run) or only the mover figures (mover)
+                  --only PART  only the floor and run figures (run) or only the mover figures (mover);
+                               or one of the parts that bench without --only leaves out:
+                               allocation: one strategy's allocation time, cold and warm, for 100
+                               attackers and 100, 50, 10 defenders in three placements on a 512 x 512 map
+                               two-rooms: arrivals of greedy, min-cut and multi-stage on two rooms with a
+                               two-cell door, 10 seeds (about 10 s)
+                               scale: one run per strategy (--strategy A,B: these) on an empty 2000 x 2000
+                               map with 2,000 attackers, 2,000 defenders and 50 steps: allocation time, CPU
+                               time and peak heap; run it under java -Xmx1g to check that each fits in 1 GB
+                               (minutes)
                   --map FILE   the map (default maps/movingai/darkforest.map)
-                  --strategy A,B  with --only scale: these strategies (default all)
-
-                The scale part (--only scale, not in the default set: it takes minutes) plays one run per
-                strategy on an empty 2000 x 2000 map with 2,000 attackers and 2,000 defenders and 50 steps
-                and reports allocation time and peak heap; run it as java -Xmx1g -jar ... to check that
-                every strategy fits in 1 GB.
+                  --strategy NAME, --param KEY=VALUE, --seeds K
+                               for allocation: the strategy (default min-cut), its parameters
+                               (repeatable), seeds 1..K per row (default 5)
                 """;
     }
 
     @Override
     public int run(List<String> argList, PrintStream out, PrintStream err) {
-        Args args = new Args("bench").flag("--quick").option("--only").option("--map").option("--strategy").parse(argList);
+        Args args = new Args("bench").flag("--quick").option("--only").option("--map")
+                .option("--strategy").option("--param").option("--seeds").parse(argList);
         String only = args.get("--only", "all");
-        if (!List.of("all", "run", "mover", "scale").contains(only)) {
-            throw new InputException("--only: expected run, mover or scale, got " + Echo.quote(only));
+        if (!List.of("all", "run", "mover", "allocation", "two-rooms", "scale").contains(only)) {
+            throw new InputException("--only: expected run, mover, allocation, two-rooms or scale, got " + Echo.quote(only));
         }
-        if (args.has("--strategy") && !only.equals("scale")) {
-            throw new InputException("--strategy needs --only scale");
+        if (!only.equals("allocation")) {
+            for (String f : List.of("--strategy", "--param", "--seeds")) {
+                if (args.has(f) && !(only.equals("scale") && f.equals("--strategy"))) {
+                    throw new InputException(f + " goes with --only allocation" + (f.equals("--strategy") ? " or --only scale" : ""));
+                }
+            }
         }
         if (only.equals("scale")) {
             List<String> names = args.has("--strategy") ? ExperimentCommand.strategyList(args.get("--strategy", "")) : Strategies.names();
@@ -70,12 +85,21 @@ final class BenchCommand implements Command {
         }
         Path mapFile = Path.of(args.get("--map", "maps/movingai/darkforest.map"));
         if (!Files.exists(mapFile) && !args.has("--map")) {
-            Path shared = Path.of("../shared/maps/movingai/darkforest.map");
-            if (Files.exists(shared)) {
-                mapFile = shared;
-            } else {
-                throw new InputException(mapFile + ": no such file (give --map)");
+            throw new InputException(mapFile + ": no such file (run from the repository's root, or give --map)");
+        }
+        if (only.equals("two-rooms")) {
+            new StrategyBenchmark(out).twoRooms();
+            return 0;
+        }
+        if (only.equals("allocation")) {
+            GridMap probe = GridMap.load(mapFile);
+            if (probe.width() < 512 || probe.height() < 512) {
+                throw new InputException("--map " + mapFile + ": the allocation part needs a map of at least 512 x 512, got "
+                        + probe.width() + " x " + probe.height());
             }
+            new StrategyBenchmark(out).allocation(mapFile, args.get("--strategy", "min-cut"), RunCommand.params(args),
+                    args.getInt("--seeds", 5, 1));
+            return 0;
         }
         GridMap map = GridMap.load(mapFile);
         Placement overlap;

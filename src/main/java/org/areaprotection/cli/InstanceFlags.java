@@ -3,6 +3,7 @@ package org.areaprotection.cli;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.SplittableRandom;
+import org.areaprotection.Echo;
 import org.areaprotection.InputException;
 import org.areaprotection.OutputSet;
 import org.areaprotection.grid.GridMap;
@@ -30,7 +31,10 @@ final class InstanceFlags {
               --defender-scen FILE   with --scen: the defenders' starts from this .scen's first --defenders
                                      lines (the lines after the attackers' when it is the --scen file);
                                      otherwise defenders are drawn from --defender-area (default: whole map)
-              --save-instance FILE   write the concrete instance played (README "Instance files")
+              --save-instance FILE   write the concrete instance played (README "Instance files"); also
+                                     with --scenario
+              --instance-format F    what --save-instance writes: instance (default, every agent) or scen
+                                     (the attackers as a MovingAI version 1 .scen; a .scen has no defenders)
             """;
 
     private final Instance instance;
@@ -45,7 +49,8 @@ final class InstanceFlags {
 
     /** Declares the flags on {@code args}. */
     static Args declare(Args args) {
-        return args.option("--instance").option("--scen").option("--defender-scen").option("--save-instance");
+        return args.option("--instance").option("--scen").option("--defender-scen").option("--save-instance")
+                .option("--instance-format");
     }
 
     /** Reads the instance named by {@code --instance} or {@code --scen}; {@link #instance()} is null when neither is given. */
@@ -110,11 +115,29 @@ final class InstanceFlags {
 
     /** Stages {@code --save-instance}, if given, in {@code outputs}, recording the map relative to the instance file. */
     void save(Args args, Instance played, OutputSet outputs) {
+        save(args, played, mapFile, outputs);
+    }
+
+    /**
+     * Stages {@code --save-instance}, if given, in {@code outputs}, in the {@code --instance-format} chosen;
+     * {@code mapFile} is the played map's file (null: record the map by its name). Prints nothing; refuses
+     * a format flag without {@code --save-instance}.
+     */
+    static void save(Args args, Instance played, Path mapFile, OutputSet outputs) {
+        String format = args.get("--instance-format", "instance");
+        if (!format.equals("instance") && !format.equals("scen")) {
+            throw new InputException("--instance-format: expected instance or scen, got " + Echo.quote(format));
+        }
         if (!args.has("--save-instance")) {
+            if (args.has("--instance-format")) {
+                throw new InputException("--instance-format needs --save-instance FILE");
+            }
             return;
         }
         Path file = Path.of(args.get("--save-instance", null));
-        if (mapFile != null) {
+        if (format.equals("scen")) {
+            ScenFile.save(played, mapFile != null ? mapFile : Path.of(played.map().name()), file, outputs);
+        } else if (mapFile != null) {
             InstanceFile.save(played, mapFile, file, outputs);
         } else {
             InstanceFile.save(played, file, outputs);

@@ -57,10 +57,11 @@ final class RunCommand implements Command {
                   --strategy NAME        %s (default %s)
                   --param KEY=VALUE      a parameter, repeatable (listed below); an unknown key or a bad
                                          value, even for a parameter the strategy does not read, is an error
-                  --plan-out FILE        write the whole run as a plan file (SPEC section 8), and the
+                  --plan-out FILE        write the whole run as a plan file (docs/model.md §7), and the
                                          strategy's bottlenecks or cut cells as FILE.groups
                   --verbose              also print timings: allocation and the simulation itself
                   --explain              print how the strategy chose the defenders' goals
+                A run that takes more than 3 s reports its step on stderr every 5 s.
 
                 or one cell of a scenario file (README, "Maps and scenarios") instead of --map, the counts,
                 the areas and --steps; --seed defaults to the scenario's first seed, and its param lines
@@ -92,21 +93,22 @@ final class RunCommand implements Command {
             throw new InputException("unexpected argument '" + args.positional().get(0) + "' (see: run --help)");
         }
         ScenarioFlags.checkCombination(args, List.of("--map", "--attackers", "--defenders", "--attacker-area",
-                "--defender-area", "--target-area", "--steps", "--instance", "--scen", "--defender-scen", "--save-instance"));
+                "--defender-area", "--target-area", "--steps", "--instance", "--scen", "--defender-scen"));
         Params params = params(args);
         String strategyName = args.get("--strategy", Strategies.defaultName());
         Strategies.create(strategyName, params); // an unknown strategy or parameter fails before any work
         // every file goes through one set: nothing appears unless the whole command succeeds
         try (OutputSet outputs = new OutputSet()) {
-            return play(args, params, strategyName, outputs, out);
+            return play(args, params, strategyName, outputs, out, err);
         }
     }
 
-    private static int play(Args args, Params params, String strategyName, OutputSet outputs, PrintStream out) {
+    private static int play(Args args, Params params, String strategyName, OutputSet outputs, PrintStream out, PrintStream err) {
         GridMap map;
         long seed;
         Instance instance;
         InstanceFlags files = null;
+        Path scenarioMap = null; // the scenario cell's map file, for --save-instance
         if (args.has(ScenarioFlags.SCENARIO)) {
             Scenario scenario = ScenarioFlags.scenario(args);
             Cell cell = ScenarioFlags.cell(args, scenario);
@@ -115,6 +117,8 @@ final class RunCommand implements Command {
             params = ScenarioFlags.params(scenario, params);
             out.println("cell " + cell);
             instance = cell.instance(seed);
+            Path scenarioDir = Path.of(args.get(ScenarioFlags.SCENARIO, null)).toAbsolutePath().getParent();
+            scenarioMap = scenarioDir.resolve(scenario.mapFile(cell.mapName())).normalize();
         } else {
             seed = args.getLong("--seed", 1);
             files = InstanceFlags.read(args, seed); // --instance, --scen
@@ -141,9 +145,12 @@ final class RunCommand implements Command {
         }
         if (files != null) {
             files.save(args, instance, outputs);
+        } else {
+            InstanceFlags.save(args, instance, scenarioMap, outputs);
         }
         boolean record = planOut != null || watch;
-        RunResult result = new Simulation(instance, strategy, seed).params(params).recording(record).run();
+        RunResult result = new Simulation(instance, strategy, seed).params(params).recording(record)
+                .afterEachStep(StepProgress.of(err, instance.steps())).run();
         if (planOut != null) {
             PlanFile.write(result, planOut, outputs);
             PlanFile.writeGroups(result, planOut, outputs); // bottlenecks and cuts, for replay's pictures

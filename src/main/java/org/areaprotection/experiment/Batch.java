@@ -15,6 +15,7 @@ import java.util.Set;
 import org.areaprotection.AtomicFile;
 import org.areaprotection.Digest;
 import org.areaprotection.InputException;
+import org.areaprotection.Version;
 
 /**
  * What defines a batch of runs, recorded as {@code batch.txt} beside its {@code runs.csv}: the program's
@@ -171,18 +172,8 @@ final class Batch {
         return facts.hashCode();
     }
 
-    /** The project's version, from the resource Maven fills in; {@code unknown} outside a build. */
+    /** The project's version ({@link Version#get()}); {@code unknown} outside a build. */
     static String version() {
-        try (InputStream in = Batch.class.getResourceAsStream("/org/areaprotection/version.txt")) {
-            if (in != null) {
-                String v = new String(in.readAllBytes(), StandardCharsets.UTF_8).strip();
-                if (!v.isEmpty() && !v.contains("${") && !v.contains("\n")) {
-                    return v;
-                }
-            }
-        } catch (IOException e) {
-            // fall through
-        }
-        return "unknown";
+        return Version.get();
     }
 }

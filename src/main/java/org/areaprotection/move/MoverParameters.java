@@ -11,7 +11,7 @@ public final class MoverParameters {
     /** Phases an agent waits before a local repair. */
     public static final Parameter REPAIR_AFTER = Parameter.integer("move.repairAfter", 3, 1, 1_000_000,
             "phases an agent that has not advanced waits before it replans around the agents in its way");
-    /** Whether agents plan around team-mates standing on their goals, or through them as SPEC §4 literally says. */
+    /** Whether agents plan around team-mates standing on their goals, or through them as a literal reading of docs/model.md §4 would. */
     public static final Parameter AVOID_SETTLED = Parameter.bool("move.avoidSettled", true,
             "agents plan around team-mates standing on their goals; false plans through them (the literal reading)");
     /**

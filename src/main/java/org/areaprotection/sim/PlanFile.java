@@ -16,7 +16,7 @@ import org.areaprotection.InputException;
 import org.areaprotection.grid.GridMap;
 
 /**
- * Plan files (SPEC §8): a run's whole course as text in the mapf-visualizer style. Header lines
+ * Plan files (docs/model.md §7): a run's whole course as text in the mapf-visualizer style. Header lines
  * {@code map_file}, {@code agents}, {@code attackers}, {@code defenders}, {@code steps}, {@code starts},
  * {@code goals}, then {@code solution=} and one line per frame {@code k:(x,y),(x,y),...,}.
  *
@@ -103,7 +103,7 @@ public final class PlanFile {
     }
 
     /**
-     * The name of a plan's companion groups file: {@code FILE.groups}. SPEC §8 has no place for the cell
+     * The name of a plan's companion groups file: {@code FILE.groups}. A plan file has no place for the cell
      * groups a strategy held together (bottlenecks, cuts), so {@code run --plan-out} writes them beside
      * the plan, one line {@code group=(x,y),(x,y),...} per group, and {@code replay} reads them back to
      * draw the same picture.
@@ -169,6 +169,25 @@ public final class PlanFile {
             groups.add(cells(file.toString(), i + 1, body, "group=".length(), count, map, false));
         }
         return groups;
+    }
+
+    /**
+     * The {@code map_file} value of a plan (its first line) without reading the rest; {@code run --plan-out}
+     * writes the map's file name there.
+     *
+     * @throws InputException if the file cannot be read or does not start with {@code map_file=}
+     */
+    public static String mapFileOf(Path file) {
+        String first;
+        try (java.io.BufferedReader in = Files.newBufferedReader(file, StandardCharsets.UTF_8)) {
+            first = in.readLine();
+        } catch (NoSuchFileException e) {
+            throw new InputException(file + ": no such file");
+        } catch (IOException | UncheckedIOException e) {
+            throw new InputException(file + ": cannot read (" + e.getMessage() + ")");
+        }
+        List<String> lines = first == null ? List.of() : List.of(first.endsWith("\r") ? first.substring(0, first.length() - 1) : first);
+        return value(file.toString(), lines, 0, "map_file");
     }
 
     /**

@@ -4,6 +4,7 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.Objects;
 import java.util.SplittableRandom;
+import java.util.function.IntConsumer;
 import org.areaprotection.Params;
 import org.areaprotection.grid.DistanceFields;
 import org.areaprotection.grid.GridMap;
@@ -17,7 +18,7 @@ import org.areaprotection.strategy.Strategies;
 import org.areaprotection.strategy.Strategy;
 
 /**
- * Plays one run (SPEC §3): the strategy allocates at t = 0 from a {@link DefenderView}, then T steps of
+ * Plays one run (docs/model.md §3): the strategy allocates at t = 0 from a {@link DefenderView}, then T steps of
  * the attackers' phase followed by the defenders' phase, both teams moved by LRA*. Attackers standing on
  * their targets after their phase have arrived and stay.
  *
@@ -37,6 +38,7 @@ public final class Simulation {
     private final long seed;
     private Params params = Params.empty();
     private boolean recording;
+    private IntConsumer afterStep;
 
     public Simulation(Instance instance, Strategy strategy, long seed) {
         this.instance = Objects.requireNonNull(instance, "instance");
@@ -53,6 +55,15 @@ public final class Simulation {
     public Simulation params(Params p) {
         Objects.requireNonNull(p, "params").check(Strategies.runParameters());
         this.params = p;
+        return this;
+    }
+
+    /**
+     * Calls {@code listener} with t after every step t = 1..T, on the thread that runs; for progress
+     * reports. It sees nothing of the run and cannot change it. Null: no calls (the default).
+     */
+    public Simulation afterEachStep(IntConsumer listener) {
+        this.afterStep = listener;
         return this;
     }
 
@@ -132,6 +143,9 @@ public final class Simulation {
             swap = prev;
             prev = next;
             next = swap;
+            if (afterStep != null) {
+                afterStep.accept(t);
+            }
         }
         long simulationNanos = System.nanoTime() - t1;
 

@@ -8,15 +8,15 @@ import org.areaprotection.grid.GridMap;
 import org.areaprotection.grid.LayeredBfs;
 
 /**
- * Greedy (SPEC §5): defenders in index order each take the nearest still-free target by static-map
+ * Greedy (docs/model.md §5): defenders in index order each take the nearest still-free target by static-map
  * shortest-path distance, ties to the lower cell index; a defender that reaches no free target takes the
  * free target of lowest cell index. Defenders beyond the number of targets go to the free cells nearest
  * the target area.
  *
  * <p>Each defender searches outwards from its start ({@link LayeredBfs}) and stops at the first distance
  * layer holding a free target, so the cost is the cells within that distance, not a distance field per
- * target: memory is two int arrays and one byte array of the map's size, whatever the number of
- * targets. A search that runs out of cells marks its component as holding no free target, so the
+ * target: memory is two int arrays of the map's size (the search's queue and columns, reused through the
+ * map's scratch pool) and three bit sets, whatever the number of targets. A search that runs out of cells marks its component as holding no free target, so the
  * defenders after it there do not search again.
  */
 final class GreedyStrategy implements Strategy {

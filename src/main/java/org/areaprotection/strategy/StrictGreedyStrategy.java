@@ -9,7 +9,7 @@ import org.areaprotection.grid.GridMap;
 import org.areaprotection.grid.LayeredBfs;
 
 /**
- * Strict greedy (SPEC §5): over all (defender, target) pairs, repeatedly take the pair of smallest
+ * Strict greedy (docs/model.md §5): over all (defender, target) pairs, repeatedly take the pair of smallest
  * static-map shortest-path distance and remove that defender and that target; ties go to the lower
  * defender index, then the lower target cell. Unreachable pairs come last (in the same tie order).
  * Defenders left over when the targets run out go to the free cells nearest the target area.

@@ -13,7 +13,7 @@ import java.util.Arrays;
 import java.util.List;
 import java.util.SplittableRandom;
 import java.util.function.Function;
-import org.areaprotection.cli.RunCommandTest.Outcome;
+import org.areaprotection.testing.Cli;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
@@ -116,7 +116,7 @@ class FuzzTest {
     }
 
     /** Exit 0, or exit 2 with one line and no trace and {@code out} as it was before. */
-    private static void check(Outcome o, Path out, List<String> before, String what) throws IOException {
+    private static void check(Cli.Outcome o, Path out, List<String> before, String what) throws IOException {
         String context = what + ": exit " + o.code() + ", stderr " + o.err();
         assertTrue(o.code() == 0 || o.code() == 2, context);
         assertFalse(o.err().contains("Exception") || o.err().contains("\tat ") || o.err().contains("internal error"), context);
@@ -133,14 +133,14 @@ class FuzzTest {
         Path out = Files.createDirectories(dir.resolve("out"));
         Path file = dir.resolve(name);
         Files.writeString(file, valid);
-        Outcome ok = RunCommandTest.cli(command.apply(out));
+        Cli.Outcome ok = Cli.run(command.apply(out));
         assertEquals(0, ok.code(), "the valid " + name + " runs: " + ok.err());
         clear(out);
         for (int i = 0; i < ROUNDS; i++) {
             String text = mutate(valid, rng);
             Files.write(file, text.getBytes(StandardCharsets.ISO_8859_1));
             List<String> before = HardeningTest.files(out);
-            check(RunCommandTest.cli(command.apply(out)), out, before, name + " round " + i + " " + Arrays.toString(text.getBytes(StandardCharsets.ISO_8859_1)).length() + " bytes: " + escape(text));
+            check(Cli.run(command.apply(out)), out, before, name + " round " + i + " " + Arrays.toString(text.getBytes(StandardCharsets.ISO_8859_1)).length() + " bytes: " + escape(text));
             clear(out);
         }
     }
@@ -185,7 +185,7 @@ class FuzzTest {
     void instanceFiles(@TempDir Path dir) throws IOException {
         Path map = Files.writeString(dir.resolve("rooms.map"), MAP);
         Path inst = dir.resolve("i.inst");
-        assertEquals(0, RunCommandTest.cli(small(map, dir, "--save-instance", inst.toString())).code());
+        assertEquals(0, Cli.run(small(map, dir, "--save-instance", inst.toString())).code());
         String valid = Files.readString(inst);
         fuzz(dir, "i.inst", valid, 3, out -> new String[] {"run", "--instance", inst.toString(), "--steps", "3",
                 "--plan-out", out.resolve("p.plan").toString()});
@@ -210,7 +210,7 @@ class FuzzTest {
     @Test
     void planFiles(@TempDir Path dir) throws IOException {
         Path map = Files.writeString(dir.resolve("rooms.map"), MAP);
-        assertEquals(0, RunCommandTest.cli(small(map, dir, "--strategy", "min-cut")).code());
+        assertEquals(0, Cli.run(small(map, dir, "--strategy", "min-cut")).code());
         Path plan = dir.resolve("p.plan");
         String valid = Files.readString(plan);
         fuzz(dir, "p.plan", valid, 6, out -> new String[] {"replay", "--map", map.toString(), "--plan", plan.toString(),
@@ -222,7 +222,7 @@ class FuzzTest {
         Files.writeString(dir.resolve("rooms.map"), MAP);
         Path scenario = Files.writeString(dir.resolve("tiny.scenario"), SCENARIO);
         Path shard = dir.resolve("shard");
-        assertEquals(0, RunCommandTest.cli("experiment", scenario.toString(), "--out", shard.toString(), "--threads", "1").code());
+        assertEquals(0, Cli.run("experiment", scenario.toString(), "--out", shard.toString(), "--threads", "1").code());
         String valid = Files.readString(shard.resolve("runs.csv"));
         fuzz(shard, "runs.csv", valid, 7, out -> new String[] {"merge", shard.toString(), "--out", out.toString()});
         Path resumed = dir.resolve("resumed");
@@ -231,7 +231,7 @@ class FuzzTest {
             Files.createDirectories(resumed);
             String text = mutate(valid, rng);
             Files.write(resumed.resolve("runs.csv"), text.getBytes(StandardCharsets.ISO_8859_1));
-            Outcome o = RunCommandTest.cli("experiment", scenario.toString(), "--out", resumed.toString(), "--threads", "1", "--resume");
+            Cli.Outcome o = Cli.run("experiment", scenario.toString(), "--out", resumed.toString(), "--threads", "1", "--resume");
             String context = "resume round " + i + ": exit " + o.code() + ", stderr " + o.err() + " on " + escape(text);
             assertTrue(o.code() == 0 || (o.code() == 2 && o.err().split("\n", -1).length == 2), context);
             assertFalse(o.err().contains("Exception") || o.err().contains("internal error"), context);
@@ -274,7 +274,7 @@ class FuzzTest {
         SplittableRandom rng = new SplittableRandom(SEED * 1000 + 9);
         String[] valid = small(map, out, "--gif", out.resolve("g.gif").toString(), "--gif-every", "2", "--cell-size", "3",
                 "--seed", "4", "--strategy", "bottleneck", "--param", "bottleneck.radius=3", "--save-instance", out.resolve("i.inst").toString());
-        assertEquals(0, RunCommandTest.cli(valid).code());
+        assertEquals(0, Cli.run(valid).code());
         clear(out);
         for (int i = 0; i < 3 * ROUNDS; i++) {
             List<String> args = new ArrayList<>(Arrays.asList(valid));
@@ -287,7 +287,7 @@ class FuzzTest {
             }
             keepOutputsInside(args, out);
             List<String> before = HardeningTest.files(out);
-            check(RunCommandTest.cli(args.toArray(new String[0])), out, before, "flags round " + i + " " + escape(String.join(" ", args)));
+            check(Cli.run(args.toArray(new String[0])), out, before, "flags round " + i + " " + escape(String.join(" ", args)));
             clear(out);
         }
     }

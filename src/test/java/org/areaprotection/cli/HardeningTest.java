@@ -11,7 +11,7 @@ import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.stream.Stream;
-import org.areaprotection.cli.RunCommandTest.Outcome;
+import org.areaprotection.testing.Cli;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
@@ -23,7 +23,7 @@ class HardeningTest {
     static final String ROOMS = RunCommandTest.ROOMS;
 
     /** Exit 2, one line containing {@code fragment}, no trace. */
-    static String refused(Outcome o, String fragment) {
+    static String refused(Cli.Outcome o, String fragment) {
         assertEquals(2, o.code(), o.out() + o.err());
         String err = o.err();
         assertTrue(err.endsWith("\n") && err.indexOf('\n') == err.length() - 1, "one line: " + err);
@@ -58,9 +58,9 @@ class HardeningTest {
         Path scenario = Path.of("scenarios/single-orthogonal-rooms.scenario");
         assumeTrue(Files.isRegularFile(scenario));
         Path out = dir.resolve("x");
-        refused(RunCommandTest.cli("experiment", scenario.toString(), "--out", out.toString(), "--strategy", "greedy,greedy"),
+        refused(Cli.run("experiment", scenario.toString(), "--out", out.toString(), "--strategy", "greedy,greedy"),
                 "strategy 'greedy' listed twice");
-        refused(RunCommandTest.cli("experiment", scenario.toString(), "--out", out.toString(), "--strategy", "greedy,,random"),
+        refused(Cli.run("experiment", scenario.toString(), "--out", out.toString(), "--strategy", "greedy,,random"),
                 "empty name");
         assertFalse(Files.exists(out));
     }
@@ -72,7 +72,7 @@ class HardeningTest {
         String text = Files.readString(scenario).replaceFirst("(?m)^strategies *=.*$", "strategies = greedy nosuch");
         Path copy = Files.writeString(dir.resolve("s.scenario"), text.replace("../maps/", scenario.toAbsolutePath().getParent().getParent() + "/maps/"));
         int line = text.substring(0, text.indexOf("strategies = greedy nosuch")).split("\n", -1).length;
-        refused(RunCommandTest.cli("experiment", copy.toString(), "--out", dir.resolve("o").toString()),
+        refused(Cli.run("experiment", copy.toString(), "--out", dir.resolve("o").toString()),
                 copy + ":" + line + ": unknown strategy 'nosuch'");
         assertFalse(Files.exists(dir.resolve("o")));
     }
@@ -80,10 +80,10 @@ class HardeningTest {
     @Test
     void saveInstanceWithAnUnusableNameIsOneLine(@TempDir Path dir) throws IOException {
         Path map = rooms(dir);
-        refused(RunCommandTest.cli(run(map, "--save-instance", map.resolve("x.inst").toString())), "is not a folder");
+        refused(Cli.run(run(map, "--save-instance", map.resolve("x.inst").toString())), "is not a folder");
         Path odd = Files.writeString(dir.resolve("line\nbreak.map"), ROOMS);
-        refused(RunCommandTest.cli(run(odd, "--save-instance", dir.resolve("a.inst").toString())), "a line break in the name");
-        refused(RunCommandTest.cli(run(odd, "--plan-out", dir.resolve("a.plan").toString())), "a line break in the name");
+        refused(Cli.run(run(odd, "--save-instance", dir.resolve("a.inst").toString())), "a line break in the name");
+        refused(Cli.run(run(odd, "--plan-out", dir.resolve("a.plan").toString())), "a line break in the name");
         assertEquals(List.of("line\nbreak.map", "rooms.map"), files(dir));
     }
 
@@ -91,15 +91,15 @@ class HardeningTest {
     void aSmallPlanClaimingHugeSizesIsRefusedBeforeAnythingIsAllocated(@TempDir Path dir) throws IOException {
         Path map = rooms(dir);
         Path plan = dir.resolve("p.plan");
-        assertEquals(0, RunCommandTest.cli(run(map, "--plan-out", plan.toString())).code());
+        assertEquals(0, Cli.run(run(map, "--plan-out", plan.toString())).code());
         String good = Files.readString(plan);
         Files.writeString(plan, good.replace("agents=7", "agents=2000000000").replace("attackers=4", "attackers=1999999997"));
-        refused(RunCommandTest.cli("replay", "--map", map.toString(), "--plan", plan.toString(), "--ascii"), "pairs, expected 2000000000");
+        refused(Cli.run("replay", "--map", map.toString(), "--plan", plan.toString(), "--ascii"), "pairs, expected 2000000000");
         Files.writeString(plan, good.replace("steps=8", "steps=1000000000"));
-        refused(RunCommandTest.cli("replay", "--map", map.toString(), "--plan", plan.toString(), "--ascii"),
+        refused(Cli.run("replay", "--map", map.toString(), "--plan", plan.toString(), "--ascii"),
                 "plan ends after 17 configuration lines, steps=1000000000 needs 2000000001");
         Files.writeString(plan, good.replace("steps=8", "steps=2147483647"));
-        String err = refused(RunCommandTest.cli("replay", "--map", map.toString(), "--plan", plan.toString(), "--ascii"), "needs 4294967295");
+        String err = refused(Cli.run("replay", "--map", map.toString(), "--plan", plan.toString(), "--ascii"), "needs 4294967295");
         assertFalse(err.matches("(?s).*[ (=]-\\d.*"), err); // no overflowed count in the message
     }
 
@@ -108,14 +108,14 @@ class HardeningTest {
         Path map = rooms(dir);
         String inst = dir.resolve("i.inst").toString();
         String plan = dir.resolve("o/p.plan").toString();
-        refused(RunCommandTest.cli(run(map, "--save-instance", inst, "--gif", dir.resolve("g.gif").toString(), "--gif-every", "0")),
+        refused(Cli.run(run(map, "--save-instance", inst, "--gif", dir.resolve("g.gif").toString(), "--gif-every", "0")),
                 "--gif-every '0': must be at least 1");
-        refused(RunCommandTest.cli(run(map, "--save-instance", inst, "--gif", dir.resolve("g.gif").toString(), "--gif-delay", "5")),
+        refused(Cli.run(run(map, "--save-instance", inst, "--gif", dir.resolve("g.gif").toString(), "--gif-delay", "5")),
                 "--gif-delay");
-        refused(RunCommandTest.cli(run(map, "--save-instance", inst, "--png", dir.resolve("g.png").toString(), "--cell-size", "900")),
+        refused(Cli.run(run(map, "--save-instance", inst, "--png", dir.resolve("g.png").toString(), "--cell-size", "900")),
                 "--cell-size");
-        refused(RunCommandTest.cli(run(map, "--save-instance", inst, "--ascii", "--at", "99")), "--at 99");
-        refused(RunCommandTest.cli(run(map, "--save-instance", inst, "--plan-out", plan, "--param", "move.repairAfter=-5")),
+        refused(Cli.run(run(map, "--save-instance", inst, "--ascii", "--at", "99")), "--at 99");
+        refused(Cli.run(run(map, "--save-instance", inst, "--plan-out", plan, "--param", "move.repairAfter=-5")),
                 "move.repairAfter");
         assertEquals(List.of("rooms.map"), files(dir));
     }
@@ -125,17 +125,17 @@ class HardeningTest {
         Path map = rooms(dir);
         Path blocker = Files.writeString(dir.resolve("blocker"), "a file, not a folder");
         // min-cut holds groups, so --plan-out would also write p.plan.groups
-        Outcome o = RunCommandTest.cli(run(map, "--strategy", "min-cut", "--save-instance", dir.resolve("i.inst").toString(),
+        Cli.Outcome o = Cli.run(run(map, "--strategy", "min-cut", "--save-instance", dir.resolve("i.inst").toString(),
                 "--plan-out", dir.resolve("new/p.plan").toString(), "--gif", blocker.resolve("g.gif").toString()));
         refused(o, "is not a folder");
         assertEquals(List.of("blocker", "rooms.map"), files(dir));
         // the same command with a writable GIF writes all four files
-        assertEquals(0, RunCommandTest.cli(run(map, "--strategy", "min-cut", "--save-instance", dir.resolve("i.inst").toString(),
+        assertEquals(0, Cli.run(run(map, "--strategy", "min-cut", "--save-instance", dir.resolve("i.inst").toString(),
                 "--plan-out", dir.resolve("new/p.plan").toString(), "--gif", dir.resolve("g.gif").toString())).code());
         assertEquals(List.of("blocker", "g.gif", "i.inst", "new", "new/p.plan", "new/p.plan.groups", "rooms.map"), files(dir));
 
         Path plan = dir.resolve("new/p.plan");
-        refused(RunCommandTest.cli("replay", "--map", map.toString(), "--plan", plan.toString(), "--gif", dir.resolve("r.gif").toString(),
+        refused(Cli.run("replay", "--map", map.toString(), "--plan", plan.toString(), "--gif", dir.resolve("r.gif").toString(),
                 "--png", blocker.resolve("r.png").toString()), "is not a folder");
         assertFalse(Files.exists(dir.resolve("r.gif")));
     }
@@ -144,34 +144,34 @@ class HardeningTest {
     void aHugeDefenderCountWithADefenderScenarioIsRefused(@TempDir Path dir) throws IOException {
         Path map = Files.writeString(dir.resolve("m.map"), "type octile\nheight 6\nwidth 10\nmap\n" + "..........\n".repeat(6));
         Path scen = Files.writeString(dir.resolve("s.scen"), "version 1\n0\tm.map\t10\t6\t0\t0\t9\t5\t14\n0\tm.map\t10\t6\t1\t0\t8\t5\t13\n");
-        refused(RunCommandTest.cli("run", "--scen", scen.toString(), "--map", map.toString(), "--attackers", "1", "--defenders",
+        refused(Cli.run("run", "--scen", scen.toString(), "--map", map.toString(), "--attackers", "1", "--defenders",
                 "2147483647", "--defender-scen", scen.toString()), "2147483647 defenders need scenario lines 2..2147483648");
     }
 
     @Test
     void aFlagDoesNotSwallowTheNextFlag(@TempDir Path dir) throws IOException {
         Path map = rooms(dir);
-        refused(RunCommandTest.cli(run(map, "--plan-out", "--verbose")), "--plan-out needs a value, found the flag '--verbose'");
+        refused(Cli.run(run(map, "--plan-out", "--verbose")), "--plan-out needs a value, found the flag '--verbose'");
         assertEquals(List.of("rooms.map"), files(dir));
-        refused(RunCommandTest.cli("run", "--map", ""), "--map needs a value, got an empty one");
+        refused(Cli.run("run", "--map", ""), "--map needs a value, got an empty one");
     }
 
     @Test
     void whatIsEchoedStaysOnOneLineAndPrintable(@TempDir Path dir) throws IOException {
         Path map = rooms(dir);
-        String err = refused(RunCommandTest.cli(run(map, "--steps", "12\nnext line")), "--steps '12\\nnext line': not an integer");
-        err = refused(RunCommandTest.cli(run(map, "--seed", "\u0007\u001b[31m\u0000")), "--seed '\\x07\\x1b[31m\\x00'");
+        String err = refused(Cli.run(run(map, "--steps", "12\nnext line")), "--steps '12\\nnext line': not an integer");
+        err = refused(Cli.run(run(map, "--seed", "\u0007\u001b[31m\u0000")), "--seed '\\x07\\x1b[31m\\x00'");
         assertFalse(err.chars().anyMatch(c -> c < 0x20 && c != '\n'), err);
         Path binary = dir.resolve("bin.map");
         Files.write(binary, new byte[] {'t', 'y', 'p', 'e', ' ', 1, 2, 27, '\n', (byte) 0xff, 0, '\r', '\n'});
-        err = refused(RunCommandTest.cli("run", "--map", binary.toString()), "bin.map");
+        err = refused(Cli.run("run", "--map", binary.toString()), "bin.map");
         assertFalse(err.chars().anyMatch(c -> c < 0x20 && c != '\n'), err);
     }
 
     @Test
     void theScaleBenchRefusesBadStrategiesBeforeAnyRun() {
-        refused(RunCommandTest.cli("bench", "--only", "scale", "--strategy", "greedy,nope"), "unknown strategy 'nope'");
-        refused(RunCommandTest.cli("bench", "--only", "scale", "--strategy", "greedy,greedy"), "listed twice");
-        refused(RunCommandTest.cli("bench", "--strategy", "greedy"), "--strategy needs --only scale");
+        refused(Cli.run("bench", "--only", "scale", "--strategy", "greedy,nope"), "unknown strategy 'nope'");
+        refused(Cli.run("bench", "--only", "scale", "--strategy", "greedy,greedy"), "listed twice");
+        refused(Cli.run("bench", "--strategy", "greedy"), "--strategy goes with --only allocation or --only scale");
     }
 }

@@ -8,6 +8,7 @@ import java.util.SplittableRandom;
 import org.areaprotection.Params;
 import org.areaprotection.grid.DistanceFields;
 import org.areaprotection.grid.GridMap;
+import org.areaprotection.testing.Drawing;
 import org.junit.jupiter.api.Test;
 
 /**
@@ -136,7 +137,7 @@ class OutwardSearchEquivalenceTest {
         // a corridor of 200 cells: the only target is far beyond the first radius of strict greedy
         StringBuilder row = new StringBuilder("0");
         row.append(".".repeat(198)).append('t');
-        Drawing d = new Drawing(row.toString(), "1" + "@".repeat(199));
+        Drawing d = Drawing.of(row.toString(), "1" + "@".repeat(199));
         DefenderView v = d.view();
         assertEquals(referenceStrict(v)[0], Strategies.create("strict-greedy", Params.empty())
                 .allocate(v, new SplittableRandom(1)).goals()[0]);
