@@ -3,7 +3,6 @@ package org.areaprotection.cli;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
-import static org.junit.jupiter.api.Assumptions.assumeTrue;
 
 import java.io.IOException;
 import java.nio.file.Files;
@@ -12,6 +11,7 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.stream.Stream;
 import org.areaprotection.testing.Cli;
+import org.areaprotection.testing.RepoFiles;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
@@ -55,8 +55,7 @@ class HardeningTest {
 
     @Test
     void aStrategyRepeatedOnTheCommandLineIsRefused(@TempDir Path dir) throws IOException {
-        Path scenario = Path.of("scenarios/single-orthogonal-rooms.scenario");
-        assumeTrue(Files.isRegularFile(scenario));
+        Path scenario = RepoFiles.file("scenarios/single-orthogonal-rooms.scenario");
         Path out = dir.resolve("x");
         refused(Cli.run("experiment", scenario.toString(), "--out", out.toString(), "--strategy", "greedy,greedy"),
                 "strategy 'greedy' listed twice");
@@ -67,8 +66,7 @@ class HardeningTest {
 
     @Test
     void anUnknownStrategyOnAScenarioLineNamesTheFileAndLine(@TempDir Path dir) throws IOException {
-        Path scenario = Path.of("scenarios/single-orthogonal-rooms.scenario");
-        assumeTrue(Files.isRegularFile(scenario));
+        Path scenario = RepoFiles.file("scenarios/single-orthogonal-rooms.scenario");
         String text = Files.readString(scenario).replaceFirst("(?m)^strategies *=.*$", "strategies = greedy nosuch");
         Path copy = Files.writeString(dir.resolve("s.scenario"), text.replace("../maps/", scenario.toAbsolutePath().getParent().getParent() + "/maps/"));
         int line = text.substring(0, text.indexOf("strategies = greedy nosuch")).split("\n", -1).length;
