@@ -4,12 +4,15 @@ import java.io.PrintStream;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
+import org.areaprotection.Echo;
 import org.areaprotection.InputException;
 import org.areaprotection.bench.Benchmark;
+import org.areaprotection.bench.ScaleBench;
 import org.areaprotection.bench.StrategyBenchmark;
 import org.areaprotection.grid.GridMap;
 import org.areaprotection.grid.Rect;
 import org.areaprotection.sim.Placement;
+import org.areaprotection.strategy.Strategies;
 
 /** {@code bench}: the speed figures (floor, run, mover, memory) as a Markdown report. */
 final class BenchCommand implements Command {
@@ -29,6 +32,7 @@ final class BenchCommand implements Command {
                 usage: bench [--quick] [--only run|mover|memory] [--map FILE]
                        bench --only allocation [--strategy NAME] [--param KEY=VALUE] [--seeds K] [--map FILE]
                        bench --only two-rooms
+                       java -Xmx1g -jar ... bench --only scale [--strategy A,B]
 
                 Prints Markdown: the floor (one BFS distance field times the distinct goals of a run), one
                 paper-size run per placement and strategy on the whole 512 x 512 dark forest split into
@@ -46,6 +50,10 @@ final class BenchCommand implements Command {
                                attackers and 100, 50, 10 defenders in three placements on a 512 x 512 map
                                two-rooms: arrivals of greedy, min-cut and multi-stage on two rooms with a
                                two-cell door, 10 seeds (about 10 s)
+                               scale: one run per strategy (--strategy A,B: these) on an empty 2000 x 2000
+                               map with 2,000 attackers, 2,000 defenders and 50 steps: allocation time, CPU
+                               time and peak heap; run it under java -Xmx1g to check that each fits in 1 GB
+                               (minutes)
                   --map FILE   the map (default maps/movingai/darkforest.map)
                   --strategy NAME, --param KEY=VALUE, --seeds K
                                for allocation: the strategy (default min-cut), its parameters
@@ -58,15 +66,23 @@ final class BenchCommand implements Command {
         Args args = new Args("bench").flag("--quick").option("--only").option("--map")
                 .option("--strategy").option("--param").option("--seeds").parse(argList);
         String only = args.get("--only", "all");
-        if (!List.of("all", "run", "mover", "memory", "allocation", "two-rooms").contains(only)) {
-            throw new InputException("--only: expected run, mover, memory, allocation or two-rooms, got " + only);
+        if (!List.of("all", "run", "mover", "memory", "allocation", "two-rooms", "scale").contains(only)) {
+            throw new InputException("--only: expected run, mover, memory, allocation, two-rooms or scale, got " + Echo.quote(only));
         }
         if (!only.equals("allocation")) {
             for (String f : List.of("--strategy", "--param", "--seeds")) {
-                if (args.has(f)) {
-                    throw new InputException(f + " goes with --only allocation");
+                if (args.has(f) && !(only.equals("scale") && f.equals("--strategy"))) {
+                    throw new InputException(f + " goes with --only allocation" + (f.equals("--strategy") ? " or --only scale" : ""));
                 }
             }
+        }
+        if (only.equals("scale")) {
+            List<String> names = args.has("--strategy") ? ExperimentCommand.strategyList(args.get("--strategy", "")) : Strategies.names();
+            for (String s : names) {
+                Strategies.create(s, org.areaprotection.Params.empty()); // an unknown name fails before any run
+            }
+            ScaleBench.run(names, out);
+            return 0;
         }
         Path mapFile = Path.of(args.get("--map", "maps/movingai/darkforest.map"));
         if (!Files.exists(mapFile) && !args.has("--map")) {

@@ -2,7 +2,9 @@ package org.areaprotection.cli;
 
 import java.nio.file.Files;
 import java.nio.file.Path;
+import org.areaprotection.Echo;
 import org.areaprotection.InputException;
+import org.areaprotection.OutputSet;
 import org.areaprotection.grid.GridMap;
 import org.areaprotection.grid.Rect;
 import org.areaprotection.instance.InstanceBuilder;
@@ -113,20 +115,20 @@ final class InstanceFlags {
         return map;
     }
 
-    /** Writes {@code --save-instance}, if given, recording the map relative to the instance file. */
-    void save(Args args, Instance played) {
-        save(args, played, mapFile);
+    /** Stages {@code --save-instance}, if given, in {@code outputs}, recording the map relative to the instance file. */
+    void save(Args args, Instance played, OutputSet outputs) {
+        save(args, played, mapFile, outputs);
     }
 
     /**
-     * Writes {@code --save-instance}, if given, in the {@code --instance-format} chosen; {@code mapFile} is
-     * the played map's file (null: record the map by its name). Prints nothing; refuses a format flag
-     * without {@code --save-instance}.
+     * Stages {@code --save-instance}, if given, in {@code outputs}, in the {@code --instance-format} chosen;
+     * {@code mapFile} is the played map's file (null: record the map by its name). Prints nothing; refuses
+     * a format flag without {@code --save-instance}.
      */
-    static void save(Args args, Instance played, Path mapFile) {
+    static void save(Args args, Instance played, Path mapFile, OutputSet outputs) {
         String format = args.get("--instance-format", "instance");
         if (!format.equals("instance") && !format.equals("scen")) {
-            throw new InputException("--instance-format: expected instance or scen, got '" + format + "'");
+            throw new InputException("--instance-format: expected instance or scen, got " + Echo.quote(format));
         }
         if (!args.has("--save-instance")) {
             if (args.has("--instance-format")) {
@@ -136,11 +138,11 @@ final class InstanceFlags {
         }
         Path file = Path.of(args.get("--save-instance", null));
         if (format.equals("scen")) {
-            ScenFile.save(played, mapFile != null ? mapFile : Path.of(played.map().name()), file);
+            ScenFile.save(played, mapFile != null ? mapFile : Path.of(played.map().name()), file, outputs);
         } else if (mapFile != null) {
-            InstanceFile.save(played, mapFile, file);
+            InstanceFile.save(played, mapFile, file, outputs);
         } else {
-            InstanceFile.save(played, file);
+            InstanceFile.save(played, file, outputs);
         }
     }
 

@@ -5,6 +5,7 @@ import java.util.Arrays;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
+import org.areaprotection.Echo;
 import org.areaprotection.InputException;
 import org.areaprotection.Version;
 
@@ -62,7 +63,7 @@ public final class Main {
         Command c = commands.get(args[0]);
         if (c == null) {
             String near = nearest(args[0], commands.keySet());
-            err.println(PROGRAM + ": unknown command '" + args[0] + "'; "
+            err.println(PROGRAM + ": unknown command " + Echo.quote(args[0]) + "; "
                     + (near != null ? "did you mean '" + near + "'?" : "commands: " + String.join(", ", commands.keySet())));
             return 2;
         }
@@ -74,7 +75,11 @@ public final class Main {
         try {
             return c.run(rest, out, err);
         } catch (InputException e) {
-            err.println(PROGRAM + " " + c.name() + ": " + e.getMessage());
+            // the message echoes flags and file contents; whatever they hold, it stays one line
+            err.println(PROGRAM + " " + c.name() + ": " + Echo.oneLine(e.getMessage()));
+            return 2;
+        } catch (java.nio.file.InvalidPathException e) { // a flag's file name the file system refuses (a NUL byte)
+            err.println(PROGRAM + " " + c.name() + ": " + Echo.quote(e.getInput()) + " is not a usable file name (" + e.getReason() + ")");
             return 2;
         } catch (OutOfMemoryError e) {
             err.println(PROGRAM + " " + c.name() + ": out of memory; give the JVM more with java -Xmx8g -jar ...");

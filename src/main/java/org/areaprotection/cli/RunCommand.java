@@ -4,7 +4,9 @@ import java.io.PrintStream;
 import java.nio.file.Path;
 import java.util.List;
 import org.areaprotection.InputException;
+import org.areaprotection.OutputSet;
 import org.areaprotection.Parameter;
+import org.areaprotection.RecordedName;
 import org.areaprotection.Params;
 import org.areaprotection.grid.GridMap;
 import org.areaprotection.grid.Rect;
@@ -95,9 +97,18 @@ final class RunCommand implements Command {
         Params params = params(args);
         String strategyName = args.get("--strategy", Strategies.defaultName());
         Strategies.create(strategyName, params); // an unknown strategy or parameter fails before any work
+        // every file goes through one set: nothing appears unless the whole command succeeds
+        try (OutputSet outputs = new OutputSet()) {
+            return play(args, params, strategyName, outputs, out, err);
+        }
+    }
+
+    private static int play(Args args, Params params, String strategyName, OutputSet outputs, PrintStream out, PrintStream err) {
         GridMap map;
         long seed;
         Instance instance;
+        InstanceFlags files = null;
+        Path scenarioMap = null; // the scenario cell's map file, for --save-instance
         if (args.has(ScenarioFlags.SCENARIO)) {
             Scenario scenario = ScenarioFlags.scenario(args);
             Cell cell = ScenarioFlags.cell(args, scenario);
@@ -107,10 +118,10 @@ final class RunCommand implements Command {
             out.println("cell " + cell);
             instance = cell.instance(seed);
             Path scenarioDir = Path.of(args.get(ScenarioFlags.SCENARIO, null)).toAbsolutePath().getParent();
-            InstanceFlags.save(args, instance, scenarioDir.resolve(scenario.mapFile(cell.mapName())).normalize());
+            scenarioMap = scenarioDir.resolve(scenario.mapFile(cell.mapName())).normalize();
         } else {
             seed = args.getLong("--seed", 1);
-            InstanceFlags files = InstanceFlags.read(args, seed); // --instance, --scen
+            files = InstanceFlags.read(args, seed); // --instance, --scen
             map = files.map(args);
             if (files.instance() != null) {
                 instance = files.instance();
@@ -125,17 +136,24 @@ final class RunCommand implements Command {
                 instance = InstanceGenerator.generate(map, new Placement(attackerArea, defenderArea, targetArea),
                         attackers, defenders, steps, seed);
             }
-            files.save(args, instance);
         }
         Strategy strategy = Strategies.create(strategyName, params);
         boolean watch = Watching.check(args, map, instance.steps());
-        boolean record = args.has("--plan-out") || watch;
+        Path planOut = args.has("--plan-out") ? Path.of(args.get("--plan-out", null)) : null;
+        if (planOut != null) {
+            RecordedName.require(map.name(), planOut); // before the run, not after it
+        }
+        if (files != null) {
+            files.save(args, instance, outputs);
+        } else {
+            InstanceFlags.save(args, instance, scenarioMap, outputs);
+        }
+        boolean record = planOut != null || watch;
         RunResult result = new Simulation(instance, strategy, seed).params(params).recording(record)
                 .afterEachStep(StepProgress.of(err, instance.steps())).run();
-        if (args.has("--plan-out")) {
-            Path planOut = Path.of(args.get("--plan-out", null));
-            PlanFile.write(result, planOut);
-            PlanFile.writeGroups(result, planOut); // bottlenecks and cuts, for replay's pictures
+        if (planOut != null) {
+            PlanFile.write(result, planOut, outputs);
+            PlanFile.writeGroups(result, planOut, outputs); // bottlenecks and cuts, for replay's pictures
         }
         out.println("map " + map + ", strategy " + result.strategy() + ", seed " + seed);
         if (args.has("--explain")) {
@@ -150,8 +168,9 @@ final class RunCommand implements Command {
             out.println("search a*-searches=" + result.searches() + " expansions=" + result.expansions());
         }
         if (watch) {
-            Watching.write(args, RunScene.of(result), out);
+            Watching.write(args, RunScene.of(result), outputs, out);
         }
+        outputs.commit();
         out.println(result.summaryLine());
         return 0;
     }
