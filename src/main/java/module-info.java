@@ -6,6 +6,7 @@
 module org.areaprotection {
     requires java.desktop;
     requires java.management;
+    requires jdk.management; // the thread allocation counter of bench --only memory
 
     exports org.areaprotection;
     exports org.areaprotection.experiment;

@@ -4,7 +4,9 @@ import java.io.PrintStream;
 import java.nio.file.Path;
 import java.util.List;
 import org.areaprotection.InputException;
+import org.areaprotection.OutputSet;
 import org.areaprotection.Parameter;
+import org.areaprotection.RecordedName;
 import org.areaprotection.Params;
 import org.areaprotection.grid.GridMap;
 import org.areaprotection.grid.Rect;
@@ -56,10 +58,11 @@ final class RunCommand implements Command {
                   --strategy NAME        %s (default %s)
                   --param KEY=VALUE      a parameter, repeatable (listed below); an unknown key or a bad
                                          value, even for a parameter the strategy does not read, is an error
-                  --plan-out FILE        write the whole run as a plan file (SPEC section 8), and the
+                  --plan-out FILE        write the whole run as a plan file (docs/model.md §7), and the
                                          strategy's bottlenecks or cut cells as FILE.groups
                   --verbose              also print timings: allocation and the simulation itself
                   --explain              print how the strategy chose the defenders' goals
+                A run that takes more than 3 s reports its step on stderr every 5 s.
 
                 or one cell of a scenario file (README, "Maps and scenarios") instead of --map, the counts,
                 the areas and --steps; --seed defaults to the scenario's first seed, and its param lines
@@ -91,27 +94,37 @@ final class RunCommand implements Command {
             throw new InputException("unexpected argument '" + args.positional().get(0) + "' (see: run --help)");
         }
         ScenarioFlags.checkCombination(args, List.of("--map", "--attackers", "--defenders", "--attacker-area",
-                "--defender-area", "--target-area", "--steps", "--instance", "--scen", "--defender-scen", "--save-instance",
-                "--instance-format"));
+                "--defender-area", "--target-area", "--steps", "--instance", "--scen", "--defender-scen"));
         Params params = params(args);
         String strategyName = args.get("--strategy", Strategies.defaultName());
         Strategies.create(strategyName, params); // an unknown strategy or parameter fails before any work
+        // every file goes through one set: nothing appears unless the whole command succeeds
+        try (OutputSet outputs = new OutputSet()) {
+            return play(args, params, strategyName, outputs, out, err);
+        }
+    }
+
+    private static int play(Args args, Params params, String strategyName, OutputSet outputs, PrintStream out, PrintStream err) {
         GridMap map;
         long seed;
         Instance instance;
+        InstanceFlags files = null;
+        Path scenarioMap = null; // the scenario cell's map file, for --save-instance
         Semantics semantics = SemanticsFlag.of(args, Semantics.STANDARD);
         if (args.has(ScenarioFlags.SCENARIO)) {
             Scenario scenario = ScenarioFlags.scenario(args);
+            semantics = SemanticsFlag.of(args, scenario.semantics());
             Cell cell = ScenarioFlags.cell(args, scenario);
             map = cell.map();
             seed = args.getLong("--seed", scenario.seeds()[0]);
             params = ScenarioFlags.params(scenario, params);
-            semantics = SemanticsFlag.of(args, scenario.semantics());
             out.println("cell " + cell);
             instance = cell.instance(seed);
+            Path scenarioDir = Path.of(args.get(ScenarioFlags.SCENARIO, null)).toAbsolutePath().getParent();
+            scenarioMap = scenarioDir.resolve(scenario.mapFile(cell.mapName())).normalize();
         } else {
             seed = args.getLong("--seed", 1);
-            InstanceFlags files = InstanceFlags.read(args, seed); // --instance, --scen
+            files = InstanceFlags.read(args, seed); // --instance, --scen
             map = files.map(args);
             if (files.instance() != null) {
                 instance = files.instance();
@@ -126,17 +139,25 @@ final class RunCommand implements Command {
                 instance = InstanceGenerator.generate(map, new Placement(attackerArea, defenderArea, targetArea),
                         attackers, defenders, steps, seed);
             }
-            files.save(args, instance);
         }
         Strategy strategy = Strategies.create(strategyName, params);
         SemanticsFlag.check(semantics, List.of(strategyName), params);
         boolean watch = Watching.check(args, map, instance.steps());
-        boolean record = args.has("--plan-out") || watch;
-        RunResult result = new Simulation(instance, strategy, seed).params(params).recording(record).semantics(semantics).run();
-        if (args.has("--plan-out")) {
-            Path planOut = Path.of(args.get("--plan-out", null));
-            PlanFile.write(result, planOut);
-            PlanFile.writeGroups(result, planOut); // bottlenecks and cuts, for replay's pictures
+        Path planOut = args.has("--plan-out") ? Path.of(args.get("--plan-out", null)) : null;
+        if (planOut != null) {
+            RecordedName.require(map.name(), planOut); // before the run, not after it
+        }
+        if (files != null) {
+            files.save(args, instance, outputs);
+        } else {
+            InstanceFlags.save(args, instance, scenarioMap, outputs);
+        }
+        boolean record = planOut != null || watch;
+        RunResult result = new Simulation(instance, strategy, seed).params(params).recording(record).semantics(semantics)
+                .afterEachStep(StepProgress.of(err, instance.steps())).run();
+        if (planOut != null) {
+            PlanFile.write(result, planOut, outputs);
+            PlanFile.writeGroups(result, planOut, outputs); // bottlenecks and cuts, for replay's pictures
         }
         out.println("map " + map + ", strategy " + result.strategy() + ", seed " + seed
                 + (semantics == Semantics.STANDARD ? "" : ", semantics " + semantics.key()));
@@ -152,8 +173,9 @@ final class RunCommand implements Command {
             out.println("search a*-searches=" + result.searches() + " expansions=" + result.expansions());
         }
         if (watch) {
-            Watching.write(args, RunScene.of(result), out);
+            Watching.write(args, RunScene.of(result), outputs, out);
         }
+        outputs.commit();
         out.println(result.summaryLine());
         return 0;
     }

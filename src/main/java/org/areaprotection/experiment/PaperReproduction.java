@@ -12,6 +12,7 @@ import java.util.Map;
 import java.util.Objects;
 import java.util.Set;
 import org.areaprotection.AtomicFile;
+import org.areaprotection.Version;
 import org.areaprotection.InputException;
 import org.areaprotection.Params;
 import org.areaprotection.scenario.Scenario;
@@ -131,6 +132,7 @@ public final class PaperReproduction {
                     .append("(random, greedy and bottleneck are its RND, GRD and SIM; see [../crosscheck.md](../crosscheck.md)). ")
                     .append("The standard semantics' results, beside these, are in [../README.md](../README.md).\n\n");
         }
+        readme.append("Software: area-protection ").append(Version.get()).append(" (`java -jar target/area-protection.jar --version`).\n\n");
         readme.append("Written by `java -jar target/area-protection.jar paper" + (prototype ? " --semantics prototype" : "")
                 + "` (do not edit by hand: it is regenerated, ")
                 .append("byte for byte the same on every machine). Wall times differ between runs, so they are kept out of the ")

@@ -66,9 +66,9 @@ public final class PrototypeRun {
         int m = instance.attackers();
         int n = instance.defenders();
         int steps = instance.steps();
-        Trajectory trajectory = recording ? new Trajectory(m, m + n, 2 * steps + 1) : null;
+        List<int[]> trajectory = recording ? new ArrayList<>(2 * steps + 1) : null;
         if (trajectory != null) {
-            trajectory.add(match.cell);
+            trajectory.add(match.cell.clone());
         }
         SplittableRandom root = new SplittableRandom(seed);
         SplittableRandom strategyRng = root.split();
@@ -87,7 +87,7 @@ public final class PrototypeRun {
                 }
             }
             if (trajectory != null) {
-                trajectory.add(match.cell);
+                trajectory.add(match.cell.clone());
             }
             if (t == 1) {
                 long a0 = System.nanoTime();
@@ -98,13 +98,13 @@ public final class PrototypeRun {
             }
             match.moveAll(match.defenderOrder);
             if (trajectory != null) {
-                trajectory.add(match.cell);
+                trajectory.add(match.cell.clone());
             }
         }
         if (trajectory != null) {
             for (; t <= steps; t++) {
-                trajectory.add(match.cell);
-                trajectory.add(match.cell);
+                trajectory.add(match.cell.clone());
+                trajectory.add(match.cell.clone());
             }
         }
         if (allocation == null) {
@@ -124,7 +124,7 @@ public final class PrototypeRun {
             }
         }
         return new RunResult(instance, strategy.name(), seed, allocation, arrived, arrivalStep, match.cell.clone(),
-                distanceSum, captured, trajectory, allocationNanos, simulationNanos, match.search.searches,
+                distanceSum, captured, trajectory == null ? null : Trajectory.of(m, m + n, trajectory.toArray(new int[0][])), allocationNanos, simulationNanos, match.search.searches,
                 match.search.expansions);
     }
 

@@ -4,10 +4,11 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.Objects;
 import java.util.SplittableRandom;
+import java.util.function.IntConsumer;
 import org.areaprotection.Params;
 import org.areaprotection.grid.DistanceFields;
 import org.areaprotection.grid.GridMap;
-import org.areaprotection.move.LraStarMover;
+import org.areaprotection.move.Mover;
 import org.areaprotection.move.MoverParameters;
 import org.areaprotection.move.Team;
 import org.areaprotection.strategy.Allocation;
@@ -17,7 +18,7 @@ import org.areaprotection.strategy.Strategies;
 import org.areaprotection.strategy.Strategy;
 
 /**
- * Plays one run (SPEC §3): the strategy allocates at t = 0 from a {@link DefenderView}, then T steps of
+ * Plays one run (docs/model.md §3): the strategy allocates at t = 0 from a {@link DefenderView}, then T steps of
  * the attackers' phase followed by the defenders' phase, both teams moved by LRA*. Attackers standing on
  * their targets after their phase have arrived and stay.
  *
@@ -38,6 +39,7 @@ public final class Simulation {
     private Params params = Params.empty();
     private boolean recording;
     private Semantics semantics = Semantics.STANDARD;
+    private IntConsumer afterStep;
 
     public Simulation(Instance instance, Strategy strategy, long seed) {
         this.instance = Objects.requireNonNull(instance, "instance");
@@ -54,6 +56,15 @@ public final class Simulation {
     public Simulation params(Params p) {
         Objects.requireNonNull(p, "params").check(Strategies.runParameters());
         this.params = p;
+        return this;
+    }
+
+    /**
+     * Calls {@code listener} with t after every step t = 1..T, on the thread that runs; for progress
+     * reports. It sees nothing of the run and cannot change it. Null: no calls (the default).
+     */
+    public Simulation afterEachStep(IntConsumer listener) {
+        this.afterStep = listener;
         return this;
     }
 
@@ -99,9 +110,7 @@ public final class Simulation {
             goals[m + d] = allocation.goal(d);
         }
         // the mover's settings, read in this one place
-        LraStarMover mover = new LraStarMover(map, m, instance.starts(), goals, MoverParameters.REPAIR_AFTER.intValue(params),
-                MoverParameters.AVOID_SETTLED.booleanValue(params), MoverParameters.FIELD_BUDGET.longValue(params),
-                MoverParameters.LAZY_EXACT.booleanValue(params), moveRng);
+        Mover mover = Mover.lraStar(map, m, instance.starts(), goals, MoverParameters.settings(params), moveRng);
         Trajectory trajectory = recording ? new Trajectory(m, agents, 2 * steps + 1) : null;
         RunValidator validator = new RunValidator(instance);
         List<String> problems = new ArrayList<>();
@@ -142,6 +151,9 @@ public final class Simulation {
             swap = prev;
             prev = next;
             next = swap;
+            if (afterStep != null) {
+                afterStep.accept(t);
+            }
         }
         long simulationNanos = System.nanoTime() - t1;
 
@@ -155,13 +167,16 @@ public final class Simulation {
                 distanceSum += d == DistanceFields.UNREACHABLE ? map.cells() : d;
             }
         }
+        // counted before release: the pooled search goes to the next run on this map, and counts on there
+        long searches = mover.searches();
+        long expansions = mover.expansions();
         mover.release();
         validator.release();
-        return new RunResult(instance, strategy.name(), seed, allocation, arrived, arrivalStep, prev.clone(), distanceSum,
-                captured, trajectory, allocationNanos, simulationNanos, mover.searches(), mover.expansions());
+        return new RunResult(instance, strategy.name(), seed, allocation, arrived, arrivalStep, prev, distanceSum,
+                captured, trajectory, allocationNanos, simulationNanos, searches, expansions);
     }
 
-    private static void record(LraStarMover mover, RunValidator validator, int frame, int[] prev, int[] next,
+    private static void record(Mover mover, RunValidator validator, int frame, int[] prev, int[] next,
             Trajectory trajectory, List<String> problems) {
         mover.copyCells(next);
         validator.checkPhase(frame, prev, next, problems);

@@ -4,11 +4,11 @@ import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
 import java.util.SplittableRandom;
-import org.areaprotection.grid.DistanceFields;
+import org.areaprotection.grid.BoundedBfs;
 import org.areaprotection.grid.GridMap;
 
 /**
- * Bottleneck simulation (SPEC §5, the paper's Alg. 1 and its SIM column): find the cells where the
+ * Bottleneck simulation (docs/model.md §5, the paper's Alg. 1 and its SIM column): find the cells where the
  * attackers' likely paths crowd through a narrow gap between obstacles and send defenders to close them.
  *
  * <ol>
@@ -100,11 +100,7 @@ final class BottleneckStrategy implements Strategy {
         private int candidateCount;
         private int next;
         private final int[] mark;
-        private final int[] freeIndex;   // cell -> index among the free defenders starting there, or -1
-        private final int[] depth;
-        private final int[] bfsQueue;
-        private final int[] bfsSeen;
-        private int bfsStamp;
+        private final BoundedBfs bfs;
         private int markStamp;
         // vertices without a bottleneck since the last event, for one summary line
         private int misses;
@@ -125,11 +121,7 @@ final class BottleneckStrategy implements Strategy {
             this.tried = new boolean[map.cells()];
             this.vicinityBlocked = new boolean[map.cells()];
             this.mark = new int[map.cells()];
-            this.freeIndex = new int[map.cells()];
-            Arrays.fill(freeIndex, -1);
-            this.depth = new int[map.cells()];
-            this.bfsQueue = new int[map.cells()];
-            this.bfsSeen = new int[map.cells()];
+            this.bfs = new BoundedBfs(map);
             this.goals = new int[n];
             Arrays.fill(goals, -1);
             this.free = n;
@@ -164,7 +156,7 @@ final class BottleneckStrategy implements Strategy {
             if (n > 0) {
                 loop();
             }
-            leftovers();
+            BottleneckManning.leftovers(view, goals, rng, notes);
             return new Allocation(goals, notes, groups);
         }
 
@@ -239,7 +231,7 @@ final class BottleneckStrategy implements Strategy {
                 // w stays a candidate: with B now wall, its vicinity may show the next gap
                 found++;
                 notes.add("bottleneck " + found + ": " + what + "; " + effect);
-                assign(cells);
+                free -= BottleneckManning.assign(view, bfs, cells, goals, free, notes);
                 for (int c : cells) {
                     vicinityBlocked[c] = true;
                 }
@@ -254,132 +246,6 @@ final class BottleneckStrategy implements Strategy {
                 }
                 rebuildCandidates();
             }
-        }
-
-        /**
-         * Gives B's cells to the nearest free defenders, the pair of smallest static distance first. The
-         * defender chosen for a cell is among its |B| nearest free ones (fewer than |B| are taken before
-         * it), so one BFS per cell stops after the layer in which it has met |B| free defenders; pairs it
-         * did not reach count as farther than any it did.
-         */
-        private void assign(int[] cells) {
-            int[] freeDefenders = new int[free];
-            int nf = 0;
-            for (int d = 0; d < n; d++) {
-                if (goals[d] < 0) {
-                    freeIndex[view.defenderStart(d)] = nf;
-                    freeDefenders[nf++] = d;
-                }
-            }
-            int[][] dist = new int[cells.length][nf];
-            for (int i = 0; i < cells.length; i++) {
-                Arrays.fill(dist[i], DistanceFields.UNREACHABLE);
-                nearestFree(cells[i], cells.length, dist[i]);
-            }
-            for (int j = 0; j < nf; j++) {
-                freeIndex[view.defenderStart(freeDefenders[j])] = -1;
-            }
-            boolean[] cellDone = new boolean[cells.length];
-            boolean[] defenderDone = new boolean[nf];
-            for (int k = 0; k < cells.length; k++) {
-                int bestJ = -1;
-                int bestI = -1;
-                for (int j = 0; j < nf; j++) {
-                    if (defenderDone[j]) {
-                        continue;
-                    }
-                    for (int i = 0; i < cells.length; i++) {
-                        // defenders in index order, so on equal distance the lower defender wins, then the lower cell
-                        if (!cellDone[i] && (bestJ < 0 || dist[i][j] < dist[bestI][bestJ]
-                                || (dist[i][j] == dist[bestI][bestJ] && j == bestJ && cells[i] < cells[bestI]))) {
-                            bestJ = j;
-                            bestI = i;
-                        }
-                    }
-                }
-                cellDone[bestI] = true;
-                defenderDone[bestJ] = true;
-                int d = freeDefenders[bestJ];
-                goals[d] = cells[bestI];
-                free--;
-                notes.add("  defender " + d + " at " + map.format(view.defenderStart(d)) + " -> " + map.format(cells[bestI])
-                        + " " + Goals.distanceNote(dist[bestI][bestJ]));
-            }
-        }
-
-        /** BFS from {@code source} on the static map until {@code need} free defenders are met (whole layers). */
-        private void nearestFree(int source, int need, int[] out) {
-            bfsStamp++;
-            int w = map.width();
-            int cells = map.cells();
-            int head = 0;
-            int tail = 0;
-            int met = 0;
-            int limit = Integer.MAX_VALUE;
-            bfsSeen[source] = bfsStamp;
-            depth[source] = 0;
-            bfsQueue[tail++] = source;
-            while (head < tail) {
-                int c = bfsQueue[head++];
-                if (depth[c] > limit) {
-                    break;
-                }
-                int j = freeIndex[c];
-                if (j >= 0) {
-                    out[j] = depth[c];
-                    if (++met == need) {
-                        limit = depth[c];
-                    }
-                }
-                int x = c % w;
-                for (int k = 0; k < 4; k++) {
-                    int v = k == 0 ? (c >= w ? c - w : -1) : k == 1 ? (x > 0 ? c - 1 : -1)
-                            : k == 2 ? (x < w - 1 ? c + 1 : -1) : (c + w < cells ? c + w : -1);
-                    if (v >= 0 && bfsSeen[v] != bfsStamp && map.isPassable(v)) {
-                        bfsSeen[v] = bfsStamp;
-                        depth[v] = depth[c] + 1;
-                        bfsQueue[tail++] = v;
-                    }
-                }
-            }
-        }
-
-        private void leftovers() {
-            boolean[] used = new boolean[map.cells()];
-            for (int g : goals) {
-                if (g >= 0) {
-                    used[g] = true;
-                }
-            }
-            int left = 0;
-            for (int g : goals) {
-                if (g < 0) {
-                    left++;
-                }
-            }
-            if (left == 0) {
-                return;
-            }
-            int[] open = new int[m];
-            int k = 0;
-            for (int t = 0; t < m; t++) {
-                if (!used[view.target(t)]) {
-                    open[k++] = view.target(t);
-                }
-            }
-            notes.add(left + (left == 1 ? " defender is" : " defenders are") + " left over: random targets among the " + k
-                    + " that no defender holds");
-            Goals.shuffle(open, k, rng);
-            int i = 0;
-            for (int d = 0; d < n && i < k; d++) {
-                if (goals[d] < 0) {
-                    goals[d] = open[i++];
-                    used[goals[d]] = true;
-                    notes.add("  defender " + d + " at " + map.format(view.defenderStart(d)) + " -> random target "
-                            + map.format(goals[d]));
-                }
-            }
-            Goals.placeBeyondTargets(view, goals, used, notes);
         }
 
         private void flushMisses() {
