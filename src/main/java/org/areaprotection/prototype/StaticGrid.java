@@ -1,6 +1,5 @@
 package org.areaprotection.prototype;
 
-import java.util.Arrays;
 import java.util.LinkedHashMap;
 import java.util.Map;
 import org.areaprotection.grid.GridMap;
@@ -26,10 +25,8 @@ final class StaticGrid {
     final int width;
     final int cells;
     final boolean[] passable;
-    /** Component label of each passable cell, -1 on obstacles. */
-    private final int[] component;
-    /** Draws a BFS over each component makes. */
-    private final long[] componentDraws;
+    /** The static grid's components and their BFS draws. */
+    private final ForbiddenComponents components;
     private final Map<Integer, int[]> fields;
     private final int[] queue;
     private final int[] nb = new int[4];
@@ -51,37 +48,9 @@ final class StaticGrid {
             bits |= c + width < cells && passable[c + width] ? 8 : 0;
             open[c] = (byte) bits;
         }
-        this.component = new int[cells];
         this.queue = new int[cells + 1];
-        Arrays.fill(component, -1);
-        long[] draws = new long[16];
-        int labels = 0;
-        for (int s = 0; s < cells; s++) {
-            if (!passable[s] || component[s] >= 0) {
-                continue;
-            }
-            if (labels == draws.length) {
-                draws = Arrays.copyOf(draws, labels * 2);
-            }
-            long total = 0;
-            int head = 0;
-            int tail = 0;
-            queue[tail++] = s;
-            component[s] = labels;
-            while (head < tail) {
-                int c = queue[head++];
-                int k = neighbours(c, nb);
-                total += JavaRandom.shuffleDraws(k);
-                for (int i = 0; i < k; i++) {
-                    if (component[nb[i]] < 0) {
-                        component[nb[i]] = labels;
-                        queue[tail++] = nb[i];
-                    }
-                }
-            }
-            draws[labels++] = total;
-        }
-        this.componentDraws = Arrays.copyOf(draws, labels);
+        this.components = new ForbiddenComponents(this);
+        components.update(new int[cells]); // nothing forbidden: the static grid's components
         int maxFields = (int) Math.max(4, Math.min(4096, FIELD_BUDGET_INTS / Math.max(1, cells)));
         this.fields = new LinkedHashMap<>(16, 0.75f, true) {
             @Override
@@ -115,27 +84,12 @@ final class StaticGrid {
 
     /** Values a prototype BFS from {@code source} (target unset, or not yet reached) draws. */
     long bfsDraws(int source) {
-        if (passable[source]) {
-            return componentDraws[component[source]];
-        }
-        int k = map.neighbours(source, nb);
-        long total = JavaRandom.shuffleDraws(k);
-        for (int i = 0; i < k; i++) {
-            int label = component[nb[i]];
-            boolean seen = false;
-            for (int j = 0; j < i; j++) {
-                seen |= component[nb[j]] == label;
-            }
-            if (!seen) {
-                total += componentDraws[label];
-            }
-        }
-        return total;
+        return components.bfsDraws(source);
     }
 
     /** True when both cells are passable and connected on the static grid. */
     boolean connected(int a, int b) {
-        return passable[a] && passable[b] && component[a] == component[b];
+        return passable[a] && components.reaches(a, b);
     }
 
     /** The prototype's distances from {@code source} (see the class comment); cached, do not modify. */
