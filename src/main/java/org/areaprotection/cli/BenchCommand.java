@@ -4,14 +4,18 @@ import java.io.PrintStream;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
+import org.areaprotection.Echo;
 import org.areaprotection.InputException;
 import org.areaprotection.bench.Benchmark;
 import org.areaprotection.bench.PaperMatrixBench;
+import org.areaprotection.bench.PrototypeBenchmark;
+import org.areaprotection.bench.ScaleBench;
 import org.areaprotection.bench.StrategyBenchmark;
 import org.areaprotection.grid.GridMap;
 import org.areaprotection.grid.Rect;
 import org.areaprotection.scenario.Scenario;
 import org.areaprotection.sim.Placement;
+import org.areaprotection.strategy.Strategies;
 
 /** {@code bench}: the speed figures (floor, run, mover, memory) as a Markdown report. */
 final class BenchCommand implements Command {
@@ -31,6 +35,8 @@ final class BenchCommand implements Command {
                 usage: bench [--quick] [--only run|mover|memory] [--map FILE]
                        bench --only allocation [--strategy NAME] [--param KEY=VALUE] [--seeds K] [--map FILE]
                        bench --only two-rooms
+                       bench --only prototype [--quick] [--map FILE] [--crosscheck DIR]
+                       java -Xmx1g -jar ... bench --only scale [--strategy A,B]
                        bench --only paper-matrix [--seeds K] [--scenario FILE]
 
                 Prints Markdown: the floor (one BFS distance field times the distinct goals of a run), one
@@ -49,12 +55,19 @@ final class BenchCommand implements Command {
                                attackers and 100, 50, 10 defenders in three placements on a 512 x 512 map
                                two-rooms: arrivals of greedy, min-cut and multi-stage on two rooms with a
                                two-cell door, 10 seeds (about 10 s)
+                               scale: one run per strategy (--strategy A,B: these) on an empty 2000 x 2000
+                               map with 2,000 attackers, 2,000 defenders and 50 steps: allocation time, CPU
+                               time and peak heap; run it under java -Xmx1g to check that each fits in 1 GB
+                               (minutes)
+                               prototype: --semantics prototype: every run of the cross-check set beside
+                               the prototype's own seconds, and RND, GRD and SIM with 100 + 100 agents for
+                               150 steps on the map
                                paper-matrix: the paper's matrix on one thread, seeds 1..K of every
                                cell (default 2; 10 is the whole matrix), after a warm-up pass of seed 1:
                                per strategy thread CPU and wall time per run, its ratio to greedy's,
                                expansions per agent-step, searches, failed searches, reallocations
-                  --scenario FILE
-                               for paper-matrix: the scenario (default scenarios/paper.scenario)
+                  --scenario FILE  for paper-matrix: the scenario (default scenarios/paper.scenario)
+                  --crosscheck DIR  the cross-check folder for --only prototype (default scenarios/crosscheck)
                   --map FILE   the map (default maps/movingai/darkforest.map)
                   --strategy NAME, --param KEY=VALUE, --seeds K
                                for allocation: the strategy (default min-cut), its parameters
@@ -65,18 +78,25 @@ final class BenchCommand implements Command {
     @Override
     public int run(List<String> argList, PrintStream out, PrintStream err) {
         Args args = new Args("bench").flag("--quick").option("--only").option("--map")
-                .option("--strategy").option("--param").option("--seeds").option("--scenario").parse(argList);
+                .option("--strategy").option("--param").option("--seeds").option("--crosscheck").option("--scenario").parse(argList);
         String only = args.get("--only", "all");
-        if (!List.of("all", "run", "mover", "memory", "allocation", "two-rooms", "paper-matrix").contains(only)) {
-            throw new InputException("--only: expected run, mover, memory, allocation, two-rooms or paper-matrix, got " + only);
+        if (!List.of("all", "run", "mover", "memory", "allocation", "two-rooms", "scale", "prototype", "paper-matrix").contains(only)) {
+            throw new InputException("--only: expected run, mover, memory, allocation, two-rooms, scale, prototype or paper-matrix, got "
+                    + Echo.quote(only));
         }
-        for (String f : List.of("--strategy", "--param", "--seeds")) {
-            if (args.has(f) && !only.equals("allocation") && !(f.equals("--seeds") && only.equals("paper-matrix"))) {
-                throw new InputException(f + " goes with --only allocation" + (f.equals("--seeds") ? " or paper-matrix" : ""));
-            }
+        if (args.has("--crosscheck") && !only.equals("prototype")) {
+            throw new InputException("--crosscheck goes with --only prototype");
         }
         if (args.has("--scenario") && !only.equals("paper-matrix")) {
             throw new InputException("--scenario goes with --only paper-matrix");
+        }
+        if (!only.equals("allocation")) {
+            for (String f : List.of("--strategy", "--param", "--seeds")) {
+                if (args.has(f) && !(only.equals("scale") && f.equals("--strategy")) && !(only.equals("paper-matrix") && f.equals("--seeds"))) {
+                    throw new InputException(f + " goes with --only allocation" + (f.equals("--strategy") ? " or --only scale"
+                            : f.equals("--seeds") ? " or --only paper-matrix" : ""));
+                }
+            }
         }
         if (only.equals("paper-matrix")) {
             Path scenario = Path.of(args.get("--scenario", "scenarios/paper.scenario"));
@@ -85,6 +105,14 @@ final class BenchCommand implements Command {
                         + ": no such file" + (args.has("--scenario") ? "" : " (run from the repository's root, or give --scenario)"));
             }
             new PaperMatrixBench(out).run(Scenario.load(scenario), args.getInt("--seeds", 2, 1));
+            return 0;
+        }
+        if (only.equals("scale")) {
+            List<String> names = args.has("--strategy") ? ExperimentCommand.strategyList(args.get("--strategy", "")) : Strategies.names();
+            for (String s : names) {
+                Strategies.create(s, org.areaprotection.Params.empty()); // an unknown name fails before any run
+            }
+            ScaleBench.run(names, out);
             return 0;
         }
         Path mapFile = Path.of(args.get("--map", "maps/movingai/darkforest.map"));
@@ -123,6 +151,14 @@ final class BenchCommand implements Command {
             separated = new Placement(teams, new Rect(w - 1 - w / 3, 0, w - 1, h / 3), targets);
         }
         boolean quick = args.has("--quick");
+        if (only.equals("prototype")) {
+            PrototypeBenchmark b = new PrototypeBenchmark(1, quick ? 1 : 3, out);
+            out.println("# area-protection bench --only prototype");
+            out.println();
+            b.crossCheck(Path.of(args.get("--crosscheck", CrossCheckCommand.DEFAULT_DIR)));
+            b.largeRun(map, overlap, separated);
+            return 0;
+        }
         Benchmark bench = new Benchmark(map, overlap, separated, quick ? 1 : 3, quick ? 3 : 7, new int[] {200, 2_000, 20_000}, 150,
                 quick, out);
         if (only.equals("memory")) {

@@ -4,7 +4,9 @@ import java.io.PrintStream;
 import java.nio.file.Path;
 import java.util.List;
 import org.areaprotection.InputException;
+import org.areaprotection.OutputSet;
 import org.areaprotection.Parameter;
+import org.areaprotection.RecordedName;
 import org.areaprotection.Params;
 import org.areaprotection.grid.GridMap;
 import org.areaprotection.grid.Rect;
@@ -16,6 +18,7 @@ import org.areaprotection.sim.InstanceGenerator;
 import org.areaprotection.sim.PlanFile;
 import org.areaprotection.sim.Placement;
 import org.areaprotection.sim.RunResult;
+import org.areaprotection.sim.Semantics;
 import org.areaprotection.sim.Simulation;
 import org.areaprotection.strategy.Strategies;
 import org.areaprotection.strategy.Strategy;
@@ -66,7 +69,7 @@ final class RunCommand implements Command {
                 apply under any --param:
                   run --scenario FILE [--map-name NAME] [--placement P] [--ratio D:A] [--seed S] ...
                 """.formatted(String.join(", ", Strategies.names()), Strategies.defaultName())
-                + ScenarioFlags.help(false) + InstanceFlags.HELP + Watching.HELP + paramHelp();
+                + ScenarioFlags.help(false) + InstanceFlags.HELP + Watching.HELP + SemanticsFlag.HELP + paramHelp();
     }
 
     /** The parameters' lines of --help, from their declarations. */
@@ -81,11 +84,11 @@ final class RunCommand implements Command {
 
     @Override
     public int run(List<String> argList, PrintStream out, PrintStream err) {
-        Args args = ScenarioFlags.declare(InstanceFlags.declare(Watching.declare(new Args("run")
+        Args args = SemanticsFlag.declare(ScenarioFlags.declare(InstanceFlags.declare(Watching.declare(new Args("run")
                 .option("--map").option("--attackers").option("--defenders")
                 .option("--attacker-area").option("--defender-area").option("--target-area")
                 .option("--steps").option("--seed").option("--strategy").option("--param")
-                .option("--plan-out").flag("--verbose").flag("--explain"))))
+                .option("--plan-out").flag("--verbose").flag("--explain")))))
                 .parse(argList);
         if (!args.positional().isEmpty()) {
             throw new InputException("unexpected argument '" + args.positional().get(0) + "' (see: run --help)");
@@ -95,11 +98,22 @@ final class RunCommand implements Command {
         Params params = params(args);
         String strategyName = args.get("--strategy", Strategies.defaultName());
         Strategies.create(strategyName, params); // an unknown strategy or parameter fails before any work
+        // every file goes through one set: nothing appears unless the whole command succeeds
+        try (OutputSet outputs = new OutputSet()) {
+            return play(args, params, strategyName, outputs, out, err);
+        }
+    }
+
+    private static int play(Args args, Params params, String strategyName, OutputSet outputs, PrintStream out, PrintStream err) {
         GridMap map;
         long seed;
         Instance instance;
+        InstanceFlags files = null;
+        Path scenarioMap = null; // the scenario cell's map file, for --save-instance
+        Semantics semantics = SemanticsFlag.of(args, Semantics.STANDARD);
         if (args.has(ScenarioFlags.SCENARIO)) {
             Scenario scenario = ScenarioFlags.scenario(args);
+            semantics = SemanticsFlag.of(args, scenario.semantics());
             Cell cell = ScenarioFlags.cell(args, scenario);
             map = cell.map();
             seed = args.getLong("--seed", scenario.seeds()[0]);
@@ -107,10 +121,10 @@ final class RunCommand implements Command {
             out.println("cell " + cell);
             instance = cell.instance(seed);
             Path scenarioDir = Path.of(args.get(ScenarioFlags.SCENARIO, null)).toAbsolutePath().getParent();
-            InstanceFlags.save(args, instance, scenarioDir.resolve(scenario.mapFile(cell.mapName())).normalize());
+            scenarioMap = scenarioDir.resolve(scenario.mapFile(cell.mapName())).normalize();
         } else {
             seed = args.getLong("--seed", 1);
-            InstanceFlags files = InstanceFlags.read(args, seed); // --instance, --scen
+            files = InstanceFlags.read(args, seed); // --instance, --scen
             map = files.map(args);
             if (files.instance() != null) {
                 instance = files.instance();
@@ -125,19 +139,28 @@ final class RunCommand implements Command {
                 instance = InstanceGenerator.generate(map, new Placement(attackerArea, defenderArea, targetArea),
                         attackers, defenders, steps, seed);
             }
-            files.save(args, instance);
         }
         Strategy strategy = Strategies.create(strategyName, params);
+        SemanticsFlag.check(semantics, List.of(strategyName), params);
         boolean watch = Watching.check(args, map, instance.steps());
-        boolean record = args.has("--plan-out") || watch;
-        RunResult result = new Simulation(instance, strategy, seed).params(params).recording(record)
-                .afterEachStep(StepProgress.of(err, instance.steps())).run();
-        if (args.has("--plan-out")) {
-            Path planOut = Path.of(args.get("--plan-out", null));
-            PlanFile.write(result, planOut);
-            PlanFile.writeGroups(result, planOut); // bottlenecks and cuts, for replay's pictures
+        Path planOut = args.has("--plan-out") ? Path.of(args.get("--plan-out", null)) : null;
+        if (planOut != null) {
+            RecordedName.require(map.name(), planOut); // before the run, not after it
         }
-        out.println("map " + map + ", strategy " + result.strategy() + ", seed " + seed);
+        if (files != null) {
+            files.save(args, instance, outputs);
+        } else {
+            InstanceFlags.save(args, instance, scenarioMap, outputs);
+        }
+        boolean record = planOut != null || watch;
+        RunResult result = new Simulation(instance, strategy, seed).params(params).recording(record).semantics(semantics)
+                .afterEachStep(StepProgress.of(err, instance.steps())).run();
+        if (planOut != null) {
+            PlanFile.write(result, planOut, outputs);
+            PlanFile.writeGroups(result, planOut, outputs); // bottlenecks and cuts, for replay's pictures
+        }
+        out.println("map " + map + ", strategy " + result.strategy() + ", seed " + seed
+                + (semantics == Semantics.STANDARD ? "" : ", semantics " + semantics.key()));
         if (args.has("--explain")) {
             out.println("allocation:");
             for (String line : result.allocation().explanation()) {
@@ -150,8 +173,9 @@ final class RunCommand implements Command {
             out.println("search a*-searches=" + result.searches() + " expansions=" + result.expansions());
         }
         if (watch) {
-            Watching.write(args, RunScene.of(result), out);
+            Watching.write(args, RunScene.of(result), outputs, out);
         }
+        outputs.commit();
         out.println(result.summaryLine());
         return 0;
     }

@@ -112,6 +112,18 @@ public final class DistanceFields {
         return new DistanceField(field);
     }
 
+    /** Number of per-goal fields held now (a strategy's memory footprint, for tests and benchmarks). O(cells). */
+    public int cachedCount() {
+        int n = 0;
+        for (int i = 0; i < byGoal.length(); i++) {
+            SoftReference<int[]> ref = byGoal.get(i);
+            if (ref != null && ref.get() != null) {
+                n++;
+            }
+        }
+        return n;
+    }
+
     /** Shortest-path distance between two cells on the static map, or {@link #UNREACHABLE}. */
     public int between(int from, int goal) {
         return cached(goal)[from];

@@ -7,7 +7,9 @@ import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Objects;
-import org.areaprotection.AtomicFile;
+import org.areaprotection.Echo;
+import org.areaprotection.OutputSet;
+import org.areaprotection.RecordedName;
 import org.areaprotection.InputException;
 import org.areaprotection.grid.DistanceFields;
 import org.areaprotection.grid.GridMap;
@@ -251,9 +253,26 @@ public final class ScenFile {
      * MAPF benchmark convention; {@link #mapFile()} then finds a map kept beside the scenario).
      */
     public static void save(Instance instance, Path mapFile, Path file) {
+        try (OutputSet one = new OutputSet()) {
+            save(instance, mapFile, file, one);
+            one.commit();
+        }
+    }
+
+    /**
+     * As {@link #save(Instance, Path, Path)}, staged in {@code outputs} (in place at its commit).
+     *
+     * @throws InputException when the map's name cannot be a .scen column ({@link RecordedName}, or a tab)
+     */
+    public static void save(Instance instance, Path mapFile, Path file, OutputSet outputs) {
         Objects.requireNonNull(file, "file");
         Path name = Objects.requireNonNull(mapFile, "mapFile").getFileName();
-        AtomicFile.writeText(file, format(instance, name == null ? instance.map().name() : name.toString()));
+        String mapName = RecordedName.require(name == null ? instance.map().name() : name.toString(), file);
+        if (mapName.contains("\t")) {
+            throw new InputException(file + ": cannot record the map's file name " + Echo.quote(mapName)
+                    + " in it (a tab in the name); rename the map file");
+        }
+        outputs.writeText(file, format(instance, mapName));
     }
 
     /** The instance of the first {@code attackers} lines on {@code map}, without defenders. */
@@ -266,10 +285,10 @@ public final class ScenFile {
         if (from < 0 || count < 0) {
             throw new IllegalArgumentException("from and count must not be negative, got " + from + ", " + count);
         }
-        if (from + count > entries.size()) {
+        if ((long) from + count > entries.size()) {
             int last = entries.isEmpty() ? 1 : entries.get(entries.size() - 1).line();
             throw InputException.at(name, last, 0, count + " " + agents + " need scenario lines " + (from + 1) + ".."
-                    + (from + count) + ", but the file has " + entries.size());
+                    + ((long) from + count) + ", but the file has " + entries.size());
         }
         GridMap map = builder.map();
         for (int i = from; i < from + count; i++) {

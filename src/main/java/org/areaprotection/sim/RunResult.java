@@ -31,6 +31,14 @@ public record RunResult(Instance instance, String strategy, long seed, Allocatio
         long allocationNanos, long simulationNanos, long searches, long expansions, long failedSearches, int reallocations,
         long reallocationNanos, long simulationCpuNanos) {
 
+    /** A result without the benchmark-only figures (failed searches, reallocations, CPU time: 0, 0, 0, -1). */
+    public RunResult(Instance instance, String strategy, long seed, Allocation allocation, int arrived, int[] arrivalStep,
+            int[] finalCells, long finalDistanceSum, long capturedSteps, Trajectory trajectory, long allocationNanos,
+            long simulationNanos, long searches, long expansions) {
+        this(instance, strategy, seed, allocation, arrived, arrivalStep, finalCells, finalDistanceSum, capturedSteps, trajectory,
+                allocationNanos, simulationNanos, searches, expansions, 0, 0, 0, -1);
+    }
+
     /** Copies the arrays, so that the result does not change when the caller's arrays do. */
     public RunResult {
         arrivalStep = arrivalStep.clone();

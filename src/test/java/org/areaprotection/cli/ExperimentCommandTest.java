@@ -16,7 +16,7 @@ import org.areaprotection.testing.Cli.Outcome;
 class ExperimentCommandTest {
     private static final String MAP = "type octile\nheight 5\nwidth 11\nmap\n"
             + "@@@@@@@@@@@\n@.........@\n@....@....@\n@....@....@\n@@@@@@@@@@@\n";
-    private static final String SCENARIO = """
+    static final String SCENARIO = """
             name = tiny
             attackers = 4
             steps = 20
@@ -78,7 +78,7 @@ class ExperimentCommandTest {
         Path s = scenario(dir);
         Outcome o = Cli.run("experiment", s.toString(), "--out", dir.resolve("x").toString(), "--shard", "3/2");
         assertEquals(2, o.code());
-        assertEquals("area-protection experiment: --shard 3/2: expected i/n with 1 <= i <= n, e.g. 2/8", o.err().strip());
+        assertEquals("area-protection experiment: --shard '3/2': expected i/n with 1 <= i <= n, e.g. 2/8", o.err().strip());
         o = Cli.run("experiment", s.toString(), "--out", dir.resolve("x").toString(), "--strategy", "nope");
         assertEquals(2, o.code());
         assertTrue(o.err().contains("unknown strategy 'nope'"), o.err());

@@ -23,7 +23,7 @@ class RunCommandTest {
         return p;
     }
 
-    private static final String ROOMS = "type octile\nheight 5\nwidth 11\nmap\n"
+    static final String ROOMS = "type octile\nheight 5\nwidth 11\nmap\n"
             + "@@@@@@@@@@@\n@.........@\n@....@....@\n@....@....@\n@@@@@@@@@@@\n";
 
     @Test
@@ -102,7 +102,7 @@ class RunCommandTest {
         assertBadInput(Cli.run("run", "--map", rooms.toString(), "--strategy", "nope"), "unknown strategy 'nope'");
         assertBadInput(Cli.run("run", "--map", rooms.toString(), "--frobnicate"), "unknown flag --frobnicate");
         assertBadInput(Cli.run("run", "--map", rooms.toString(), "--param", "nope.x=1"), "unknown parameter nope.x");
-        assertBadInput(Cli.run("run", "--map", rooms.toString(), "--steps", "many"), "--steps many: not an integer");
+        assertBadInput(Cli.run("run", "--map", rooms.toString(), "--steps", "many"), "--steps 'many': not an integer");
         assertBadInput(Cli.run("frobnicate"), "unknown command 'frobnicate'");
     }
 
