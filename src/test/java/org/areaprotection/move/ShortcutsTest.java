@@ -118,4 +118,39 @@ class ShortcutsTest {
         mover.setGoal(0, map.cell(4, 1));
         assertTrue(mover.movePhase(Team.DEFENDERS) == 1, "the defender heads for its new goal");
     }
+
+    /** An attacker shut in the bottom room by a defender holding the door, while another defender paces. */
+    private static long[] shutOut(boolean trust, long[] searchesOut) {
+        GridMap map = GridMap.fromRows("door", "..........", "..........", "@@@@.@@@@@", "..........");
+        int door = map.cell(4, 2);
+        int[] starts = {map.cell(0, 3), door, map.cell(9, 0)};
+        int[] goals = {map.cell(0, 0), door, map.cell(9, 1)};
+        LraStarMover mover = new LraStarMover(map, 1, starts, goals, MoverSettings.DEFAULTS, new SplittableRandom(3), trust);
+        long[] trace = new long[3 * 60];
+        for (int t = 0; t < 60; t++) {
+            mover.movePhase(Team.ATTACKERS);
+            mover.setGoal(2, map.cell(9, (t + 1) % 2)); // the pacing defender moves every phase: the version cache is void
+            mover.movePhase(Team.DEFENDERS);
+            for (int a = 0; a < 3; a++) {
+                trace[3 * t + a] = mover.cellOf(a);
+            }
+        }
+        searchesOut[0] = mover.searches();
+        searchesOut[1] = mover.expansions();
+        mover.release();
+        return trace;
+    }
+
+    @Test
+    void aCertificateSparesTheSearchesOfAnAgentShutOutWhileOthersMove() {
+        long[] trusted = new long[2];
+        long[] checked = new long[2];
+        assertArrayEquals(shutOut(false, checked), shutOut(true, trusted));
+        // the pacing defender plans each phase; the attacker's one failed search is certified for good
+        // (its local repairs too), where the version cache alone would search the room again in each of
+        // its 60 phases: the checking mover does, about 10 expansions each time
+        long pacing = 60;
+        assertTrue(trusted[0] <= pacing + 2, "searches with certificates: " + trusted[0]);
+        assertTrue(checked[1] - trusted[1] >= 50 * 8, "expansions spared: " + (checked[1] - trusted[1]));
+    }
 }
