@@ -87,21 +87,22 @@ final class BlockedComponents {
     }
 
     /**
-     * True when a certificate says that the agent's search from {@code start} to {@code goal} with
-     * {@code closed} cells blocked fails now: its plain one (with {@code closed} blocking at least what the
-     * opponents and settled cells do), or in a local repair ({@code repair}, {@code closed} then
-     * including the cells the repair marks) also its repair one. A failure a plain certificate tells is
-     * recorded for the agent, as a labelled one is: the plain search fails too. O(certificate).
+     * True when a certificate says that the agent's search from {@code start} to {@code goal} fails now:
+     * its plain one with {@code plain} (what blocks its plain searches: opponents, settled cells) closed,
+     * or in a local repair ({@code repair} non-null: {@code plain} and the cells the repair marks) its plain
+     * or its repair one with {@code repair} closed. A failure the plain certificate tells under
+     * {@code plain} is recorded for the agent, as a labelled one is, since the plain search fails too;
+     * one told only with the repair's marks is not. O(certificates).
      */
-    boolean certified(int agent, boolean repair, int start, int goal, Team team, Components.Closed closed) {
-        if (holds(2 * agent, start, goal, closed)) {
+    boolean certified(int agent, int start, int goal, Team team, Components.Closed plain, Components.Closed repair) {
+        if (holds(2 * agent, start, goal, plain)) {
             failedAtVersion[agent] = blockVersion[team.ordinal()] + 1;
             // counted as wasted, as a labelled failure is, so that the labels stay in use for the searches
             // certificates do not cover while failures go on
             wastedThisPhase[team.ordinal()] += certWork[2 * agent];
             return true;
         }
-        return repair && holds(2 * agent + 1, start, goal, closed);
+        return repair != null && (holds(2 * agent, start, goal, repair) || holds(2 * agent + 1, start, goal, repair));
     }
 
     private boolean holds(int k, int start, int goal, Components.Closed closed) {
@@ -111,8 +112,7 @@ final class BlockedComponents {
         int[] cells = certCells[k];
         for (int i = certLen[k] - 1; i >= 0; i--) {
             if (!closed.closed(cells[i])) {
-                certStart[k] = -1; // a way may be open: the next search makes a new one
-                return false;
+                return false; // a way may be open; the next failed search replaces the certificate
             }
         }
         return true;

@@ -245,7 +245,7 @@ final class LraStarMover implements Mover {
         int start = cell[a];
         pathLen[a] = 0;
         boolean known = !repair && blocked.knownToFail(a, team);
-        if (known || blocked.certified(a, repair, start, goal[a], team, repair ? repairBlocked : opponents)
+        if (known || blocked.certified(a, start, goal[a], team, opponents, repair ? repairBlocked : null)
                 || blocked.apart(a, start, goal[a], team, opponents)) {
             if (!trustShortcuts) {
                 searchFinds(a, repair); // a path found here would change the moves: what the tests look for
