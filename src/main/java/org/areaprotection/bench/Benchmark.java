@@ -239,8 +239,8 @@ public final class Benchmark {
     }
 
     private void moverTable(GridMap big, List<MemoryPoolMXBean> heap, boolean tiled, Params params, int[] sizes) {
-        out.println("| agents | heuristic | simulation | per agent-step | expansions per agent-step | peak heap |");
-        out.println("|---:|---|---:|---:|---:|---:|");
+        out.println("| agents | heuristic | simulation | per agent-step | CPU per agent-step | expansions per agent-step | peak heap |");
+        out.println("|---:|---|---:|---:|---:|---:|---:|");
         for (int agents : sizes) {
             int m = agents / 2;
             int n = agents - m;
@@ -268,6 +268,8 @@ public final class Benchmark {
                 warmRuns = 1;
             }
             double[] ms = new double[moverRounds];
+            double[] cpuMs = new double[moverRounds];
+            java.lang.management.ThreadMXBean threads = ManagementFactory.getThreadMXBean();
             long expansions = 0;
             boolean exact = false;
             System.gc();
@@ -275,14 +277,17 @@ public final class Benchmark {
             try {
                 // a warm-up run first (it also fills the map's distance caches), then the timed rounds
                 for (int r = -warmRuns; r < moverRounds; r++) {
+                    long c0 = threads.getCurrentThreadCpuTime();
                     RunResult res = new Simulation(inst, strategy, 1).params(params).run();
+                    long c1 = threads.getCurrentThreadCpuTime();
                     if (r >= 0) {
                         ms[r] = res.simulationNanos() / 1e6;
+                        cpuMs[r] = (c1 - c0) / 1e6; // the whole run on this thread: allocation (fixed goals) is next to nothing
                         expansions = res.expansions();
                     }
                 }
             } catch (OutOfMemoryError e) {
-                out.printf(Locale.ROOT, "| %d | - | out of memory | - | - | - |%n", m + n);
+                out.printf(Locale.ROOT, "| %d | - | out of memory | - | - | - | - |%n", m + n);
                 continue;
             }
             long peak = 0;
@@ -290,9 +295,10 @@ public final class Benchmark {
                 peak += pool.getPeakUsage().getUsed();
             }
             Timing t = Timing.of(ms);
+            Timing cpu = Timing.of(cpuMs);
             double agentSteps = (double) (m + n) * moverSteps;
-            out.printf(Locale.ROOT, "| %d | %s | %s | %.3f us | %.1f | %d MB |%n", m + n, heuristicName(inst, params), t,
-                    t.median() * 1e3 / agentSteps, expansions / agentSteps, peak >> 20);
+            out.printf(Locale.ROOT, "| %d | %s | %s | %.3f us | %.3f us | %.1f | %d MB |%n", m + n, heuristicName(inst, params), t,
+                    t.median() * 1e3 / agentSteps, cpu.median() * 1e3 / agentSteps, expansions / agentSteps, peak >> 20);
         }
         out.println();
     }
