@@ -8,6 +8,7 @@ module org.areaprotection {
     requires java.management;
 
     exports org.areaprotection;
+    exports org.areaprotection.attack;
     exports org.areaprotection.experiment;
     exports org.areaprotection.grid;
     exports org.areaprotection.instance;

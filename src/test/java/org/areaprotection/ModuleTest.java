@@ -21,7 +21,7 @@ class ModuleTest {
             assertTrue(e.targets().isEmpty(), e + " is qualified");
             exported.add(e.source());
         }
-        assertEquals(Set.of("org.areaprotection", "org.areaprotection.experiment", "org.areaprotection.grid",
+        assertEquals(Set.of("org.areaprotection", "org.areaprotection.attack", "org.areaprotection.experiment", "org.areaprotection.grid",
                 "org.areaprotection.instance", "org.areaprotection.scenario", "org.areaprotection.sim",
                 "org.areaprotection.strategy"), exported);
         for (String internal : new String[] {"cli", "render", "bench", "move"}) {

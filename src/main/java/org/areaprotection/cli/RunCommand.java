@@ -6,6 +6,7 @@ import java.util.List;
 import org.areaprotection.InputException;
 import org.areaprotection.Parameter;
 import org.areaprotection.Params;
+import org.areaprotection.attack.AttackerStrategies;
 import org.areaprotection.grid.GridMap;
 import org.areaprotection.grid.Rect;
 import org.areaprotection.render.RunScene;
@@ -53,18 +54,22 @@ final class RunCommand implements Command {
                   --steps T              number of steps (default 150)
                   --seed S               seed of the instance, the strategy and the movers (default 1)
                   --strategy NAME        %s (default %s)
+                  --attacker-strategy NAME   the attackers' strategy: %s (default %s; fixed is the
+                                         attackers of the paper, the run is then the one-sided run)
                   --param KEY=VALUE      a parameter, repeatable (listed below); an unknown key or a bad
                                          value, even for a parameter the strategy does not read, is an error
                   --plan-out FILE        write the whole run as a plan file (SPEC section 8), and the
                                          strategy's bottlenecks or cut cells as FILE.groups
                   --verbose              also print timings: allocation and the simulation itself
-                  --explain              print how the strategy chose the defenders' goals
+                  --explain              print how the strategy chose the defenders' goals (and, with
+                                         --attacker-strategy, how the attackers re-planned)
 
                 or one cell of a scenario file (README, "Maps and scenarios") instead of --map, the counts,
                 the areas and --steps; --seed defaults to the scenario's first seed, and its param lines
                 apply under any --param:
                   run --scenario FILE [--map-name NAME] [--placement P] [--ratio D:A] [--seed S] ...
-                """.formatted(String.join(", ", Strategies.names()), Strategies.defaultName())
+                """.formatted(String.join(", ", Strategies.names()), Strategies.defaultName(),
+                        String.join(", ", AttackerStrategies.names()), AttackerStrategies.defaultName())
                 + ScenarioFlags.help(false) + InstanceFlags.HELP + Watching.HELP + paramHelp();
     }
 
@@ -83,7 +88,7 @@ final class RunCommand implements Command {
         Args args = ScenarioFlags.declare(InstanceFlags.declare(Watching.declare(new Args("run")
                 .option("--map").option("--attackers").option("--defenders")
                 .option("--attacker-area").option("--defender-area").option("--target-area")
-                .option("--steps").option("--seed").option("--strategy").option("--param")
+                .option("--steps").option("--seed").option("--strategy").option("--attacker-strategy").option("--param")
                 .option("--plan-out").flag("--verbose").flag("--explain"))))
                 .parse(argList);
         if (!args.positional().isEmpty()) {
@@ -94,6 +99,8 @@ final class RunCommand implements Command {
         Params params = params(args);
         String strategyName = args.get("--strategy", Strategies.defaultName());
         Strategies.create(strategyName, params); // an unknown strategy or parameter fails before any work
+        String attackerName = args.get("--attacker-strategy", AttackerStrategies.defaultName());
+        AttackerStrategies.create(attackerName, params);
         GridMap map;
         long seed;
         Instance instance;
@@ -127,17 +134,25 @@ final class RunCommand implements Command {
         Strategy strategy = Strategies.create(strategyName, params);
         boolean watch = Watching.check(args, map, instance.steps());
         boolean record = args.has("--plan-out") || watch;
-        RunResult result = new Simulation(instance, strategy, seed).params(params).recording(record).run();
+        RunResult result = new Simulation(instance, strategy, seed).params(params)
+                .attackers(AttackerStrategies.create(attackerName, params)).recording(record).run();
         if (args.has("--plan-out")) {
             Path planOut = Path.of(args.get("--plan-out", null));
             PlanFile.write(result, planOut);
             PlanFile.writeGroups(result, planOut); // bottlenecks and cuts, for replay's pictures
         }
-        out.println("map " + map + ", strategy " + result.strategy() + ", seed " + seed);
+        out.println("map " + map + ", strategy " + result.strategy() + ", seed " + seed
+                + (attackerName.equals(AttackerStrategies.defaultName()) ? "" : ", attacker strategy " + attackerName));
         if (args.has("--explain")) {
             out.println("allocation:");
             for (String line : result.allocation().explanation()) {
                 out.println("  " + line);
+            }
+            if (args.has("--attacker-strategy")) {
+                out.println("attackers:");
+                for (String line : result.attackerExplanation()) {
+                    out.println("  " + line);
+                }
             }
         }
         if (args.has("--verbose")) {

@@ -49,7 +49,7 @@ final class Batch {
     static Batch of(List<Job> allJobs, Map<String, String> origin, int shardIndex, int shardCount, boolean eachJob) {
         Map<String, String> f = new LinkedHashMap<>();
         f.put("version", version());
-        f.put("layout", Integer.toString(Column.LAYOUT));
+        f.put("layout", Integer.toString(Column.layout(allJobs.stream().anyMatch(Job::twoSided))));
         for (Map.Entry<String, String> e : origin.entrySet()) {
             if (!e.getKey().matches("[A-Za-z0-9._-]+") || e.getKey().equals(SHARD) || e.getValue().contains("\n")) {
                 throw new IllegalArgumentException("bad batch fact " + e.getKey() + "=" + e.getValue());
@@ -65,6 +65,15 @@ final class Batch {
             sha.add(j.key() + "\t" + j.params() + "\n");
         }
         f.put("strategies", String.join(",", strategies));
+        Set<String> attackers = new LinkedHashSet<>();
+        for (Job j : allJobs) {
+            if (j.twoSided()) {
+                attackers.add(j.attackerStrategy());
+            }
+        }
+        if (!attackers.isEmpty()) {
+            f.put("attacker-strategies", String.join(",", attackers)); // one-sided records stay as they were
+        }
         if (eachJob) {
             f.put("params", params.size() == 1 ? params.iterator().next() : params.size() + " settings");
             f.put("jobs", allJobs.size() + " " + sha.text());

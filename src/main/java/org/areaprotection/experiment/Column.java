@@ -40,10 +40,28 @@ public enum Column {
     /** Wall time of the allocation in milliseconds (timings.csv). */
     ALLOCATION_MS("allocation_ms", Role.TIMING, Type.MILLIS, 1, (j, r) -> millis(r.allocationNanos())),
     /** Wall time of the simulation in milliseconds (timings.csv). */
-    SIMULATION_MS("simulation_ms", Role.TIMING, Type.MILLIS, 1, (j, r) -> millis(r.simulationNanos()));
+    SIMULATION_MS("simulation_ms", Role.TIMING, Type.MILLIS, 1, (j, r) -> millis(r.simulationNanos())),
+    /**
+     * The attackers' strategy of a two-sided run ({@code fixed}, {@code reassign}, ...): a key column, last
+     * in both tables, written only by two-sided batches, so one-sided files keep layout 2 byte for byte.
+     */
+    ATTACKER_STRATEGY("attacker_strategy", Role.KEY, Type.TEXT, 3, (j, r) -> j.attackerStrategy());
 
-    /** The layout this code writes: 2 moved the timing columns out of runs.csv. */
-    public static final int LAYOUT = 2;
+    /**
+     * The newest layout this code writes: 2 moved the timing columns out of runs.csv, 3 adds the trailing
+     * {@code attacker_strategy} column to two-sided batches (one-sided ones stay of layout 2).
+     */
+    public static final int LAYOUT = 3;
+
+    /** The layout of a batch: 3 when its runs are two-sided, else 2. */
+    static int layout(boolean twoSided) {
+        return twoSided ? LAYOUT : 2;
+    }
+
+    /** Whether the column appears only in files of the batches that use it (two-sided ones). */
+    boolean optional() {
+        return this == ATTACKER_STRATEGY;
+    }
 
     /** What a column is for: identifying the run, its result, or its wall time. */
     public enum Role { KEY, RESULT, TIMING }

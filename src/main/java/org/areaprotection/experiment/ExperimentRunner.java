@@ -21,6 +21,7 @@ import java.util.concurrent.Executors;
 import java.util.concurrent.Future;
 import org.areaprotection.AtomicFile;
 import org.areaprotection.InputException;
+import org.areaprotection.attack.AttackerStrategies;
 import org.areaprotection.sim.RunResult;
 import org.areaprotection.sim.Simulation;
 import org.areaprotection.strategy.Strategies;
@@ -151,11 +152,12 @@ public final class ExperimentRunner {
             }
             Files.createDirectories(outDir);
             batch.write(record);
+            boolean twoSided = allJobs.stream().anyMatch(Job::twoSided);
             if (fresh || Files.size(file) == 0) {
-                Files.writeString(file, ResultsCsv.HEADER + "\n", StandardCharsets.UTF_8);
+                Files.writeString(file, ResultsCsv.header(Column.Role.RESULT, twoSided) + "\n", StandardCharsets.UTF_8);
             }
             if (fresh || !Files.exists(timings) || Files.size(timings) == 0) {
-                Files.writeString(timings, ResultsCsv.TIMINGS_HEADER + "\n", StandardCharsets.UTF_8);
+                Files.writeString(timings, ResultsCsv.header(Column.Role.TIMING, twoSided) + "\n", StandardCharsets.UTF_8);
             }
             List<Job> todo = new ArrayList<>();
             for (Job j : jobs) {
@@ -212,6 +214,7 @@ public final class ExperimentRunner {
     /** Plays one job: builds its instance and strategy, runs it; the row is the caller's to write. */
     public static RunResult play(Job job) {
         return new Simulation(job.instance().apply(job.seed()), Strategies.create(job.strategy(), job.params()), job.seed())
+                .attackers(AttackerStrategies.create(job.twoSided() ? job.attackerStrategy() : AttackerStrategies.defaultName(), job.params()))
                 .params(job.params())
                 .run();
     }

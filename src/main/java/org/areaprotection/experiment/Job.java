@@ -18,9 +18,11 @@ import org.areaprotection.sim.Instance;
  * @param label      what the CSV's {@code strategy} column holds: the strategy's name, or for runs that
  *                   differ only in parameters (tuning) the name with the setting, e.g.
  *                   {@code bottleneck[radius=8]}; no comma, quote or line break
+ * @param attackerStrategy the attackers' strategy of a two-sided run, or null for a one-sided run (the
+ *                   attackers {@code fixed}, no {@code attacker_strategy} column)
  */
 public record Job(String map, String placement, String ratio, int attackers, int defenders, String strategy, long seed,
-        int steps, Params params, LongFunction<Instance> instance, String label) {
+        int steps, Params params, LongFunction<Instance> instance, String label, String attackerStrategy) {
     public Job {
         Objects.requireNonNull(map, "map");
         Objects.requireNonNull(placement, "placement");
@@ -32,6 +34,17 @@ public record Job(String map, String placement, String ratio, int attackers, int
         if (label.isEmpty() || label.chars().anyMatch(c -> c == ',' || c == '"' || c == '\n' || c == '\r')) {
             throw new IllegalArgumentException("label must be non-empty without comma, quote or line break, got '" + label + "'");
         }
+    }
+
+    /** A one-sided job with a label. */
+    public Job(String map, String placement, String ratio, int attackers, int defenders, String strategy, long seed,
+            int steps, Params params, LongFunction<Instance> instance, String label) {
+        this(map, placement, ratio, attackers, defenders, strategy, seed, steps, params, instance, label, null);
+    }
+
+    /** Whether the attackers have a strategy of their own (the row then has an {@code attacker_strategy}). */
+    public boolean twoSided() {
+        return attackerStrategy != null;
     }
 
     /** A job whose {@code strategy} column is the strategy's name. */

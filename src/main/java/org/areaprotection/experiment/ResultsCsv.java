@@ -21,10 +21,13 @@ import org.areaprotection.sim.RunResult;
  * No field contains a comma or a quote, so rows are plain comma-separated text.
  */
 public final class ResultsCsv {
-    /** The header of {@code runs.csv} this code writes. */
-    public static final String HEADER = header(Column.table(Column.Role.RESULT));
-    /** The header of {@code timings.csv}. */
-    public static final String TIMINGS_HEADER = header(Column.table(Column.Role.TIMING));
+    /** The header of {@code runs.csv} this code writes for one-sided batches. */
+    public static final String HEADER = header(Column.table(Column.Role.RESULT), false);
+    /** The header of {@code timings.csv} of one-sided batches. */
+    public static final String TIMINGS_HEADER = header(Column.table(Column.Role.TIMING), false);
+    /** The header of {@code runs.csv} of two-sided batches: {@link #HEADER} and {@code attacker_strategy}. */
+    public static final String TWO_SIDED_HEADER = header(Column.table(Column.Role.RESULT), true);
+    static final String TWO_SIDED_TIMINGS_HEADER = header(Column.table(Column.Role.TIMING), true);
     /** The header of layout 1, whose runs.csv held the timing columns too. */
     static final String LAYOUT_1_HEADER = "map,placement,ratio,attackers,defenders,strategy,seed,steps,arrived,"
             + "distance_sum,captured_steps,allocation_ms,simulation_ms,arrival_steps";
@@ -38,6 +41,9 @@ public final class ResultsCsv {
             this.values = values;
             StringBuilder k = new StringBuilder();
             for (Column c : Column.key()) {
+                if (c.optional() && values[c.ordinal()] == null) {
+                    continue; // a one-sided row: its key is that of before
+                }
                 if (k.length() > 0) {
                     k.append(',');
                 }
@@ -70,7 +76,7 @@ public final class ResultsCsv {
                 v[e.getKey().ordinal()] = e.getValue();
             }
             for (Column c : Column.key()) {
-                if (v[c.ordinal()] == null) {
+                if (v[c.ordinal()] == null && !c.optional()) {
                     throw new IllegalArgumentException("no " + c.header());
                 }
             }
@@ -106,7 +112,8 @@ public final class ResultsCsv {
 
         /** Whether the row carries both wall times. */
         public boolean hasTimings() {
-            return Column.table(Column.Role.TIMING).stream().allMatch(c -> values[c.ordinal()] != null);
+            return Column.table(Column.Role.TIMING).stream().filter(c -> c.role() == Column.Role.TIMING)
+                    .allMatch(c -> values[c.ordinal()] != null);
         }
 
         /** The row as a line of {@code runs.csv} (no newline); absent later columns are empty. */
@@ -133,8 +140,20 @@ public final class ResultsCsv {
             return new Row(v);
         }
 
+        /** Whether the row is of a two-sided run (it has an attacker strategy). */
+        public boolean twoSided() {
+            return values[Column.ATTACKER_STRATEGY.ordinal()] != null;
+        }
+
+        /** The attackers' strategy: the column's value, {@code fixed} for one-sided rows. */
+        public String attackerStrategy() {
+            String v = values[Column.ATTACKER_STRATEGY.ordinal()];
+            return v == null ? "fixed" : v;
+        }
+
         private String line(List<Column> columns) {
-            return columns.stream().map(c -> Objects.requireNonNullElse(values[c.ordinal()], "")).collect(Collectors.joining(","));
+            return columns.stream().filter(c -> !(c.optional() && values[c.ordinal()] == null))
+                    .map(c -> Objects.requireNonNullElse(values[c.ordinal()], "")).collect(Collectors.joining(","));
         }
 
         @Override
@@ -175,11 +194,22 @@ public final class ResultsCsv {
     private ResultsCsv() {
     }
 
-    private static String header(List<Column> columns) {
-        return columns.stream().map(Column::header).collect(Collectors.joining(","));
+    private static String header(List<Column> columns, boolean twoSided) {
+        return columns.stream().filter(c -> twoSided || !c.optional()).map(Column::header).collect(Collectors.joining(","));
+    }
+
+    /** The header of a table ({@link Column.Role#RESULT} or {@link Column.Role#TIMING}) of a one- or two-sided batch. */
+    static String header(Column.Role table, boolean twoSided) {
+        if (table == Column.Role.RESULT) {
+            return twoSided ? TWO_SIDED_HEADER : HEADER;
+        }
+        return twoSided ? TWO_SIDED_TIMINGS_HEADER : TIMINGS_HEADER;
     }
 
     private static int compareField(String x, String y) {
+        if (x == null || y == null) {
+            return x == null ? (y == null ? 0 : -1) : 1;
+        }
         String[] xs = x.split(":", -1);
         String[] ys = y.split(":", -1);
         for (int i = 0; i < Math.min(xs.length, ys.length); i++) {
@@ -209,7 +239,7 @@ public final class ResultsCsv {
 
     /** The key columns of a job, as {@link Row#key()} gives them for its row. */
     static String key(Job job) {
-        return Column.key().stream().map(c -> c.valueOf(job, null)).collect(Collectors.joining(","));
+        return Column.key().stream().map(c -> c.valueOf(job, null)).filter(java.util.Objects::nonNull).collect(Collectors.joining(","));
     }
 
     /** The row of a finished job as a line of {@code runs.csv}, without newline. */
@@ -277,7 +307,8 @@ public final class ResultsCsv {
         String expected = table == Column.Role.RESULT ? HEADER : TIMINGS_HEADER;
         if (end < 0) {
             // not even the header is complete: only a header cut short is a results file
-            if (!expected.startsWith(torn) && !(table == Column.Role.RESULT && LAYOUT_1_HEADER.startsWith(torn))) {
+            if (!expected.startsWith(torn) && !header(table, true).startsWith(torn)
+                    && !(table == Column.Role.RESULT && LAYOUT_1_HEADER.startsWith(torn))) {
                 throw InputException.at(file.toString(), 1, 1, "not a results file: expected the header " + expected);
             }
             return new Contents(List.of(), List.of(), false, torn, 0);
@@ -347,7 +378,8 @@ public final class ResultsCsv {
 
     /** The lines of a table (header first, newline-terminated) holding the rows in the given order. */
     static String text(Column.Role table, List<Row> rows) {
-        StringBuilder sb = new StringBuilder(table == Column.Role.RESULT ? HEADER : TIMINGS_HEADER).append('\n');
+        boolean twoSided = rows.stream().anyMatch(Row::twoSided);
+        StringBuilder sb = new StringBuilder(header(table, twoSided)).append('\n');
         for (Row r : rows) {
             if (table == Column.Role.RESULT) {
                 sb.append(r.text()).append('\n');

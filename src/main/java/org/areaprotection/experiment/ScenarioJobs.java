@@ -4,11 +4,15 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.Objects;
 import org.areaprotection.Params;
+import org.areaprotection.attack.AttackerStrategies;
 import org.areaprotection.scenario.Cell;
 import org.areaprotection.scenario.Scenario;
 import org.areaprotection.strategy.Strategies;
 
-/** The jobs of a scenario: every cell x seed x strategy, in that nesting order. */
+/**
+ * The jobs of a scenario: every cell x seed x strategy (x attacker strategy, when the scenario has an
+ * {@code attacker-strategies} line), in that nesting order.
+ */
 public final class ScenarioJobs {
     private ScenarioJobs() {
     }
@@ -32,12 +36,22 @@ public final class ScenarioJobs {
         for (String s : names) {
             Strategies.create(s, params); // unknown names and parameters fail here, before any run
         }
+        List<String> sides = scenario.attackerStrategies();
+        for (String a : sides) {
+            AttackerStrategies.create(a, params);
+        }
         List<Job> jobs = new ArrayList<>();
         for (Cell cell : scenario.cells()) {
             for (long seed : scenario.seeds()) {
                 for (String s : names) {
-                    jobs.add(new Job(cell.mapName(), cell.placementLabel(), cell.ratio().toString(), cell.attackers(),
-                            cell.defenders(), s, seed, cell.steps(), params, cell::instance));
+                    if (sides.isEmpty()) {
+                        jobs.add(new Job(cell.mapName(), cell.placementLabel(), cell.ratio().toString(), cell.attackers(),
+                                cell.defenders(), s, seed, cell.steps(), params, cell::instance));
+                    }
+                    for (String a : sides) { // two-sided: every defence against every attacker strategy
+                        jobs.add(new Job(cell.mapName(), cell.placementLabel(), cell.ratio().toString(), cell.attackers(),
+                                cell.defenders(), s, seed, cell.steps(), params, cell::instance, s, a));
+                    }
                 }
             }
         }

@@ -61,6 +61,7 @@ public final class Scenario {
     private final List<Ratio> ratios;
     private final List<String> strategies;
     private final String strategiesWhere;
+    private final List<String> attackerStrategies;
     private final Params params;
     private final List<String> mapNames;
     private final Map<String, GridMap> maps;
@@ -70,7 +71,7 @@ public final class Scenario {
     private final String digest;
 
     Scenario(String source, String name, String description, int attackers, int steps, long[] seeds, List<Ratio> ratios,
-            List<String> strategies, String strategiesWhere, Params params, List<String> mapNames, Map<String, GridMap> maps,
+            List<String> strategies, String strategiesWhere, List<String> attackerStrategies, Params params, List<String> mapNames, Map<String, GridMap> maps,
             Map<String, String> mapFiles, List<String> placements, List<Cell> cells, String settings) {
         this.source = source;
         this.name = name;
@@ -81,6 +82,7 @@ public final class Scenario {
         this.ratios = List.copyOf(ratios);
         this.strategies = List.copyOf(strategies);
         this.strategiesWhere = strategiesWhere;
+        this.attackerStrategies = List.copyOf(attackerStrategies);
         this.params = params;
         this.mapNames = List.copyOf(mapNames);
         this.maps = Map.copyOf(maps);
@@ -185,6 +187,14 @@ public final class Scenario {
         return strategies;
     }
 
+    /**
+     * The {@code attacker-strategies} line: the attackers' strategies each (cell, seed, strategy) is
+     * crossed with; empty when the line is absent (a one-sided experiment, the attackers {@code fixed}).
+     */
+    public List<String> attackerStrategies() {
+        return attackerStrategies;
+    }
+
     /** The {@code param.KEY = VALUE} lines as parameters of every run. */
     public Params params() {
         return params;
@@ -229,7 +239,7 @@ public final class Scenario {
 
     /** Number of runs of the whole experiment: cells x seeds x strategies. */
     public long runs() {
-        return (long) cells.size() * seeds.length * strategies.size();
+        return (long) cells.size() * seeds.length * strategies.size() * Math.max(1, attackerStrategies.size());
     }
 
     /** The cells of one map and placement label (every ratio). */

@@ -12,6 +12,7 @@ import java.util.regex.Pattern;
 import org.areaprotection.InputException;
 import org.areaprotection.Parameter;
 import org.areaprotection.Params;
+import org.areaprotection.attack.AttackerStrategies;
 import org.areaprotection.grid.GridMap;
 import org.areaprotection.grid.Rect;
 import org.areaprotection.sim.Placement;
@@ -31,8 +32,9 @@ final class ScenarioParser {
     private static final Pattern NAME = Pattern.compile("[A-Za-z0-9_-]+");
     private static final Pattern STRATEGY = Pattern.compile("[A-Za-z0-9_.-]+");
     private static final Set<String> TOP = Set.of("name", "description", "attackers", "steps", "seeds", "ratios",
-            "strategies", "placements", "maps");
-    private static final String KEYS = "name, description, attackers, steps, seeds, ratios, strategies, placements, maps, "
+            "strategies", "attacker-strategies", "placements", "maps");
+    private static final String KEYS = "name, description, attackers, steps, seeds, ratios, strategies, attacker-strategies, "
+            + "placements, maps, "
             + "map.NAME.file, map.NAME.PLACEMENT.attackers|defenders|targets, "
             + "sweep.PLACEMENT.distances|attackers|defenders|targets, param.KEY";
     /** Upper bound on the seeds or distances one line may expand to. */
@@ -80,6 +82,7 @@ final class ScenarioParser {
             }
             strategies.add(t.text());
         }
+        List<String> attackerStrategies = attackerStrategies();
         Params params = params();
         int maxDefenders = 0;
         for (Ratio r : ratios) {
@@ -136,7 +139,27 @@ final class ScenarioParser {
         String name = nameLine != null ? nameLine.value() : defaultName();
         Line descLine = lines.get("description");
         return new Scenario(source, name, descLine == null ? "" : descLine.value(), attackers, steps, seeds, ratios,
-                strategies, where(strategyLine), params, mapNames, maps, mapFiles, placements, cells, settingsText());
+                strategies, where(strategyLine), attackerStrategies, params, mapNames, maps, mapFiles, placements, cells,
+                settingsText());
+    }
+
+    /** The optional {@code attacker-strategies} line: registered names, each once; empty when absent. */
+    private List<String> attackerStrategies() {
+        Line line = lines.get("attacker-strategies");
+        List<String> out = new ArrayList<>();
+        if (line == null) {
+            return out;
+        }
+        for (Token t : tokens(line)) {
+            if (!AttackerStrategies.known(t.text())) {
+                throw at(line, t.column(), AttackerStrategies.unknown(t.text()));
+            }
+            if (out.contains(t.text())) {
+                throw at(line, t.column(), "attacker strategy '" + t.text() + "' listed twice");
+            }
+            out.add(t.text());
+        }
+        return out;
     }
 
     /** The scenario's key = value lines, sorted, one per line: what it defines, comments and order aside. */

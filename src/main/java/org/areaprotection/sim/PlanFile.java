@@ -41,8 +41,9 @@ public final class PlanFile {
         GridMap map = inst.map();
         int m = inst.attackers();
         int[] goals = new int[inst.agents()];
+        int[] targets = result.attackerTargets(); // the instance's, unless the attackers re-planned
         for (int a = 0; a < m; a++) {
-            goals[a] = inst.attackerTarget(a);
+            goals[a] = targets[a];
         }
         for (int d = 0; d < inst.defenders(); d++) {
             goals[m + d] = result.allocation().goal(d);

@@ -21,10 +21,22 @@ import org.areaprotection.strategy.Allocation;
  * @param simulationNanos    wall time of the T steps, reallocations included
  * @param searches           A* searches the movers ran
  * @param expansions         A* node expansions in those searches
+ * @param attackerStrategy   the attackers' strategy's registry name ({@code fixed} for one-sided runs)
+ * @param attackerTargets    per attacker, the target it was assigned at the end (the instance's for {@code fixed})
+ * @param attackerExplanation the attackers' strategy's account of its re-planning
  */
 public record RunResult(Instance instance, String strategy, long seed, Allocation allocation, int arrived,
         int[] arrivalStep, int[] finalCells, long finalDistanceSum, long capturedSteps, Trajectory trajectory,
-        long allocationNanos, long simulationNanos, long searches, long expansions) {
+        long allocationNanos, long simulationNanos, long searches, long expansions, String attackerStrategy,
+        int[] attackerTargets, java.util.List<String> attackerExplanation) {
+
+    /** A one-sided run: {@code fixed} attackers on the instance's targets. */
+    public RunResult(Instance instance, String strategy, long seed, Allocation allocation, int arrived, int[] arrivalStep,
+            int[] finalCells, long finalDistanceSum, long capturedSteps, Trajectory trajectory, long allocationNanos,
+            long simulationNanos, long searches, long expansions) {
+        this(instance, strategy, seed, allocation, arrived, arrivalStep, finalCells, finalDistanceSum, capturedSteps, trajectory,
+                allocationNanos, simulationNanos, searches, expansions, "fixed", instance.attackerTargets(), java.util.List.of());
+    }
 
     /** The number of attackers that had arrived by the end of step {@code t}. */
     public int arrivedBy(int t) {

@@ -23,6 +23,7 @@ public final class RunValidator {
     private final int[] prevStamp;
     private int stamp;
     private Cells cells;
+    private int[] targets;
 
     /**
      * The per-cell stamp arrays, pooled per map (see {@link GridMap#scratch()}): stamps only grow, so a
@@ -54,6 +55,18 @@ public final class RunValidator {
         this.prevOcc = cells.prevOcc;
         this.prevStamp = cells.prevStamp;
         this.stamp = cells.stamp;
+        this.targets = instance.attackerTargets();
+    }
+
+    /**
+     * The attackers' current targets, read live by {@link #checkPhase} (attackers that re-plan change
+     * them during the run); by default the instance's.
+     */
+    void targets(int[] live) {
+        if (live.length != instance.attackers()) {
+            throw new IllegalArgumentException(live.length + " targets for " + instance.attackers() + " attackers");
+        }
+        this.targets = live;
     }
 
     /**
@@ -135,7 +148,7 @@ public final class RunValidator {
             if (attacker != attackersMove) {
                 problems.add("frame " + f + ": " + who + " moved in the " + (attackersMove ? "attackers'" : "defenders'") + " phase");
             }
-            if (attacker && f >= 2 && from == instance.attackerTarget(i)) {
+            if (attacker && f >= 2 && from == targets[i]) {
                 problems.add("frame " + f + ": " + who + " left its target after arriving");
             }
             if (!inMap(from) || !inMap(to) || !map.adjacent(from, to)) {

@@ -5,6 +5,10 @@ import java.util.List;
 import java.util.Objects;
 import java.util.SplittableRandom;
 import org.areaprotection.Params;
+import org.areaprotection.attack.AttackerStrategies;
+import org.areaprotection.attack.AttackerStrategy;
+import org.areaprotection.attack.AttackerView;
+import org.areaprotection.attack.Orders;
 import org.areaprotection.grid.DistanceFields;
 import org.areaprotection.grid.GridMap;
 import org.areaprotection.move.LraStarMover;
@@ -37,6 +41,7 @@ public final class Simulation {
     private final long seed;
     private Params params = Params.empty();
     private boolean recording;
+    private AttackerStrategy attack;
 
     public Simulation(Instance instance, Strategy strategy, long seed) {
         this.instance = Objects.requireNonNull(instance, "instance");
@@ -53,6 +58,15 @@ public final class Simulation {
     public Simulation params(Params p) {
         Objects.requireNonNull(p, "params").check(Strategies.runParameters());
         this.params = p;
+        return this;
+    }
+
+    /**
+     * The attackers' strategy ({@link AttackerStrategies}); without one, or with {@code fixed}, every
+     * attacker keeps the instance's target and the run is the one-sided run of before, move for move.
+     */
+    public Simulation attackers(AttackerStrategy strategy) {
+        this.attack = Objects.requireNonNull(strategy, "strategy");
         return this;
     }
 
@@ -103,16 +117,21 @@ public final class Simulation {
         int[] arrivalStep = new int[m];
         int arrived = 0;
         int[] currentGoals = allocation.goals();
+        Attack side = new Attack(attack == null ? AttackerStrategies.create(AttackerStrategies.defaultName(), params) : attack,
+                map, instance, arrivalStep, root.split());
+        validator.targets(side.targets);
         for (int t = 1; t <= steps; t++) {
+            side.beforePhase(t, prev, arrivalStep, mover);
             mover.movePhase(Team.ATTACKERS);
             for (int a = 0; a < m; a++) {
-                if (arrivalStep[a] == 0 && mover.cellOf(a) == instance.attackerTarget(a)) {
+                if (arrivalStep[a] == 0 && mover.cellOf(a) == side.targets[a]) {
                     arrivalStep[a] = t;
                     arrived++;
                     mover.freeze(a);
                 }
             }
             record(mover, validator, 2 * t - 1, prev, next, trajectory, problems);
+            side.afterPhase(prev, next, arrivalStep, mover);
             int[] swap = prev;
             prev = next;
             next = swap;
@@ -137,6 +156,7 @@ public final class Simulation {
 
         long distanceSum = 0;
         long captured = 0;
+        side.headForTargets(arrivalStep, mover); // objective 3 measures to the targets, not to waypoints
         for (int a = 0; a < m; a++) {
             if (arrivalStep[a] > 0) {
                 captured += steps - arrivalStep[a] + 1;
@@ -148,7 +168,8 @@ public final class Simulation {
         mover.release();
         validator.release();
         return new RunResult(instance, strategy.name(), seed, allocation, arrived, arrivalStep, prev.clone(), distanceSum,
-                captured, trajectory, allocationNanos, simulationNanos, mover.searches(), mover.expansions());
+                captured, trajectory, allocationNanos, simulationNanos, mover.searches(), mover.expansions(),
+                side.strategy.name(), side.targets.clone(), side.strategy.explanation());
     }
 
     private static void record(LraStarMover mover, RunValidator validator, int frame, int[] prev, int[] next,

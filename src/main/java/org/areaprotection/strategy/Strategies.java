@@ -10,6 +10,7 @@ import java.util.function.Function;
 import org.areaprotection.InputException;
 import org.areaprotection.Parameter;
 import org.areaprotection.Params;
+import org.areaprotection.attack.AttackerStrategies;
 import org.areaprotection.move.MoverParameters;
 
 /**
@@ -100,7 +101,7 @@ public final class Strategies {
 
     /**
      * Every declared run parameter: the mover's ({@code move.*}), then each strategy's in registration
-     * order. The one list that {@code run --help}, the scenario parser, {@code tune}, the simulation and
+     * order, then each attacker strategy's ({@link AttackerStrategies}). The one list that {@code run --help}, the scenario parser, {@code tune}, the simulation and
      * the README's tables use.
      */
     public static List<Parameter> runParameters() {
@@ -108,6 +109,7 @@ public final class Strategies {
         for (Entry e : ENTRIES.values()) {
             all.addAll(e.parameters());
         }
+        all.addAll(AttackerStrategies.parameters());
         return List.copyOf(all);
     }
 }

@@ -50,7 +50,8 @@ class ParametersTest {
         Set<String> keys = new TreeSet<>();
         for (Parameter p : Strategies.runParameters()) {
             assertTrue(keys.add(p.key()), p.key() + " declared twice");
-            assertTrue(p.owner().equals("move") || Strategies.names().contains(p.owner()), p.key());
+            assertTrue(p.owner().equals("move") || Strategies.names().contains(p.owner())
+                    || org.areaprotection.attack.AttackerStrategies.names().contains(p.owner()), p.key());
             assertTrue(p.key().matches("[a-z-]+\\.[a-z][A-Za-z0-9]*"), p.key());
         }
         assertEquals(MoverParameters.ALL, Strategies.runParameters().subList(0, 4));
@@ -67,7 +68,8 @@ class ParametersTest {
         Strategies.runParameters().forEach(p -> declared.add(p.key()));
         List<String> stray = new ArrayList<>();
         while (m.find()) {
-            boolean owner = m.group(1).equals("move") || Strategies.names().contains(m.group(1));
+            boolean owner = m.group(1).equals("move") || Strategies.names().contains(m.group(1))
+                    || org.areaprotection.attack.AttackerStrategies.names().contains(m.group(1));
             if (owner && !declared.contains(m.group(1) + "." + m.group(2))) {
                 stray.add(m.group(1) + "." + m.group(2));
             }

@@ -91,7 +91,7 @@ class ScenarioParserTest {
     @Test
     void unknownKey() {
         assertEquals("test.scenario:3:1: unknown key 'stpes' (keys: name, description, attackers, steps, seeds, ratios, "
-                + "strategies, placements, maps, map.NAME.file, map.NAME.PLACEMENT.attackers|defenders|targets, "
+                + "strategies, attacker-strategies, placements, maps, map.NAME.file, map.NAME.PLACEMENT.attackers|defenders|targets, "
                 + "sweep.PLACEMENT.distances|attackers|defenders|targets, param.KEY)",
                 error(replace("steps = 40", "stpes = 40")));
         assertTrue(error(GOOD + "map.small.overlap.attacker = 1,1,2,2\n").startsWith("test.scenario:22:1: unknown key"));
