@@ -116,10 +116,17 @@ final class AttackGrid {
      * {@code Long.MAX_VALUE} where none). O(cells log cells).
      */
     long[] waysTo(int target) {
+        return waysTo(new int[] {target}, 1);
+    }
+
+    /** As {@link #waysTo(int)}, to the nearest of {@code targets[0..count)} (a multi-source search). */
+    long[] waysTo(int[] targets, int count) {
         java.util.Arrays.fill(cost, Long.MAX_VALUE);
         int size = 0;
-        cost[target] = 0;
-        size = push(size, 0, target);
+        for (int i = 0; i < count; i++) {
+            cost[targets[i]] = 0;
+            size = push(size, 0, targets[i]);
+        }
         while (size > 0) {
             long key = heapKey[0];
             int c = heapCell[0];

@@ -10,12 +10,14 @@ import org.areaprotection.Params;
  * {@code detour}: at step 1 and every {@code detour.every} steps, each attacker not yet arrived and
  * without a waypoint looks at its shortest way on the static map; if that way passes a guarded cell (a
  * defender's current cell or one next to it), it takes the least-guarded way in instead (fewest guarded
- * cells, then shortest; {@link AttackGrid#waysTo}), provided it passes fewer guarded cells and is at most
- * {@code detour.maxExtra} steps longer. The waypoint is the first cell of that way from which the rest of
- * it is a shortest way and no shortest way passes a guarded cell: the attacker walks there, then on to its
- * target as usual. An attacker blocked with a waypoint for {@code detour.every} phases drops it.
+ * cells, then shortest, to the nearest free target: {@link AttackGrid#waysTo}), provided it passes fewer
+ * guarded cells and the way by the waypoint is at most {@code detour.maxExtra} steps longer. The waypoint
+ * is the first cell of that way from which the rest of it is unguarded and no shortest way to the
+ * attacker's own target passes a guarded cell: the attacker walks there, then on to its target as usual.
+ * An attacker that found no better way looks again only once the defenders have moved. An attacker blocked with a waypoint for {@code detour.every} phases drops it.
  *
- * <p>Cost per attacker whose way is guarded: one Dijkstra and one BFS over the map, O(cells log cells).
+ * <p>Cost per look: one multi-source Dijkstra over the map (O(cells log cells)) when some attacker's way
+ * is guarded, and one BFS (O(cells)) per attacker for which the least-guarded way is better.
  */
 final class DetourAttack implements AttackerStrategy {
     static final String NAME = "detour";
@@ -29,6 +31,11 @@ final class DetourAttack implements AttackerStrategy {
     private final int every;
     private final int maxExtra;
     private AttackGrid grid;
+    /** Per attacker, the guard signature at its last look that found no detour (skip while it holds). */
+    private long[] noDetourAt;
+    private int[] freeTargets;
+    private long[] ways;
+    private boolean waysReady;
     private int detours;
     private final int[] nb = new int[4];
     private final List<String> explanation = new ArrayList<>();
@@ -50,6 +57,8 @@ final class DetourAttack implements AttackerStrategy {
     @Override
     public void start(AttackerView view, SplittableRandom rng) {
         grid = new AttackGrid(view.map());
+        noDetourAt = new long[view.attackers()];
+        freeTargets = new int[view.attackers()];
     }
 
     @Override
@@ -64,20 +73,45 @@ final class DetourAttack implements AttackerStrategy {
             return;
         }
         grid.guardAround(view);
+        // where the defenders stand, as one number: an attacker that found no better way in looks again
+        // only when they have moved (or when it is stuck), so defenders holding still cost nothing
+        long signature = 1;
+        for (int d = 0; d < view.defenders(); d++) {
+            signature = signature * 1_000_003L + view.defenderCell(d);
+        }
+        signature |= 1; // never 0, the value of "not looked yet"
+        waysReady = false;
         for (int a = 0; a < view.attackers(); a++) {
-            if (!view.arrived(a) && view.waypointOf(a) == AttackerView.NO_WAYPOINT) {
-                consider(view, orders, a);
+            if (!view.arrived(a) && view.waypointOf(a) == AttackerView.NO_WAYPOINT
+                    && (noDetourAt[a] != signature || view.stuckPhases(a) >= every)) {
+                noDetourAt[a] = consider(view, orders, a) ? 0 : signature;
             }
         }
     }
 
-    private void consider(AttackerView view, Orders orders, int a) {
+    /** The least-guarded ways into the free targets, computed at most once per look, when first needed. */
+    private long[] ways(AttackerView view) {
+        if (!waysReady) {
+            int k = 0;
+            for (int a = 0; a < view.attackers(); a++) {
+                if (!view.arrived(a)) {
+                    freeTargets[k++] = view.targetOf(a);
+                }
+            }
+            ways = grid.waysTo(freeTargets, k);
+            waysReady = true;
+        }
+        return ways;
+    }
+
+    /** Sends attacker a by a detour if one is better; returns whether it did. */
+    private boolean consider(AttackerView view, Orders orders, int a) {
         int target = view.targetOf(a);
         int from = view.attackerCell(a);
         int[] field = view.map().distances().to(target);
         int length = field[from];
         if (length == Integer.MAX_VALUE || length == 0) {
-            return;
+            return false;
         }
         // guarded cells on the shortest way the field gives (lowest-numbered neighbour on ties)
         int guards = 0;
@@ -95,39 +129,41 @@ final class DetourAttack implements AttackerStrategy {
             }
         }
         if (guards == 0) {
-            return;
+            return false;
         }
-        long[] ways = grid.waysTo(target);
-        long best = ways[from];
-        long bestGuards = grid.guardsOf(best);
-        long bestLength = best - bestGuards * view.map().cells();
-        if (bestGuards >= guards || bestLength - length > maxExtra) {
-            return;
+        long[] in = ways(view);
+        if (in[from] == Long.MAX_VALUE || grid.guardsOf(in[from]) >= guards) {
+            return false;
         }
-        // the waypoint: the first cell of the detour from which the rest of it is a shortest way and every
-        // shortest way is unguarded (so the mover, whatever its tie-breaks, goes on unguarded)
+        // the waypoint: the first cell of the least-guarded way in from which the rest of that way is
+        // unguarded and no shortest way to the attacker's own target passes a guarded cell (so the mover,
+        // whatever its tie-breaks, goes on unguarded)
         int[] guardedWay = grid.guardedWaysTo(target);
+        int walked = 1;
         int w = grid.nextOnWay(from);
-        while (w >= 0 && w != target) {
-            long rest = ways[w];
-            if (grid.guardsOf(rest) == 0 && rest == field[w] && guardedWay[w] > field[w]) {
-                break;
+        while (w >= 0 && !(grid.guardsOf(in[w]) == 0 && guardedWay[w] > field[w])) {
+            if (in[w] == 0) {
+                return false; // reached a target of the area without finding one
             }
             w = grid.nextOnWay(w);
+            walked++;
         }
-        if (w < 0) {
-            return;
+        if (w < 0 || w == target || field[w] == Integer.MAX_VALUE) {
+            return false;
         }
-        if (w == target) {
-            return;
+        long detourGuards = grid.guardsOf(in[from]);
+        long detourLength = walked + (long) field[w];
+        if (detourLength - length > maxExtra) {
+            return false;
         }
         orders.via(a, w, target);
         detours++;
         if (explanation.size() < EXPLAINED) {
             explanation.add("step " + view.step() + ": attacker " + a + " at " + view.map().format(from) + " detours by "
                     + view.map().format(w) + " to " + view.map().format(target) + ": " + guards + " guarded cells on its "
-                    + length + "-step way, " + bestGuards + " on the " + bestLength + "-step detour");
+                    + length + "-step way, " + detourGuards + " on the " + detourLength + "-step detour");
         }
+        return true;
     }
 
     @Override

@@ -26,6 +26,7 @@ public final class Main {
                 new ExperimentCommand(),
                 new TuneCommand(),
                 new MergeCommand(),
+                new ReportCommand(),
                 new BenchCommand(),
                 new ReplayCommand(),
                 new RenderCommand())) {

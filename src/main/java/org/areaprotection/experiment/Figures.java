@@ -60,11 +60,20 @@ final class Figures {
 
     /** Arrived attackers against time, one line per strategy, from each row's arrival steps (mean over rows). */
     public static String overTime(List<ResultsCsv.Row> rows, List<String> strategies, String title) {
+        return overTime(rows, strategies, title, ResultsCsv.Row::strategy);
+    }
+
+    /**
+     * Arrived attackers against time, one line per value of {@code seriesOf} (in {@code names} order, e.g.
+     * the defence or the attackers' strategy), from each row's arrival steps (mean over rows).
+     */
+    static String overTime(List<ResultsCsv.Row> rows, List<String> names, String title,
+            java.util.function.Function<ResultsCsv.Row, String> seriesOf) {
         LineChart chart = new LineChart(title, "step", "attackers arrived");
         Map<String, List<ResultsCsv.Row>> byStrategy = new LinkedHashMap<>();
-        for (String s : strategies) {
+        for (String s : names) {
             for (ResultsCsv.Row r : rows) {
-                if (r.strategy().equals(s)) {
+                if (seriesOf.apply(r).equals(s)) {
                     byStrategy.computeIfAbsent(s, k -> new ArrayList<>()).add(r);
                 }
             }
