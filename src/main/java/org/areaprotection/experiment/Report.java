@@ -11,6 +11,8 @@ import java.util.Map;
 import java.util.Set;
 import org.areaprotection.AtomicFile;
 import org.areaprotection.InputException;
+import org.areaprotection.attack.AttackerStrategies;
+import org.areaprotection.strategy.Strategies;
 
 /**
  * {@code report DIR}: Markdown tables and SVG figures for any experiment folder's {@code runs.csv}. Per map,
@@ -58,8 +60,9 @@ public final class Report {
         List<String> maps = distinct(rows, Column.MAP);
         List<String> placements = distinct(rows, Column.PLACEMENT);
         List<String> ratios = distinct(rows, Column.RATIO);
-        List<String> defences = distinct(rows, Column.STRATEGY);
-        List<String> attacks = new ArrayList<>(new LinkedHashSet<>(rows.stream().map(ResultsCsv.Row::attackerStrategy).toList()));
+        List<String> defences = registryOrder(distinct(rows, Column.STRATEGY), Strategies.names());
+        List<String> attacks = registryOrder(new ArrayList<>(new LinkedHashSet<>(rows.stream().map(ResultsCsv.Row::attackerStrategy).toList())),
+                AttackerStrategies.names());
         boolean twoSided = rows.stream().anyMatch(ResultsCsv.Row::twoSided);
         PaperTables paper = PaperTables.load();
         StringBuilder sb = new StringBuilder("# Report: ").append(name).append("\n\n");
@@ -189,6 +192,22 @@ public final class Report {
                     && (ratio == null || r.get(Column.RATIO).equals(ratio)) && r.strategy().equals(defence)
                     && r.attackerStrategy().equals(attack)) {
                 out.add(r.arrived());
+            }
+        }
+        return out;
+    }
+
+    /** Registered names in registration order (fixed first, the paper's strategies first), then the rest as found. */
+    private static List<String> registryOrder(List<String> names, List<String> registry) {
+        List<String> out = new ArrayList<>();
+        for (String r : registry) {
+            if (names.contains(r)) {
+                out.add(r);
+            }
+        }
+        for (String n : names) {
+            if (!out.contains(n)) {
+                out.add(n);
             }
         }
         return out;
