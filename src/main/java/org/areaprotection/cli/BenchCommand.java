@@ -25,7 +25,7 @@ final class BenchCommand implements Command {
     @Override
     public String help() {
         return """
-                usage: bench [--quick] [--only run|mover] [--map FILE]
+                usage: bench [--quick] [--only run|mover|attack] [--map FILE]
 
                 Prints Markdown: the floor (one BFS distance field times the distinct goals of a run), one
                 paper-size run per placement and strategy on the whole 512 x 512 dark forest split into
@@ -36,7 +36,10 @@ final class BenchCommand implements Command {
 
                   --quick      fewer rounds; leaves out the lazy-exact tiles and the one crowd of 20,000
                                (under a minute)
-                  --only PART  only the floor and run figures (run) or only the mover figures (mover)
+                  --only PART  only the floor and run figures (run), only the mover figures (mover), or
+                               only the attackers' strategies (attack: one reassign re-matching of 100
+                               attackers on a 100 x 100 map, and two-sided against one-sided runs on
+                               maps/waterfront.map, the paper's separated cell)
                   --map FILE   the map (default maps/movingai/darkforest.map)
                 """;
     }
@@ -45,8 +48,18 @@ final class BenchCommand implements Command {
     public int run(List<String> argList, PrintStream out, PrintStream err) {
         Args args = new Args("bench").flag("--quick").option("--only").option("--map").parse(argList);
         String only = args.get("--only", "all");
-        if (!List.of("all", "run", "mover").contains(only)) {
-            throw new InputException("--only: expected run or mover, got " + only);
+        if (!List.of("all", "run", "mover", "attack").contains(only)) {
+            throw new InputException("--only: expected run, mover or attack, got " + only);
+        }
+        if (only.equals("attack")) {
+            Path water = Path.of(args.get("--map", "maps/waterfront.map"));
+            if (!Files.exists(water)) {
+                throw new InputException(water + ": no such file (give --map)");
+            }
+            boolean quick = args.has("--quick");
+            new org.areaprotection.bench.AttackBench(quick ? 1 : 3, quick ? 3 : 7, out).run(GridMap.load(water),
+                    new Placement(new Rect(25, 70, 44, 89), new Rect(50, 30, 69, 49), new Rect(20, 1, 39, 20)));
+            return 0;
         }
         Path mapFile = Path.of(args.get("--map", "maps/movingai/darkforest.map"));
         if (!Files.exists(mapFile) && !args.has("--map")) {

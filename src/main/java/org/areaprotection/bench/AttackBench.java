@@ -1,0 +1,115 @@
+package org.areaprotection.bench;
+
+import java.io.PrintStream;
+import java.util.List;
+import java.util.Locale;
+import java.util.Objects;
+import java.util.SplittableRandom;
+import org.areaprotection.Params;
+import org.areaprotection.attack.AttackerStrategies;
+import org.areaprotection.attack.AttackerStrategy;
+import org.areaprotection.attack.AttackerView;
+import org.areaprotection.attack.Orders;
+import org.areaprotection.grid.GridMap;
+import org.areaprotection.grid.Rect;
+import org.areaprotection.sim.Instance;
+import org.areaprotection.sim.InstanceGenerator;
+import org.areaprotection.sim.Placement;
+import org.areaprotection.sim.RunResult;
+import org.areaprotection.sim.Simulation;
+import org.areaprotection.strategy.Strategies;
+
+/**
+ * {@code bench --only attack}: the attackers' strategies' cost. (1) One {@code reassign} re-matching of
+ * 100 attackers to 100 targets on a 100 x 100 map with 10% random obstacles and 50 defenders as walls
+ * (100 BFS and the exact assignment), through the public API. (2) Whole paper-size runs (100 attackers,
+ * 50 defenders, 150 steps) on a given map per defence, the simulation's time with each attacker strategy
+ * against the one-sided run ({@code fixed}).
+ */
+public final class AttackBench {
+    private final int warmup;
+    private final int rounds;
+    private final PrintStream out;
+
+    public AttackBench(int warmup, int rounds, PrintStream out) {
+        this.warmup = warmup;
+        this.rounds = rounds;
+        this.out = Objects.requireNonNull(out, "out");
+    }
+
+    /** Prints both figures; {@code map} and {@code placement} are those of the whole runs. */
+    public void run(GridMap map, Placement placement) {
+        out.println("## attackers");
+        out.println();
+        out.println("one reassign re-matching, 100 attackers to 100 targets, 100 x 100 map (10% obstacles), 50 defenders as walls: "
+                + rematch());
+        out.println();
+        out.println("whole runs on " + map + " (100 attackers, 50 defenders, 150 steps), simulation time (allocation aside):");
+        out.println();
+        out.println("| defence | fixed | reassign | detour | reassign / fixed | detour / fixed |");
+        out.println("|---|---:|---:|---:|---:|---:|");
+        for (String defence : List.of("greedy", "bottleneck", "min-cut", "multi-stage")) {
+            double[] med = new double[3];
+            String[] cells = new String[3];
+            int i = 0;
+            for (String attack : AttackerStrategies.names()) {
+                Benchmark.Timing t = runs(map, placement, defence, attack);
+                med[i] = t.median();
+                cells[i++] = t.toString();
+            }
+            out.printf(Locale.ROOT, "| %s | %s | %s | %s | %.2f | %.2f |%n", defence, cells[0], cells[1], cells[2], med[1] / med[0],
+                    med[2] / med[0]);
+        }
+        out.println();
+    }
+
+    private Benchmark.Timing rematch() {
+        SplittableRandom rng = new SplittableRandom(7);
+        boolean[] passable = new boolean[100 * 100];
+        for (int c = 0; c < passable.length; c++) {
+            passable[c] = rng.nextDouble() >= 0.1;
+        }
+        GridMap map = new GridMap("random-100", 100, 100, passable);
+        Instance inst = InstanceGenerator.generate(map, new Placement(new Rect(0, 0, 99, 29), new Rect(0, 40, 99, 59),
+                new Rect(0, 70, 99, 99)), 100, 50, 150, 1);
+        int m = inst.attackers();
+        int[] cells = inst.starts();
+        double[] ms = new double[rounds];
+        for (int r = -warmup; r < rounds; r++) {
+            AttackerStrategy s = AttackerStrategies.create("reassign", Params.empty());
+            AttackerView view = new AttackerView(map, m, inst.attackerTargets(), cells, inst.attackerTargets(), fill(m, -1), new int[m],
+                    new int[m], new int[] {1});
+            s.start(view, rng);
+            Orders orders = new Orders(inst.attackerTargets());
+            long t0 = System.nanoTime();
+            s.replan(view, orders); // step 1: a re-matching is due
+            long t1 = System.nanoTime();
+            if (orders.takeChanges() == 0) {
+                throw new IllegalStateException("the re-matching changed nothing: the benchmark measures nothing");
+            }
+            if (r >= 0) {
+                ms[r] = (t1 - t0) / 1e6;
+            }
+        }
+        return Benchmark.Timing.of(ms);
+    }
+
+    private Benchmark.Timing runs(GridMap map, Placement placement, String defence, String attack) {
+        double[] ms = new double[rounds];
+        for (int r = -warmup; r < rounds; r++) {
+            Instance inst = InstanceGenerator.generate(map, placement, 100, 50, 150, 1 + Math.max(r, 0));
+            RunResult res = new Simulation(inst, Strategies.create(defence, Params.empty()), 1)
+                    .attackers(AttackerStrategies.create(attack, Params.empty())).run();
+            if (r >= 0) {
+                ms[r] = res.simulationNanos() / 1e6;
+            }
+        }
+        return Benchmark.Timing.of(ms);
+    }
+
+    private static int[] fill(int n, int v) {
+        int[] a = new int[n];
+        java.util.Arrays.fill(a, v);
+        return a;
+    }
+}
