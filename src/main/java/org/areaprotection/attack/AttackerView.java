@@ -16,7 +16,7 @@ import org.areaprotection.grid.GridMap;
  * must not keep it beyond the run. All accessors are O(1) except {@link #isTarget} (O(log targets)).
  */
 public final class AttackerView {
-    /** The value of {@link #waypoint} for an attacker heading straight for its target. */
+    /** The value of {@link #waypointOf} for an attacker heading straight for its target. */
     public static final int NO_WAYPOINT = -1;
 
     private final GridMap map;

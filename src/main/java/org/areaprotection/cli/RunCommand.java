@@ -58,11 +58,12 @@ final class RunCommand implements Command {
                                          attackers of the paper, the run is then the one-sided run)
                   --param KEY=VALUE      a parameter, repeatable (listed below); an unknown key or a bad
                                          value, even for a parameter the strategy does not read, is an error
-                  --plan-out FILE        write the whole run as a plan file (SPEC section 8), and the
+                  --plan-out FILE        write the whole run as a plan file (docs/model.md §7), and the
                                          strategy's bottlenecks or cut cells as FILE.groups
                   --verbose              also print timings: allocation and the simulation itself
                   --explain              print how the strategy chose the defenders' goals (and, with
                                          --attacker-strategy, how the attackers re-planned)
+                A run that takes more than 3 s reports its step on stderr every 5 s.
 
                 or one cell of a scenario file (README, "Maps and scenarios") instead of --map, the counts,
                 the areas and --steps; --seed defaults to the scenario's first seed, and its param lines
@@ -95,7 +96,7 @@ final class RunCommand implements Command {
             throw new InputException("unexpected argument '" + args.positional().get(0) + "' (see: run --help)");
         }
         ScenarioFlags.checkCombination(args, List.of("--map", "--attackers", "--defenders", "--attacker-area",
-                "--defender-area", "--target-area", "--steps", "--instance", "--scen", "--defender-scen", "--save-instance"));
+                "--defender-area", "--target-area", "--steps", "--instance", "--scen", "--defender-scen"));
         Params params = params(args);
         String strategyName = args.get("--strategy", Strategies.defaultName());
         Strategies.create(strategyName, params); // an unknown strategy or parameter fails before any work
@@ -112,6 +113,8 @@ final class RunCommand implements Command {
             params = ScenarioFlags.params(scenario, params);
             out.println("cell " + cell);
             instance = cell.instance(seed);
+            Path scenarioDir = Path.of(args.get(ScenarioFlags.SCENARIO, null)).toAbsolutePath().getParent();
+            InstanceFlags.save(args, instance, scenarioDir.resolve(scenario.mapFile(cell.mapName())).normalize());
         } else {
             seed = args.getLong("--seed", 1);
             InstanceFlags files = InstanceFlags.read(args, seed); // --instance, --scen
@@ -134,8 +137,9 @@ final class RunCommand implements Command {
         Strategy strategy = Strategies.create(strategyName, params);
         boolean watch = Watching.check(args, map, instance.steps());
         boolean record = args.has("--plan-out") || watch;
-        RunResult result = new Simulation(instance, strategy, seed).params(params)
-                .attackers(AttackerStrategies.create(attackerName, params)).recording(record).run();
+        RunResult result = new Simulation(instance, strategy, seed).params(params).recording(record)
+                .attackers(AttackerStrategies.create(attackerName, params))
+                .afterEachStep(StepProgress.of(err, instance.steps())).run();
         if (args.has("--plan-out")) {
             Path planOut = Path.of(args.get("--plan-out", null));
             PlanFile.write(result, planOut);

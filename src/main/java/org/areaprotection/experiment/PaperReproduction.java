@@ -12,6 +12,7 @@ import java.util.Map;
 import java.util.Objects;
 import java.util.Set;
 import org.areaprotection.AtomicFile;
+import org.areaprotection.Version;
 import org.areaprotection.InputException;
 import org.areaprotection.Params;
 import org.areaprotection.scenario.Scenario;
@@ -109,6 +110,7 @@ public final class PaperReproduction {
 
         StringBuilder readme = new StringBuilder();
         readme.append("# Results: the paper reproduced\n\n");
+        readme.append("Software: area-protection ").append(Version.get()).append(" (`java -jar target/area-protection.jar --version`).\n\n");
         readme.append("Written by `java -jar target/area-protection.jar paper` (do not edit by hand: it is regenerated, ")
                 .append("byte for byte the same on every machine). Wall times differ between runs, so they are kept out of the ")
                 .append("committed files: each experiment's `timings.csv` and `timings.md` here, both ignored by git.\n\n");

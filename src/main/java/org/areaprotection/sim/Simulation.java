@@ -4,6 +4,7 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.Objects;
 import java.util.SplittableRandom;
+import java.util.function.IntConsumer;
 import org.areaprotection.Params;
 import org.areaprotection.attack.AttackerStrategies;
 import org.areaprotection.attack.AttackerStrategy;
@@ -21,7 +22,7 @@ import org.areaprotection.strategy.Strategies;
 import org.areaprotection.strategy.Strategy;
 
 /**
- * Plays one run (SPEC §3): the strategy allocates at t = 0 from a {@link DefenderView}, then T steps of
+ * Plays one run (docs/model.md §3): the strategy allocates at t = 0 from a {@link DefenderView}, then T steps of
  * the attackers' phase followed by the defenders' phase, both teams moved by LRA*. Attackers standing on
  * their targets after their phase have arrived and stay.
  *
@@ -42,6 +43,7 @@ public final class Simulation {
     private Params params = Params.empty();
     private boolean recording;
     private AttackerStrategy attack;
+    private IntConsumer afterStep;
 
     public Simulation(Instance instance, Strategy strategy, long seed) {
         this.instance = Objects.requireNonNull(instance, "instance");
@@ -67,6 +69,15 @@ public final class Simulation {
      */
     public Simulation attackers(AttackerStrategy strategy) {
         this.attack = Objects.requireNonNull(strategy, "strategy");
+        return this;
+    }
+
+    /**
+     * Calls {@code listener} with t after every step t = 1..T, on the thread that runs; for progress
+     * reports. It sees nothing of the run and cannot change it. Null: no calls (the default).
+     */
+    public Simulation afterEachStep(IntConsumer listener) {
+        this.afterStep = listener;
         return this;
     }
 
@@ -151,6 +162,9 @@ public final class Simulation {
             swap = prev;
             prev = next;
             next = swap;
+            if (afterStep != null) {
+                afterStep.accept(t);
+            }
         }
         long simulationNanos = System.nanoTime() - t1;
 

@@ -21,8 +21,8 @@ import org.areaprotection.grid.GridMap;
 import org.areaprotection.sim.FixedGoals;
 import org.areaprotection.sim.Instance;
 import org.areaprotection.sim.RunResult;
-import org.areaprotection.sim.Scene;
 import org.areaprotection.sim.Simulation;
+import org.areaprotection.testing.Drawing;
 import org.junit.jupiter.api.Test;
 
 /** Each attacker strategy's mechanism on hand-drawn maps, with exact outcomes, and the view's limits. */
@@ -39,10 +39,9 @@ class AttackerStrategiesTest {
      */
     @Test
     void reassignHandsAShutOutTargetToAnAttackerThatCanReachIt() {
-        Instance inst = Scene.of(20,
-                "t.d.a.t",
+        Instance inst = Drawing.of("t.d.a.t",
                 "@.@@@@@",
-                "a......");
+                "a......").instance(20);
         GridMap map = inst.map();
         RunResult fixed = play(inst, "fixed", FixedGoals.stay());
         assertEquals(0, fixed.arrived());
@@ -117,7 +116,7 @@ class AttackerStrategiesTest {
     /** The simulation refuses a strategy that gives one target to two attackers (the check can fail). */
     @Test
     void theSimulationRefusesABrokenAssignment() {
-        Instance inst = Scene.of(5, "a.t.t.a");
+        Instance inst = Drawing.of("a.t.t.a").instance(5);
         AttackerStrategy twice = new AttackerStrategy() {
             @Override
             public String name() {
@@ -142,12 +141,11 @@ class AttackerStrategiesTest {
      */
     @Test
     void detourTakesTheUnguardedDoor() {
-        Instance inst = Scene.of(40,
-                "....a.....",
+        Instance inst = Drawing.of("....a.....",
                 "@@@.@@@@.@",
                 "@@@.@@@@.@",
                 "@@@.d@@@.@",
-                ".....t....");
+                ".....t....").instance(40);
         GridMap map = inst.map();
         FixedGoals toTheDoor = new FixedGoals(map.cell(3, 1));
         RunResult detour = play(inst, "detour", toTheDoor);
@@ -171,12 +169,11 @@ class AttackerStrategiesTest {
     /** With no defender near its way, detour does nothing: the run is fixed's, move for move. */
     @Test
     void detourWithoutGuardsIsFixed() {
-        Instance inst = Scene.of(30,
-                "a.........",
+        Instance inst = Drawing.of("a.........",
                 "@@@.@@@@.@",
                 ".........d",
                 "..........",
-                "...t......");
+                "...t......").instance(30);
         RunResult detour = play(inst, "detour", FixedGoals.stay());
         RunResult fixed = play(inst, "fixed", FixedGoals.stay());
         assertArrayEquals(fixed.arrivalStep(), detour.arrivalStep());
@@ -211,7 +208,7 @@ class AttackerStrategiesTest {
                     || m.getName().toLowerCase().contains("allocation"), m.getName());
         }
         // behaviour: what an attacker strategy records at step 1 is the same whatever the defenders aim at
-        Instance inst = Scene.of(3, "a...d...t");
+        Instance inst = Drawing.of("a...d...t").instance(3);
         List<String> seenA = new java.util.ArrayList<>();
         List<String> seenB = new java.util.ArrayList<>();
         new Simulation(inst, new FixedGoals(inst.map().cell(0, 0)), 1).attackers(recorder(seenA)).run();

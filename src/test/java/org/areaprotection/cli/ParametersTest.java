@@ -24,6 +24,8 @@ import org.areaprotection.sim.Simulation;
 import org.areaprotection.strategy.Strategies;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
+import org.areaprotection.testing.Cli;
+import org.areaprotection.testing.Cli.Outcome;
 
 /**
  * The parameters' declarations are the one source: the library, the command line, the scenario parser,
@@ -79,7 +81,7 @@ class ParametersTest {
 
     @Test
     void runHelpAndTuneFollowTheDeclarations() {
-        RunCommandTest.Outcome help = RunCommandTest.cli("run", "--help");
+        Outcome help = Cli.run("run", "--help");
         assertEquals(0, help.code());
         for (Parameter p : Strategies.runParameters()) {
             assertTrue(help.out().contains(p.key()) && help.out().contains(p.help()), p.key());
@@ -94,14 +96,14 @@ class ParametersTest {
 
     @Test
     void aBadValueForAParameterTheStrategyDoesNotReadIsRefused(@TempDir Path dir) throws Exception {
-        RunCommandTest.Outcome o = RunCommandTest.cli("run", "--map", write(dir).resolve("rooms.map").toString(), "--attackers", "2",
+        Outcome o = Cli.run("run", "--map", write(dir).resolve("rooms.map").toString(), "--attackers", "2",
                 "--defenders", "2", "--strategy", "greedy", "--param", "bottleneck.radius=NaN");
         assertEquals(2, o.code(), o.err());
         assertEquals("area-protection run: parameter bottleneck.radius=NaN: not an integer\n", o.err());
 
         Path s = write(dir);
         Files.writeString(s, SCENARIO + "param.bottleneck.radius = 0\n");
-        o = RunCommandTest.cli("experiment", s.toString(), "--out", dir.resolve("a").toString());
+        o = Cli.run("experiment", s.toString(), "--out", dir.resolve("a").toString());
         assertEquals(2, o.code(), o.err());
         assertEquals("area-protection experiment: " + s + ":13:27: parameter bottleneck.radius=0: must be in 1..100\n", o.err());
         assertFalse(Files.exists(dir.resolve("a")), "nothing created");
@@ -120,7 +122,7 @@ class ParametersTest {
         for (String[] c : cases) {
             Files.writeString(s, SCENARIO + c[0]);
             Path out = dir.resolve("out" + i++);
-            RunCommandTest.Outcome o = RunCommandTest.cli("experiment", s.toString(), "--out", out.toString());
+            Outcome o = Cli.run("experiment", s.toString(), "--out", out.toString());
             assertEquals(2, o.code(), c[0] + o.err());
             assertEquals(1, o.err().strip().lines().count(), o.err());
             assertTrue(o.err().contains(s + ":13:") && o.err().contains(c[1]), o.err());
@@ -128,12 +130,12 @@ class ParametersTest {
         }
         Files.writeString(s, SCENARIO.replace("ratios = 1:1", "ratios = 2147483647:1"));
         Path out = dir.resolve("overflow");
-        RunCommandTest.Outcome o = RunCommandTest.cli("experiment", s.toString(), "--out", out.toString());
+        Outcome o = Cli.run("experiment", s.toString(), "--out", out.toString());
         assertEquals(2, o.code(), o.err());
         assertEquals("area-protection experiment: " + s + ":5:10: ratio 2147483647:1 gives 8589934588 defenders for 4 attackers, "
                 + "more than 2147483647\n", o.err());
         assertFalse(Files.exists(out));
-        o = RunCommandTest.cli("experiment", write(dir).toString(), "--out", out.toString(), "--param", "move.lazyExact=sometimes");
+        o = Cli.run("experiment", write(dir).toString(), "--out", out.toString(), "--param", "move.lazyExact=sometimes");
         assertEquals(2, o.code(), o.err());
         assertFalse(Files.exists(out));
     }

@@ -12,6 +12,8 @@ import java.util.ArrayList;
 import java.util.List;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
+import org.areaprotection.testing.Cli;
+import org.areaprotection.testing.Cli.Outcome;
 
 /**
  * Nothing is lost or mixed up on {@code --resume} and {@code merge}: refusals are one line with exit code 2
@@ -24,13 +26,13 @@ class ResultsSafetyTest {
         return TinyScenario.write(dir, SCENARIO);
     }
 
-    private static RunCommandTest.Outcome experiment(Path scenario, Path out, String... more) {
+    private static Outcome experiment(Path scenario, Path out, String... more) {
         List<String> args = new ArrayList<>(List.of("experiment", scenario.toString(), "--out", out.toString(), "--threads", "2"));
         args.addAll(List.of(more));
-        return RunCommandTest.cli(args.toArray(String[]::new));
+        return Cli.run(args.toArray(String[]::new));
     }
 
-    private static void refused(RunCommandTest.Outcome o, String command, String message) {
+    private static void refused(Outcome o, String command, String message) {
         assertEquals(2, o.code(), o.err());
         assertEquals(1, o.err().strip().lines().count(), o.err());
         assertTrue(o.err().startsWith("area-protection " + command + ": "), o.err());
@@ -85,7 +87,7 @@ class ResultsSafetyTest {
 
         // the same batch resumes, and gives the rows of the uninterrupted run
         Files.writeString(s, SCENARIO.replace("map.rooms.file", "# a comment changes nothing\nmap.rooms.file"));
-        RunCommandTest.Outcome o = experiment(s, out, "--resume", "--param", "bottleneck.radius=3");
+        Outcome o = experiment(s, out, "--resume", "--param", "bottleneck.radius=3");
         assertEquals(0, o.code(), o.err());
         assertTrue(o.out().contains("24 runs (2 new, 22 already done)"), o.out());
         Path again = dir.resolve("again");
@@ -107,10 +109,10 @@ class ResultsSafetyTest {
 
         // 2 of 16
         Path out = dir.resolve("out");
-        refused(RunCommandTest.cli("merge", shards.get(0), shards.get(4), "--out", out.toString()), "merge",
+        refused(Cli.run("merge", shards.get(0), shards.get(4), "--out", out.toString()), "merge",
                 "merge has 2 of 16 shards: missing 2, 3, 4, 6, 7, 8, 9, 10, 11, 12, ... (14 in all)");
         assertFalse(Files.exists(out), "nothing written");
-        RunCommandTest.Outcome partial = RunCommandTest.cli("merge", shards.get(0), shards.get(4), "--out", out.toString(), "--partial");
+        Outcome partial = Cli.run("merge", shards.get(0), shards.get(4), "--out", out.toString(), "--partial");
         assertEquals(0, partial.code(), partial.err());
         assertTrue(partial.err().contains("missing shards [2, 3, 4, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16] of 16"), partial.err());
         // a partial merge resumes into the whole batch
@@ -122,19 +124,19 @@ class ResultsSafetyTest {
         List<String> all = new ArrayList<>(List.of("merge"));
         all.addAll(shards);
         all.addAll(List.of("--out", out.toString()));
-        refused(RunCommandTest.cli(all.toArray(String[]::new)), "merge", "runs.csv exists");
+        refused(Cli.run(all.toArray(String[]::new)), "merge", "runs.csv exists");
         assertArrayEquals(before, Files.readAllBytes(out.resolve("runs.csv")));
         Path notResults = dir.resolve("notes");
         Files.createDirectories(notResults);
         Files.writeString(notResults.resolve("runs.csv"), "my notes");
         all.set(all.size() - 1, notResults.toString());
-        refused(RunCommandTest.cli(all.toArray(String[]::new)), "merge", "runs.csv exists");
+        refused(Cli.run(all.toArray(String[]::new)), "merge", "runs.csv exists");
         assertEquals("my notes", Files.readString(notResults.resolve("runs.csv")));
 
         // all 16: byte for byte the unsharded file
         Path merged = dir.resolve("merged");
         all.set(all.size() - 1, merged.toString());
-        assertEquals(0, RunCommandTest.cli(all.toArray(String[]::new)).code());
+        assertEquals(0, Cli.run(all.toArray(String[]::new)).code());
         assertEquals(Files.readString(whole.resolve("runs.csv")), Files.readString(merged.resolve("runs.csv")));
 
         // a shard of another batch
@@ -143,7 +145,7 @@ class ResultsSafetyTest {
         List<String> mixed = new ArrayList<>(all);
         mixed.set(2, other.toString());
         mixed.set(mixed.size() - 1, dir.resolve("m2").toString());
-        refused(RunCommandTest.cli(mixed.toArray(String[]::new)), "merge", "is of another batch than");
+        refused(Cli.run(mixed.toArray(String[]::new)), "merge", "is of another batch than");
         assertFalse(Files.exists(dir.resolve("m2")));
     }
 
@@ -195,12 +197,12 @@ class ResultsSafetyTest {
         Files.createDirectories(legacy);
         Files.writeString(legacy.resolve("runs.csv"), String.join("\n", old.subList(0, old.size() - 4)) + "\n", StandardCharsets.UTF_8);
         Path merged = dir.resolve("merged");
-        RunCommandTest.Outcome m = merge(legacy, legacy, merged);
+        Outcome m = merge(legacy, legacy, merged);
         assertEquals(0, m.code(), m.err());
         assertTrue(m.err().contains("no batch records"), m.err());
         assertTrue(Files.readString(merged.resolve("timings.csv")).contains(",1.500,2.250\n"));
 
-        RunCommandTest.Outcome o = experiment(s, legacy, "--resume");
+        Outcome o = experiment(s, legacy, "--resume");
         assertEquals(0, o.code(), o.err());
         assertTrue(o.out().contains("(4 new, 20 already done)"), o.out());
         assertEquals(want, Files.readString(legacy.resolve("runs.csv")), "rewritten in the current layout");
@@ -215,7 +217,7 @@ class ResultsSafetyTest {
         return at;
     }
 
-    private static RunCommandTest.Outcome merge(Path a, Path b, Path out) {
-        return RunCommandTest.cli("merge", a.toString(), b.toString(), "--out", out.toString());
+    private static Outcome merge(Path a, Path b, Path out) {
+        return Cli.run("merge", a.toString(), b.toString(), "--out", out.toString());
     }
 }
