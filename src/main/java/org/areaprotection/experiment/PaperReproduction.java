@@ -30,6 +30,8 @@ public final class PaperReproduction {
     public static final String OPPOSITE = "empty-opposite";
     public static final String SINGLE = "single-orthogonal-rooms";
     public static final List<String> SCENARIOS = List.of(MATRIX, SIDE_BY_SIDE, OPPOSITE, SINGLE);
+    /** The two-sided experiment's folder beside the paper's, summarised in README.md when present. */
+    static final String ADVERSARIAL = "adversarial";
     /** The page with the wall time of the last run, beside README.md; ignored by git. */
     public static final String TIMINGS_PAGE = "timings.md";
     private static final List<String> MAPS = List.of("orthogonal-rooms", "ruins", "waterfront", "dark-forest");
@@ -128,6 +130,10 @@ public final class PaperReproduction {
         readme.append("![One instance on orthogonal rooms](figures/single-orthogonal-rooms.svg)\n\n");
         readme.append(tables.toString().replaceFirst("# The paper's Tables 1-4 beside ours", "## Tables 1-4 beside the paper's").replace("\n## ", "\n### "));
         readme.append(Findings.markdown(stats, side, opposite, paper, matrixStrategies));
+        Path adversarial = out.resolve(ADVERSARIAL).resolve(ExperimentRunner.RUNS_FILE);
+        if (Files.isRegularFile(adversarial)) { // made by experiment scenarios/adversarial.scenario, then report
+            readme.append('\n').append(Report.summary(ResultsCsv.read(adversarial), ADVERSARIAL));
+        }
         AtomicFile.writeText(out.resolve("README.md"), readme.toString());
         AtomicFile.writeText(out.resolve(TIMINGS_PAGE), String.format(Locale.ROOT,
                 "# Wall time of the last paper run%n%nThe last run took %.1f s of wall time with %d worker threads on a machine "

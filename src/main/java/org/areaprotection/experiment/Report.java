@@ -114,6 +114,64 @@ public final class Report {
         scopes.add(null);
         for (String map : scopes) {
             sb.append("### ").append(map == null ? "All maps" : Tables.title(map)).append("\n\n");
+            matrix(sb, rows, map, defences, attacks);
+        }
+        adaptive(sb, rows, maps, defences, attacks, placements, ratios);
+    }
+
+    /**
+     * The section of {@code results/README.md} on a two-sided experiment folder ({@code paper} writes it
+     * when {@code results/adversarial/runs.csv} exists): the matrix over all maps with the most robust
+     * defence, how each defence degrades against adaptive attackers, and in how many cells each adaptive
+     * attacker beats {@code fixed}. Empty when the rows are one-sided.
+     */
+    public static String summary(List<ResultsCsv.Row> rows, String folder) {
+        if (rows.stream().noneMatch(ResultsCsv.Row::twoSided)) {
+            return "";
+        }
+        List<String> maps = distinct(rows, Column.MAP);
+        List<String> placements = distinct(rows, Column.PLACEMENT);
+        List<String> ratios = distinct(rows, Column.RATIO);
+        List<String> defences = registryOrder(distinct(rows, Column.STRATEGY), Strategies.names());
+        List<String> attacks = registryOrder(new ArrayList<>(new LinkedHashSet<>(rows.stream().map(ResultsCsv.Row::attackerStrategy).toList())),
+                AttackerStrategies.names());
+        Set<Long> seeds = new java.util.TreeSet<>();
+        rows.forEach(r -> seeds.add(r.number(Column.SEED)));
+        StringBuilder sb = new StringBuilder("## Attackers that fight back\n\n");
+        sb.append("Every defence against attackers that keep their targets (`fixed`, the paper's) and adaptive ones (")
+                .append(String.join(", ", attacks.stream().filter(a -> !a.equals("fixed")).map(a -> "`" + a + "`").toList()))
+                .append("), on the paper's ").append(maps.size() * placements.size() * ratios.size()).append(" cells with ")
+                .append(seeds.size()).append(" seeds each (").append(rows.size()).append(" runs, [").append(folder)
+                .append("/runs.csv](").append(folder).append("/runs.csv)); per map and per cell in [").append(folder)
+                .append("/report.md](").append(folder).append("/report.md).\n\n");
+        sb.append("### All maps\n\n");
+        String robust = matrix(sb, rows, null, defences, attacks);
+        sb.append("Against adaptive attackers each defence loses (mean attackers arrived over all cells, the worst "
+                + "adaptive attacker against `fixed`): ");
+        List<String> parts = new ArrayList<>();
+        for (String d : defences) {
+            double base = CellStats.of(arrivals(rows, null, null, null, d, "fixed")).mean();
+            double worst = Double.NEGATIVE_INFINITY;
+            String by = "";
+            for (String a : attacks) {
+                if (!a.equals("fixed")) {
+                    double v = CellStats.of(arrivals(rows, null, null, null, d, a)).mean();
+                    if (v > worst) {
+                        worst = v;
+                        by = a;
+                    }
+                }
+            }
+            parts.add(String.format(Locale.ROOT, "%s %+.1f (%s)", d, worst - base, by));
+        }
+        sb.append(String.join(", ", parts)).append(". The most robust defence is **").append(robust).append("**.\n\n");
+        adaptive(sb, rows, maps, defences, attacks, placements, ratios);
+        return sb.toString();
+    }
+
+    /** One defender x attacker table over the rows of {@code map} (null: all); returns the most robust defence. */
+    private static String matrix(StringBuilder sb, List<ResultsCsv.Row> rows, String map, List<String> defences, List<String> attacks) {
+        {
             sb.append("| defence |");
             StringBuilder rule = new StringBuilder("|---|");
             for (String a : attacks) {
@@ -142,7 +200,13 @@ public final class Report {
                 }
             }
             sb.append("\nMost robust defence: **").append(robust).append(String.format(Locale.ROOT, "** (worst case %.1f).%n%n", robustWorst));
+            return robust;
         }
+    }
+
+    /** How often, per defence, each adaptive attacker beats fixed, cell by cell, and the change of the mean. */
+    private static void adaptive(StringBuilder sb, List<ResultsCsv.Row> rows, List<String> maps, List<String> defences,
+            List<String> attacks, List<String> placements, List<String> ratios) {
         sb.append("### Adaptive attackers against `fixed`\n\n");
         sb.append("Cells (map, placement, ratio) in which each attacker strategy's mean arrivals exceed those of `fixed` "
                 + "against the same defence, out of ").append(maps.size() * placements.size() * ratios.size())
