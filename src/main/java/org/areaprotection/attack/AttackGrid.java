@@ -16,6 +16,15 @@ final class AttackGrid {
     private final int[] blocked;
     private int blockStamp = 1;
     private final int[] guarded;
+    private int seekStamp = 1;
+    // the bordered copy for the bounded BFS: (width + 2) x (height + 2), row stride width + 2
+    private final int stride;
+    private final byte[] open;
+    private final int[] seen;
+    private final int[] padDist;
+    private final int[] padQueue;
+    private final int[] padSought;
+    private int bfsStamp;
     private int guardStamp = 1;
     private final long[] cost;
     private final int[] viaGuard;     // cell -> length of the shortest way to the target that passes a guarded cell
@@ -32,6 +41,13 @@ final class AttackGrid {
         queue = new int[n];
         blocked = new int[n];
         guarded = new int[n];
+        stride = map.width() + 2;
+        int padded = stride * (map.height() + 2);
+        open = new byte[padded];
+        seen = new int[padded];
+        padDist = new int[padded];
+        padQueue = new int[padded];
+        padSought = new int[padded];
         cost = new long[n];
         viaGuard = new int[n];
         pairQueue = new int[2 * n];
@@ -54,6 +70,95 @@ final class AttackGrid {
 
     boolean isWall(int cell) {
         return blocked[cell] == blockStamp;
+    }
+
+    /** Forgets the cells a bounded BFS looks for. */
+    void clearSought() {
+        seekStamp++;
+    }
+
+    /** A cell {@link #boundedDistancesFrom} looks for (each cell counted once). */
+    void seek(int cell) {
+        padSought[pad(cell)] = seekStamp;
+    }
+
+    /**
+     * Distances from {@code source} around the walls, stopping once the {@code count} sought cells
+     * ({@link #seek}) are reached; read them with {@link #reached}, valid until the next call. Runs on a
+     * copy of the map with a border of walls ({@link #prepareWalls}), so the inner loop is four offsets
+     * and one array read per neighbour: the re-matching of 100 attackers runs 100 of these.
+     */
+    void boundedDistancesFrom(int source, int count) {
+        bfsStamp++;
+        int s = pad(source);
+        if (open[s] == 0) {
+            return;
+        }
+        int[] step = {1, -1, stride, -stride};
+        int head = 0;
+        int tail = 0;
+        seen[s] = bfsStamp;
+        padDist[s] = 0;
+        padQueue[tail++] = s;
+        int found = padSought[s] == seekStamp ? 1 : 0;
+        while (head < tail && found < count) {
+            int c = padQueue[head++];
+            int d = padDist[c] + 1;
+            for (int i = 0; i < 4; i++) {
+                int n = c + step[i];
+                if (open[n] != 0 && seen[n] != bfsStamp) {
+                    seen[n] = bfsStamp;
+                    padDist[n] = d;
+                    padQueue[tail++] = n;
+                    if (padSought[n] == seekStamp) {
+                        found++;
+                    }
+                }
+            }
+        }
+    }
+
+    /** The distance the last {@link #boundedDistancesFrom} found to {@code cell}, or {@link #UNREACHABLE}. */
+    int reached(int cell) {
+        int p = pad(cell);
+        return seen[p] == bfsStamp ? padDist[p] : UNREACHABLE;
+    }
+
+    /**
+     * Copies the whole last search (it must have been run with a count it could not reach, so it covered
+     * the source's component) into {@code field}, {@link #UNREACHABLE} elsewhere; read it with
+     * {@link #at}. For callers that keep a field per source while the walls stay.
+     */
+    void keepLast(int[] field) {
+        for (int p = 0; p < field.length; p++) {
+            field[p] = seen[p] == bfsStamp ? padDist[p] : UNREACHABLE;
+        }
+    }
+
+    /** Cells of the bordered grid: the length of a field for {@link #keepLast}. */
+    int paddedCells() {
+        return open.length;
+    }
+
+    /** A kept field's distance to {@code cell}. */
+    int at(int[] field, int cell) {
+        return field[pad(cell)];
+    }
+
+    /** Copies passability minus the walls into the bordered grid; call after the walls are set. O(cells). */
+    void prepareWalls() {
+        int w = map.width();
+        for (int y = 0; y < map.height(); y++) {
+            for (int x = 0; x < w; x++) {
+                int c = y * w + x;
+                open[pad(c)] = (byte) (map.isPassable(c) && !isWall(c) ? 1 : 0);
+            }
+        }
+    }
+
+    private int pad(int cell) {
+        int w = map.width();
+        return (cell / w + 1) * stride + cell % w + 1;
     }
 
     /**

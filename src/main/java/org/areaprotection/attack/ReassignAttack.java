@@ -16,7 +16,9 @@ import org.areaprotection.Params;
  * does not shuffle attackers for nothing.
  *
  * <p>Cost of one re-matching with k attackers not yet arrived: k BFS over the map and the assignment's
- * O(k^3); buffers are allocated once per run.
+ * O(k^3); a target's BFS is kept and reused while the walls are unchanged (when the fields fit 32 MB;
+ * otherwise each BFS stops once it has reached every free attacker). Buffers are allocated once per run. An
+ * attacker that stays blocked does not trigger re-matching again (only one that has just become blocked).
  */
 final class ReassignAttack implements AttackerStrategy {
     static final String NAME = "reassign";
@@ -37,6 +39,14 @@ final class ReassignAttack implements AttackerStrategy {
     private long[] cost = new long[0];
     private boolean[] captured = new boolean[0];
     private int lastMatch = Integer.MIN_VALUE / 2;
+    /**
+     * Per target, its distances around the walls of the matching that computed them, reused while the
+     * walls (defenders' cells, arrived attackers) are the same: defenders that hold their cells make
+     * later re-matchings cost the assignment only. Null when the fields would not fit {@link #CACHE_INTS}.
+     */
+    private int[][] fields;
+    private long[] fieldWalls;
+    private static final long CACHE_INTS = 1L << 23; // 32 MB per run
     private int matchings;
     private int changedTotal;
     private final List<String> explanation = new ArrayList<>();
@@ -64,16 +74,19 @@ final class ReassignAttack implements AttackerStrategy {
         match = new int[m];
         cost = new long[(long) m * m > Integer.MAX_VALUE ? 0 : m * m];
         captured = new boolean[m];
+        if ((long) m * grid.paddedCells() <= CACHE_INTS) {
+            fields = new int[m][];
+            fieldWalls = new long[m];
+        }
     }
 
     @Override
     public void replan(AttackerView view, Orders orders) {
         int t = view.step();
         boolean due = (t - 1) % every == 0;
-        if (!due && t - lastMatch >= blockedAfter) {
-            for (int a = 0; a < view.attackers() && !due; a++) {
-                due = !view.arrived(a) && view.stuckPhases(a) >= blockedAfter;
-            }
+        // early only when an attacker has just become blocked: one that stays blocked waits for the cadence
+        for (int a = 0; a < view.attackers() && !due; a++) {
+            due = !view.arrived(a) && view.stuckPhases(a) == blockedAfter;
         }
         if (due) {
             rematch(view, orders);
@@ -91,12 +104,14 @@ final class ReassignAttack implements AttackerStrategy {
             grid.wall(view.defenderCell(d));
         }
         int k = 0;
+        grid.clearSought();
         for (int a = 0; a < m; a++) {
             if (view.arrived(a)) {
                 grid.wall(view.attackerCell(a));
                 captured[targetIndex(view, view.targetOf(a))] = true;
             } else {
                 rows[k++] = a;
+                grid.seek(view.attackerCell(a));
             }
         }
         int free = 0;
@@ -108,18 +123,42 @@ final class ReassignAttack implements AttackerStrategy {
         if (k == 0) {
             return;
         }
+        grid.prepareWalls();
+        long walls = 1;
+        for (int d = 0; d < view.defenders(); d++) {
+            walls = walls * 1_000_003L + view.defenderCell(d);
+        }
+        for (int a = 0; a < m; a++) {
+            walls = walls * 31 + (view.arrived(a) ? view.attackerCell(a) : -1);
+        }
+        walls |= 1; // never 0, the value of "no field yet"
         // reachable: 2d (+1 unless it is the attacker's target now); cut off: above all of those
         long cutOff = 2L * cells + 2;
         for (int j = 0; j < free; j++) {
             int target = view.target(columns[j]);
-            int[] dist = grid.distancesFrom(target);
+            int[] field = null;
+            if (fields != null) {
+                field = fields[columns[j]];
+                if (field == null || fieldWalls[columns[j]] != walls) {
+                    if (field == null) {
+                        field = new int[grid.paddedCells()];
+                        fields[columns[j]] = field;
+                    }
+                    grid.boundedDistancesFrom(target, Integer.MAX_VALUE); // the whole component: attackers move
+                    grid.keepLast(field);
+                    fieldWalls[columns[j]] = walls;
+                }
+            } else {
+                grid.boundedDistancesFrom(target, k);
+            }
             for (int i = 0; i < k; i++) {
                 int a = rows[i];
                 int from = view.attackerCell(a);
                 long keep = view.targetOf(a) == target ? 0 : 1;
                 long c;
-                if (dist[from] != AttackGrid.UNREACHABLE) {
-                    c = 2L * dist[from] + keep;
+                int d = field != null ? grid.at(field, from) : grid.reached(from);
+                if (d != AttackGrid.UNREACHABLE) {
+                    c = 2L * d + keep;
                 } else {
                     int s = view.map().distances().between(from, target);
                     c = cutOff + 2L * (s == Integer.MAX_VALUE ? cells : s) + keep;

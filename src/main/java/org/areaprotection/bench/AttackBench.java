@@ -63,7 +63,7 @@ public final class AttackBench {
         out.println();
     }
 
-    private Benchmark.Timing rematch() {
+    private String rematch() {
         SplittableRandom rng = new SplittableRandom(7);
         boolean[] passable = new boolean[100 * 100];
         for (int c = 0; c < passable.length; c++) {
@@ -74,24 +74,42 @@ public final class AttackBench {
                 new Rect(0, 70, 99, 99)), 100, 50, 150, 1);
         int m = inst.attackers();
         int[] cells = inst.starts();
-        double[] ms = new double[rounds];
-        for (int r = -warmup; r < rounds; r++) {
+        // a re-matching is a few milliseconds: enough rounds for the JIT to compile it before timing
+        int warm = Math.max(warmup, 30);
+        int timed = Math.max(rounds, 15);
+        double[] ms = new double[timed];
+        double[] cpu = new double[timed];
+        double[] again = new double[timed];
+        java.lang.management.ThreadMXBean threads = java.lang.management.ManagementFactory.getThreadMXBean();
+        for (int r = -warm; r < timed; r++) {
             AttackerStrategy s = AttackerStrategies.create("reassign", Params.empty());
             AttackerView view = new AttackerView(map, m, inst.attackerTargets(), cells, inst.attackerTargets(), fill(m, -1), new int[m],
                     new int[m], new int[] {1});
             s.start(view, rng);
             Orders orders = new Orders(inst.attackerTargets());
+            long c0 = threads.getCurrentThreadCpuTime();
             long t0 = System.nanoTime();
             s.replan(view, orders); // step 1: a re-matching is due
             long t1 = System.nanoTime();
+            long c1 = threads.getCurrentThreadCpuTime();
             if (orders.takeChanges() == 0) {
                 throw new IllegalStateException("the re-matching changed nothing: the benchmark measures nothing");
             }
+            // a second re-matching at step 1 with the defenders where they were: the fields are reused
+            for (int a = 0; a < m; a++) {
+                orders.send(a, orders.target(a));
+            }
+            long c2 = threads.getCurrentThreadCpuTime();
+            s.replan(view, orders); // same view object state: step 1 again, walls unchanged
+            long c3 = threads.getCurrentThreadCpuTime();
             if (r >= 0) {
                 ms[r] = (t1 - t0) / 1e6;
+                cpu[r] = (c1 - c0) / 1e6;
+                again[r] = (c3 - c2) / 1e6;
             }
         }
-        return Benchmark.Timing.of(ms);
+        return "first " + Benchmark.Timing.of(cpu) + " CPU (wall " + Benchmark.Timing.of(ms) + "); again with the defenders where they "
+                + "were (fields reused) " + Benchmark.Timing.of(again) + " CPU";
     }
 
     private Benchmark.Timing runs(GridMap map, Placement placement, String defence, String attack) {
