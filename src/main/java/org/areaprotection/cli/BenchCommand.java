@@ -4,12 +4,15 @@ import java.io.PrintStream;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
+import org.areaprotection.Echo;
 import org.areaprotection.InputException;
 import org.areaprotection.bench.Benchmark;
+import org.areaprotection.bench.ScaleBench;
 import org.areaprotection.bench.StrategyBenchmark;
 import org.areaprotection.grid.GridMap;
 import org.areaprotection.grid.Rect;
 import org.areaprotection.sim.Placement;
+import org.areaprotection.strategy.Strategies;
 
 /** {@code bench}: the speed figures (floor, run, mover, memory) as a Markdown report. */
 final class BenchCommand implements Command {
@@ -26,26 +29,32 @@ final class BenchCommand implements Command {
     @Override
     public String help() {
         return """
-                usage: bench [--quick] [--only run|mover] [--map FILE]
+                usage: bench [--quick] [--only run|mover|memory] [--map FILE]
                        bench --only allocation [--strategy NAME] [--param KEY=VALUE] [--seeds K] [--map FILE]
                        bench --only two-rooms
+                       java -Xmx1g -jar ... bench --only scale [--strategy A,B]
                        bench [--quick] --only attack [--map FILE]
 
                 Prints Markdown: the floor (one BFS distance field times the distinct goals of a run), one
                 paper-size run per placement and strategy on the whole 512 x 512 dark forest split into
                 allocation and simulation with its ratio to the floor, the mover's cost per agent-step at
                 200, 2,000 and 20,000 agents on a generated 1024 x 1024 map (10% random obstacles), and the
-                peak heap.
+                peak heap, and the bytes one paper-size run allocates per strategy (thread allocation counter).
                 Warm-up rounds first, then timed rounds; median and min-max.
 
                   --quick      fewer rounds; leaves out the lazy-exact tiles and the one crowd of 20,000
                                (under a minute)
-                  --only PART  only the floor and run figures (run) or only the mover figures (mover);
+                  --only PART  only the floor and run figures (run), only the mover figures (mover), only
+                               the bytes one paper-size run allocates per strategy (memory);
                                or one of the parts that bench without --only leaves out:
                                allocation: one strategy's allocation time, cold and warm, for 100
                                attackers and 100, 50, 10 defenders in three placements on a 512 x 512 map
                                two-rooms: arrivals of greedy, min-cut and multi-stage on two rooms with a
                                two-cell door, 10 seeds (about 10 s)
+                               scale: one run per strategy (--strategy A,B: these) on an empty 2000 x 2000
+                               map with 2,000 attackers, 2,000 defenders and 50 steps: allocation time, CPU
+                               time and peak heap; run it under java -Xmx1g to check that each fits in 1 GB
+                               (minutes)
                                attack: one reassign re-matching of 100 attackers on a 100 x 100 map, and
                                two-sided against one-sided runs per defence on maps/waterfront.map (the
                                paper's separated cell, 1:2)
@@ -61,15 +70,23 @@ final class BenchCommand implements Command {
         Args args = new Args("bench").flag("--quick").option("--only").option("--map")
                 .option("--strategy").option("--param").option("--seeds").parse(argList);
         String only = args.get("--only", "all");
-        if (!List.of("all", "run", "mover", "allocation", "two-rooms", "attack").contains(only)) {
-            throw new InputException("--only: expected run, mover, allocation, two-rooms or attack, got " + only);
+        if (!List.of("all", "run", "mover", "memory", "allocation", "two-rooms", "scale", "attack").contains(only)) {
+            throw new InputException("--only: expected run, mover, memory, allocation, two-rooms, scale or attack, got " + Echo.quote(only));
         }
         if (!only.equals("allocation")) {
             for (String f : List.of("--strategy", "--param", "--seeds")) {
-                if (args.has(f)) {
-                    throw new InputException(f + " goes with --only allocation");
+                if (args.has(f) && !(only.equals("scale") && f.equals("--strategy"))) {
+                    throw new InputException(f + " goes with --only allocation" + (f.equals("--strategy") ? " or --only scale" : ""));
                 }
             }
+        }
+        if (only.equals("scale")) {
+            List<String> names = args.has("--strategy") ? ExperimentCommand.strategyList(args.get("--strategy", "")) : Strategies.names();
+            for (String s : names) {
+                Strategies.create(s, org.areaprotection.Params.empty()); // an unknown name fails before any run
+            }
+            ScaleBench.run(names, out);
+            return 0;
         }
         if (only.equals("attack")) {
             Path water = Path.of(args.get("--map", "maps/waterfront.map"));
@@ -117,8 +134,17 @@ final class BenchCommand implements Command {
             separated = new Placement(teams, new Rect(w - 1 - w / 3, 0, w - 1, h / 3), targets);
         }
         boolean quick = args.has("--quick");
-        new Benchmark(map, overlap, separated, quick ? 1 : 3, quick ? 3 : 7, new int[] {200, 2_000, 20_000}, 150, quick, out)
-                .run(!only.equals("mover"), !only.equals("run"));
+        Benchmark bench = new Benchmark(map, overlap, separated, quick ? 1 : 3, quick ? 3 : 7, new int[] {200, 2_000, 20_000}, 150,
+                quick, out);
+        if (only.equals("memory")) {
+            bench.header();
+            bench.memory();
+            return 0;
+        }
+        bench.run(!only.equals("mover"), only.equals("all") || only.equals("mover"));
+        if (only.equals("all")) {
+            bench.memory();
+        }
         return 0;
     }
 }

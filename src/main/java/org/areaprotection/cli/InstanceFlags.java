@@ -2,14 +2,16 @@ package org.areaprotection.cli;
 
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.util.SplittableRandom;
+import org.areaprotection.Echo;
 import org.areaprotection.InputException;
+import org.areaprotection.OutputSet;
 import org.areaprotection.grid.GridMap;
 import org.areaprotection.grid.Rect;
 import org.areaprotection.instance.InstanceBuilder;
 import org.areaprotection.instance.InstanceFile;
 import org.areaprotection.instance.ScenFile;
 import org.areaprotection.sim.Instance;
+import org.areaprotection.sim.InstanceGenerator;
 
 /**
  * The {@code run} flags that take a concrete instance from a file instead of drawing one:
@@ -89,7 +91,9 @@ final class InstanceFlags {
             Instance withoutDefenders = b.build();
             Rect area = args.has("--defender-area") ? Rect.parse(args.get("--defender-area", null), "--defender-area")
                     : new Rect(0, 0, map.width() - 1, map.height() - 1);
-            drawDefenders(b, withoutDefenders, area, defenders, seed);
+            for (int c : InstanceGenerator.drawDefenders(withoutDefenders, area, defenders, seed, "--defender-area")) {
+                b.defender(map.x(c), map.y(c));
+            }
             return new InstanceFlags(b.build(), null, mapFile);
         }
         if (args.has("--defender-scen")) {
@@ -111,20 +115,20 @@ final class InstanceFlags {
         return map;
     }
 
-    /** Writes {@code --save-instance}, if given, recording the map relative to the instance file. */
-    void save(Args args, Instance played) {
-        save(args, played, mapFile);
+    /** Stages {@code --save-instance}, if given, in {@code outputs}, recording the map relative to the instance file. */
+    void save(Args args, Instance played, OutputSet outputs) {
+        save(args, played, mapFile, outputs);
     }
 
     /**
-     * Writes {@code --save-instance}, if given, in the {@code --instance-format} chosen; {@code mapFile} is
-     * the played map's file (null: record the map by its name). Prints nothing; refuses a format flag
-     * without {@code --save-instance}.
+     * Stages {@code --save-instance}, if given, in {@code outputs}, in the {@code --instance-format} chosen;
+     * {@code mapFile} is the played map's file (null: record the map by its name). Prints nothing; refuses
+     * a format flag without {@code --save-instance}.
      */
-    static void save(Args args, Instance played, Path mapFile) {
+    static void save(Args args, Instance played, Path mapFile, OutputSet outputs) {
         String format = args.get("--instance-format", "instance");
         if (!format.equals("instance") && !format.equals("scen")) {
-            throw new InputException("--instance-format: expected instance or scen, got '" + format + "'");
+            throw new InputException("--instance-format: expected instance or scen, got " + Echo.quote(format));
         }
         if (!args.has("--save-instance")) {
             if (args.has("--instance-format")) {
@@ -134,44 +138,11 @@ final class InstanceFlags {
         }
         Path file = Path.of(args.get("--save-instance", null));
         if (format.equals("scen")) {
-            ScenFile.save(played, mapFile != null ? mapFile : Path.of(played.map().name()), file);
+            ScenFile.save(played, mapFile != null ? mapFile : Path.of(played.map().name()), file, outputs);
         } else if (mapFile != null) {
-            InstanceFile.save(played, mapFile, file);
+            InstanceFile.save(played, mapFile, file, outputs);
         } else {
-            InstanceFile.save(played, file);
-        }
-    }
-
-    /** Draws the defenders uniformly, without repetition, from the area's free cells not used by attackers. */
-    private static void drawDefenders(InstanceBuilder b, Instance attackersOnly, Rect area, int n, long seed) {
-        GridMap map = attackersOnly.map();
-        if (!area.fits(map)) {
-            throw new InputException("--defender-area " + area + " is off the map (" + map.width() + " x " + map.height()
-                    + ": x in 0.." + (map.width() - 1) + ", y in 0.." + (map.height() - 1) + ")");
-        }
-        boolean[] used = new boolean[map.cells()];
-        for (int a = 0; a < attackersOnly.attackers(); a++) {
-            used[attackersOnly.attackerStart(a)] = true;
-            used[attackersOnly.attackerTarget(a)] = true;
-        }
-        int[] free = area.freeCells(map);
-        int k = 0;
-        for (int c : free) {
-            if (!used[c]) {
-                free[k++] = c;
-            }
-        }
-        if (k < n) {
-            throw new InputException("--defender-area " + area + " has " + k + " free cells besides the attackers' starts"
-                    + " and targets, too few for " + n + " defenders");
-        }
-        SplittableRandom rng = new SplittableRandom(seed);
-        for (int i = 0; i < n; i++) {
-            int j = i + rng.nextInt(k - i);
-            int t = free[i];
-            free[i] = free[j];
-            free[j] = t;
-            b.defender(map.x(free[i]), map.y(free[i]));
+            InstanceFile.save(played, file, outputs);
         }
     }
 

@@ -9,11 +9,11 @@ import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
 import java.util.Objects;
-import org.areaprotection.AtomicFile;
+import org.areaprotection.OutputSet;
+import org.areaprotection.RecordedName;
 import org.areaprotection.InputException;
 import org.areaprotection.grid.GridMap;
 import org.areaprotection.sim.Instance;
-import org.areaprotection.sim.PlanFile;
 
 /**
  * This project's instance file: one concrete instance as text, so that a run can be repeated exactly
@@ -92,18 +92,38 @@ public final class InstanceFile {
     /**
      * Writes the instance to {@code file} (atomically), recording the map as {@code mapFile}'s path
      * relative to {@code file}'s folder, so the pair can be moved together.
+     *
+     * @throws InputException when that path cannot be recorded ({@link RecordedName}) or the file not written
      */
     public static void save(Instance instance, Path mapFile, Path file) {
+        try (OutputSet one = new OutputSet()) {
+            save(instance, mapFile, file, one);
+            one.commit();
+        }
+    }
+
+    /** As {@link #save(Instance, Path, Path)}, staged in {@code outputs} (in place at its commit). */
+    public static void save(Instance instance, Path mapFile, Path file, OutputSet outputs) {
         Objects.requireNonNull(mapFile, "mapFile");
         Objects.requireNonNull(file, "file");
-        AtomicFile.writeText(file, format(instance, relative(file, mapFile)));
+        // the name is formed once the folder is known to be one, so "x.map/y.inst" is named as such
+        outputs.write(file, out -> out.write(format(instance, RecordedName.require(relative(file, mapFile), file))
+                .getBytes(java.nio.charset.StandardCharsets.UTF_8)));
     }
 
     /** Writes the instance to {@code file}, recording the map by its name (a map file beside the instance file). */
     public static void save(Instance instance, Path file) {
+        try (OutputSet one = new OutputSet()) {
+            save(instance, file, one);
+            one.commit();
+        }
+    }
+
+    /** As {@link #save(Instance, Path)}, staged in {@code outputs}. */
+    public static void save(Instance instance, Path file, OutputSet outputs) {
         Objects.requireNonNull(instance, "instance");
         Objects.requireNonNull(file, "file");
-        AtomicFile.writeText(file, format(instance, instance.map().name()));
+        outputs.writeText(file, format(instance, RecordedName.require(instance.map().name(), file)));
     }
 
     /**
@@ -159,7 +179,7 @@ public final class InstanceFile {
             }
             Path p = resolve(name, dir, ref, line, col);
             mapFile[0] = p;
-            return readMap(p);
+            return GridMap.load(p); // a MovingAI .map, or the grid of a prototype file
         });
         return new Loaded(inst, mapFile[0]);
     }
@@ -172,14 +192,6 @@ public final class InstanceFile {
     public static Instance parse(String name, List<String> lines, GridMap map) {
         Objects.requireNonNull(map, "map");
         return parse(Objects.requireNonNull(name, "name"), Objects.requireNonNull(lines, "lines"), (ref, line, col) -> map);
-    }
-
-    /** Reads a map file: a MovingAI {@code .map}, or the grid of a prototype file. */
-    static GridMap readMap(Path p) {
-        if (PrototypeFile.isPrototype(Text.lines(p, StandardCharsets.ISO_8859_1))) {
-            return PrototypeFile.loadMap(p);
-        }
-        return GridMap.load(p);
     }
 
     private static Path resolve(String name, Path dir, String ref, int line, int col) {

@@ -6,13 +6,13 @@ import org.areaprotection.attack.AttackerStrategy;
 import org.areaprotection.attack.AttackerView;
 import org.areaprotection.attack.Orders;
 import org.areaprotection.grid.GridMap;
-import org.areaprotection.move.LraStarMover;
+import org.areaprotection.move.Mover;
 
 /**
  * The attackers' side of one run: the targets and waypoints the attackers head for, the view their
  * strategy plans from, and the checks on its orders. For a strategy that does not re-plan ({@code fixed})
  * it only holds the instance's targets, so the run is move for move the one-sided run. Orders are
- * applied through the mover's one seam for this, {@link LraStarMover#setGoal}: a waypoint first, the
+ * applied through the mover's one seam for this, {@link Mover#setGoal}: a waypoint first, the
  * target once the waypoint is reached.
  */
 final class Attack {
@@ -53,7 +53,7 @@ final class Attack {
     }
 
     /** Before the attackers' phase of step t: the strategy re-plans from what the attackers see now. */
-    void beforePhase(int t, int[] now, int[] arrivalStep, LraStarMover mover) {
+    void beforePhase(int t, int[] now, int[] arrivalStep, Mover mover) {
         if (!replans) {
             return;
         }
@@ -99,7 +99,7 @@ final class Attack {
     }
 
     /** After the attackers' phase: who stood still, and who reached its waypoint (then on to its target). */
-    void afterPhase(int[] before, int[] after, int[] arrivalStep, LraStarMover mover) {
+    void afterPhase(int[] before, int[] after, int[] arrivalStep, Mover mover) {
         if (!replans) {
             return;
         }
@@ -118,7 +118,7 @@ final class Attack {
     }
 
     /** Points every attacker not arrived at its target again, for the end-of-run distances. */
-    void headForTargets(int[] arrivalStep, LraStarMover mover) {
+    void headForTargets(int[] arrivalStep, Mover mover) {
         for (int a = 0; a < m; a++) {
             if (arrivalStep[a] == 0 && mover.goalOf(a) != targets[a]) {
                 mover.setGoal(a, targets[a]);

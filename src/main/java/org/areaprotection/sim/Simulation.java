@@ -12,7 +12,7 @@ import org.areaprotection.attack.AttackerView;
 import org.areaprotection.attack.Orders;
 import org.areaprotection.grid.DistanceFields;
 import org.areaprotection.grid.GridMap;
-import org.areaprotection.move.LraStarMover;
+import org.areaprotection.move.Mover;
 import org.areaprotection.move.MoverParameters;
 import org.areaprotection.move.Team;
 import org.areaprotection.strategy.Allocation;
@@ -114,9 +114,7 @@ public final class Simulation {
             goals[m + d] = allocation.goal(d);
         }
         // the mover's settings, read in this one place
-        LraStarMover mover = new LraStarMover(map, m, instance.starts(), goals, MoverParameters.REPAIR_AFTER.intValue(params),
-                MoverParameters.AVOID_SETTLED.booleanValue(params), MoverParameters.FIELD_BUDGET.longValue(params),
-                MoverParameters.LAZY_EXACT.booleanValue(params), moveRng);
+        Mover mover = Mover.lraStar(map, m, instance.starts(), goals, MoverParameters.settings(params), moveRng);
         Trajectory trajectory = recording ? new Trajectory(m, agents, 2 * steps + 1) : null;
         RunValidator validator = new RunValidator(instance);
         List<String> problems = new ArrayList<>();
@@ -179,14 +177,17 @@ public final class Simulation {
                 distanceSum += d == DistanceFields.UNREACHABLE ? map.cells() : d;
             }
         }
+        // counted before release: the pooled search goes to the next run on this map, and counts on there
+        long searches = mover.searches();
+        long expansions = mover.expansions();
         mover.release();
         validator.release();
-        return new RunResult(instance, strategy.name(), seed, allocation, arrived, arrivalStep, prev.clone(), distanceSum,
-                captured, trajectory, allocationNanos, simulationNanos, mover.searches(), mover.expansions(),
+        return new RunResult(instance, strategy.name(), seed, allocation, arrived, arrivalStep, prev, distanceSum,
+                captured, trajectory, allocationNanos, simulationNanos, searches, expansions,
                 side.strategy.name(), side.targets.clone(), side.strategy.explanation());
     }
 
-    private static void record(LraStarMover mover, RunValidator validator, int frame, int[] prev, int[] next,
+    private static void record(Mover mover, RunValidator validator, int frame, int[] prev, int[] next,
             Trajectory trajectory, List<String> problems) {
         mover.copyCells(next);
         validator.checkPhase(frame, prev, next, problems);

@@ -66,7 +66,8 @@ class GridMapTest {
         assertEquals(4, field[map.cell(0, 0)]);
         assertEquals(10, field[map.cell(4, 2)]); // all the way around the wall
         assertEquals(DistanceFields.UNREACHABLE, field[map.cell(1, 1)]);
-        assertTrue(field == map.distances().to(goal));
+        assertTrue(field != map.distances().to(goal), "each call returns a copy");
+        assertEquals(4, map.distances().field(goal).at(map.cell(0, 0)));
     }
 
     private static String error(String text) {
@@ -113,9 +114,31 @@ class GridMapTest {
         assertTrue(r.fits(map));
         assertArrayEquals(new int[] {1, 2, 6}, r.freeCells(map));
         assertFalse(Rect.parse("0,0,4,1", "--area").fits(map));
-        assertEquals("--area 1,2,3: expected x0,y0,x1,y1 (inclusive corners)",
+        assertEquals("--area '1,2,3': expected x0,y0,x1,y1 (inclusive corners)",
                 assertThrows(InputException.class, () -> Rect.parse("1,2,3", "--area")).getMessage());
-        assertEquals("--area 3,0,1,1: x1,y1 must not be smaller than x0,y0",
+        assertEquals("--area '3,0,1,1': x1,y1 must not be smaller than x0,y0",
                 assertThrows(InputException.class, () -> Rect.parse("3,0,1,1", "--area")).getMessage());
+    }
+
+    @Test
+    void keepsEachCellsCharacterAsTerrain() {
+        GridMap map = GridMap.parse("small", SMALL); // .@T / GSW
+        assertEquals(".@TGSW", new String(map.terrain()));
+        assertEquals('W', map.terrain(5));
+        GridMap made = new GridMap("made", 2, 1, new boolean[] {true, false});
+        assertEquals(".@", new String(made.terrain()));
+    }
+
+    @Test
+    void loadReadsThePrototypesGridByItsOwnRule(@TempDir Path dir) throws Exception {
+        Path file = dir.resolve("proto.txt");
+        Files.writeString(file, "..G\n.@.\nAgents:\n0\n");
+        GridMap map = GridMap.load(file);
+        assertEquals(3, map.width());
+        assertEquals(2, map.height());
+        assertEquals("proto.txt", map.name());
+        assertFalse(map.isPassable(2), "the prototype reads G as an obstacle, MovingAI as passable");
+        assertEquals('G', map.terrain(2));
+        assertTrue(error("..G\n.X.\nAgents:\n0\n").contains("m.map:2:2: unknown map character 'X'"));
     }
 }
