@@ -7,6 +7,7 @@ import java.util.List;
 import org.areaprotection.Echo;
 import org.areaprotection.InputException;
 import org.areaprotection.bench.Benchmark;
+import org.areaprotection.bench.PrototypeBenchmark;
 import org.areaprotection.bench.ScaleBench;
 import org.areaprotection.bench.StrategyBenchmark;
 import org.areaprotection.grid.GridMap;
@@ -32,6 +33,7 @@ final class BenchCommand implements Command {
                 usage: bench [--quick] [--only run|mover|memory] [--map FILE]
                        bench --only allocation [--strategy NAME] [--param KEY=VALUE] [--seeds K] [--map FILE]
                        bench --only two-rooms
+                       bench --only prototype [--quick] [--map FILE] [--crosscheck DIR]
                        java -Xmx1g -jar ... bench --only scale [--strategy A,B]
                        bench [--quick] --only attack [--map FILE]
 
@@ -55,9 +57,13 @@ final class BenchCommand implements Command {
                                map with 2,000 attackers, 2,000 defenders and 50 steps: allocation time, CPU
                                time and peak heap; run it under java -Xmx1g to check that each fits in 1 GB
                                (minutes)
+                               prototype: --semantics prototype: every run of the cross-check set beside
+                               the prototype's own seconds, and RND, GRD and SIM with 100 + 100 agents for
+                               150 steps on the map
                                attack: one reassign re-matching of 100 attackers on a 100 x 100 map, and
                                two-sided against one-sided runs per defence on maps/waterfront.map (the
                                paper's separated cell, 1:2)
+                  --crosscheck DIR  the cross-check folder for --only prototype (default scenarios/crosscheck)
                   --map FILE   the map (default maps/movingai/darkforest.map)
                   --strategy NAME, --param KEY=VALUE, --seeds K
                                for allocation: the strategy (default min-cut), its parameters
@@ -68,10 +74,14 @@ final class BenchCommand implements Command {
     @Override
     public int run(List<String> argList, PrintStream out, PrintStream err) {
         Args args = new Args("bench").flag("--quick").option("--only").option("--map")
-                .option("--strategy").option("--param").option("--seeds").parse(argList);
+                .option("--strategy").option("--param").option("--seeds").option("--crosscheck").parse(argList);
         String only = args.get("--only", "all");
-        if (!List.of("all", "run", "mover", "memory", "allocation", "two-rooms", "scale", "attack").contains(only)) {
-            throw new InputException("--only: expected run, mover, memory, allocation, two-rooms, scale or attack, got " + Echo.quote(only));
+        if (!List.of("all", "run", "mover", "memory", "allocation", "two-rooms", "scale", "prototype", "attack").contains(only)) {
+            throw new InputException("--only: expected run, mover, memory, allocation, two-rooms, scale, prototype or attack, got "
+                    + Echo.quote(only));
+        }
+        if (args.has("--crosscheck") && !only.equals("prototype")) {
+            throw new InputException("--crosscheck goes with --only prototype");
         }
         if (!only.equals("allocation")) {
             for (String f : List.of("--strategy", "--param", "--seeds")) {
@@ -134,6 +144,14 @@ final class BenchCommand implements Command {
             separated = new Placement(teams, new Rect(w - 1 - w / 3, 0, w - 1, h / 3), targets);
         }
         boolean quick = args.has("--quick");
+        if (only.equals("prototype")) {
+            PrototypeBenchmark b = new PrototypeBenchmark(1, quick ? 1 : 3, out);
+            out.println("# area-protection bench --only prototype");
+            out.println();
+            b.crossCheck(Path.of(args.get("--crosscheck", CrossCheckCommand.DEFAULT_DIR)));
+            b.largeRun(map, overlap, separated);
+            return 0;
+        }
         Benchmark bench = new Benchmark(map, overlap, separated, quick ? 1 : 3, quick ? 3 : 7, new int[] {200, 2_000, 20_000}, 150,
                 quick, out);
         if (only.equals("memory")) {

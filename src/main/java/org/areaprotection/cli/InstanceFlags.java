@@ -9,6 +9,7 @@ import org.areaprotection.grid.GridMap;
 import org.areaprotection.grid.Rect;
 import org.areaprotection.instance.InstanceBuilder;
 import org.areaprotection.instance.InstanceFile;
+import org.areaprotection.instance.PrototypeFile;
 import org.areaprotection.instance.ScenFile;
 import org.areaprotection.sim.Instance;
 import org.areaprotection.sim.InstanceGenerator;
@@ -33,8 +34,10 @@ final class InstanceFlags {
                                      otherwise defenders are drawn from --defender-area (default: whole map)
               --save-instance FILE   write the concrete instance played (README "Instance files"); also
                                      with --scenario
-              --instance-format F    what --save-instance writes: instance (default, every agent) or scen
+              --instance-format F    what --save-instance writes: instance (default, every agent), scen
                                      (the attackers as a MovingAI version 1 .scen; a .scen has no defenders)
+                                     or prototype (the exact input of the authors' 2017 prototype: map
+                                     grid, Agents: block)
             """;
 
     private final Instance instance;
@@ -127,8 +130,8 @@ final class InstanceFlags {
      */
     static void save(Args args, Instance played, Path mapFile, OutputSet outputs) {
         String format = args.get("--instance-format", "instance");
-        if (!format.equals("instance") && !format.equals("scen")) {
-            throw new InputException("--instance-format: expected instance or scen, got " + Echo.quote(format));
+        if (!format.equals("instance") && !format.equals("scen") && !format.equals("prototype")) {
+            throw new InputException("--instance-format: expected instance, scen or prototype, got " + Echo.quote(format));
         }
         if (!args.has("--save-instance")) {
             if (args.has("--instance-format")) {
@@ -139,6 +142,8 @@ final class InstanceFlags {
         Path file = Path.of(args.get("--save-instance", null));
         if (format.equals("scen")) {
             ScenFile.save(played, mapFile != null ? mapFile : Path.of(played.map().name()), file, outputs);
+        } else if (format.equals("prototype")) {
+            outputs.writeText(file, PrototypeFile.format(played));
         } else if (mapFile != null) {
             InstanceFile.save(played, mapFile, file, outputs);
         } else {

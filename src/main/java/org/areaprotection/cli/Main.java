@@ -30,6 +30,7 @@ public final class Main {
                 new MergeCommand(),
                 new ReportCommand(),
                 new BenchCommand(),
+                new CrossCheckCommand(),
                 new ReplayCommand(),
                 new RenderCommand())) {
             m.put(c.name(), c);

@@ -19,6 +19,7 @@ import org.areaprotection.sim.InstanceGenerator;
 import org.areaprotection.sim.PlanFile;
 import org.areaprotection.sim.Placement;
 import org.areaprotection.sim.RunResult;
+import org.areaprotection.sim.Semantics;
 import org.areaprotection.sim.Simulation;
 import org.areaprotection.strategy.Strategies;
 import org.areaprotection.strategy.Strategy;
@@ -73,7 +74,9 @@ final class RunCommand implements Command {
                   run --scenario FILE [--map-name NAME] [--placement P] [--ratio D:A] [--seed S] ...
                 """.formatted(String.join(", ", Strategies.names()), Strategies.defaultName(),
                         String.join(", ", AttackerStrategies.names()), AttackerStrategies.defaultName())
-                + ScenarioFlags.help(false) + InstanceFlags.HELP + Watching.HELP + paramHelp();
+                + ScenarioFlags.help(false) + InstanceFlags.HELP + Watching.HELP + SemanticsFlag.HELP
+                + "  under --semantics prototype the attackers are the paper's (fixed); another --attacker-strategy\n"
+                + "  is refused with one line, exit code 2\n" + paramHelp();
     }
 
     /** The parameters' lines of --help, from their declarations. */
@@ -88,11 +91,11 @@ final class RunCommand implements Command {
 
     @Override
     public int run(List<String> argList, PrintStream out, PrintStream err) {
-        Args args = ScenarioFlags.declare(InstanceFlags.declare(Watching.declare(new Args("run")
+        Args args = SemanticsFlag.declare(ScenarioFlags.declare(InstanceFlags.declare(Watching.declare(new Args("run")
                 .option("--map").option("--attackers").option("--defenders")
                 .option("--attacker-area").option("--defender-area").option("--target-area")
                 .option("--steps").option("--seed").option("--strategy").option("--attacker-strategy").option("--param")
-                .option("--plan-out").flag("--verbose").flag("--explain"))))
+                .option("--plan-out").flag("--verbose").flag("--explain")))))
                 .parse(argList);
         if (!args.positional().isEmpty()) {
             throw new InputException("unexpected argument '" + args.positional().get(0) + "' (see: run --help)");
@@ -116,8 +119,10 @@ final class RunCommand implements Command {
         Instance instance;
         InstanceFlags files = null;
         Path scenarioMap = null; // the scenario cell's map file, for --save-instance
+        Semantics semantics = SemanticsFlag.of(args, Semantics.STANDARD);
         if (args.has(ScenarioFlags.SCENARIO)) {
             Scenario scenario = ScenarioFlags.scenario(args);
+            semantics = SemanticsFlag.of(args, scenario.semantics());
             Cell cell = ScenarioFlags.cell(args, scenario);
             map = cell.map();
             seed = args.getLong("--seed", scenario.seeds()[0]);
@@ -145,6 +150,7 @@ final class RunCommand implements Command {
             }
         }
         Strategy strategy = Strategies.create(strategyName, params);
+        SemanticsFlag.check(semantics, List.of(strategyName), params);
         boolean watch = Watching.check(args, map, instance.steps());
         Path planOut = args.has("--plan-out") ? Path.of(args.get("--plan-out", null)) : null;
         if (planOut != null) {
@@ -156,7 +162,7 @@ final class RunCommand implements Command {
             InstanceFlags.save(args, instance, scenarioMap, outputs);
         }
         boolean record = planOut != null || watch;
-        RunResult result = new Simulation(instance, strategy, seed).params(params).recording(record)
+        RunResult result = new Simulation(instance, strategy, seed).params(params).recording(record).semantics(semantics)
                 .attackers(AttackerStrategies.create(attackerName, params))
                 .afterEachStep(StepProgress.of(err, instance.steps())).run();
         if (planOut != null) {
@@ -164,6 +170,7 @@ final class RunCommand implements Command {
             PlanFile.writeGroups(result, planOut, outputs); // bottlenecks and cuts, for replay's pictures
         }
         out.println("map " + map + ", strategy " + result.strategy() + ", seed " + seed
+                + (semantics == Semantics.STANDARD ? "" : ", semantics " + semantics.key())
                 + (attackerName.equals(AttackerStrategies.defaultName()) ? "" : ", attacker strategy " + attackerName));
         if (args.has("--explain")) {
             out.println("allocation:");

@@ -23,6 +23,7 @@ import org.areaprotection.AtomicFile;
 import org.areaprotection.InputException;
 import org.areaprotection.attack.AttackerStrategies;
 import org.areaprotection.sim.RunResult;
+import org.areaprotection.sim.Semantics;
 import org.areaprotection.sim.Simulation;
 import org.areaprotection.strategy.Strategies;
 
@@ -45,9 +46,17 @@ public final class ExperimentRunner {
     /** The file name of the batch record beside it. */
     public static final String BATCH_FILE = Batch.FILE;
 
-    /** How to run a batch. Shards are 1-based: {@code shardIndex} in 1..shardCount. */
-    public record Options(int threads, boolean resume, int shardIndex, int shardCount) {
+    /**
+     * How to run a batch. Shards are 1-based: {@code shardIndex} in 1..shardCount. Every run of the
+     * batch plays under {@code semantics}.
+     */
+    public record Options(int threads, boolean resume, int shardIndex, int shardCount, Semantics semantics) {
+        public Options(int threads, boolean resume, int shardIndex, int shardCount) {
+            this(threads, resume, shardIndex, shardCount, Semantics.STANDARD);
+        }
+
         public Options {
+            Objects.requireNonNull(semantics, "semantics");
             if (threads < 1) {
                 throw new IllegalArgumentException("threads must be at least 1, got " + threads);
             }
@@ -124,6 +133,18 @@ public final class ExperimentRunner {
         Objects.requireNonNull(outDir, "outDir");
         List<Job> jobs = shard(allJobs, options.shardIndex(), options.shardCount());
         checkUniqueKeys(jobs);
+        if (options.semantics() != Semantics.STANDARD) {
+            for (Job j : allJobs) {
+                if (j.twoSided() && !j.attackerStrategy().equals(AttackerStrategies.defaultName())) {
+                    throw new InputException("--semantics " + options.semantics().key() + " plays the paper's fixed attackers only; "
+                            + "attacker strategy " + j.attackerStrategy() + " is refused");
+                }
+            }
+            // recorded, so that a standard batch is never resumed or merged with prototype runs (standard records unchanged)
+            Map<String, String> withSemantics = new java.util.TreeMap<>(origin);
+            withSemantics.put("semantics", options.semantics().key());
+            origin = withSemantics;
+        }
         Batch batch = Batch.of(allJobs, origin, options.shardIndex(), options.shardCount(), eachJob);
         Path file = outDir.resolve(RUNS_FILE);
         Path timings = outDir.resolve(TIMINGS_FILE);
@@ -165,7 +186,7 @@ public final class ExperimentRunner {
                     todo.add(j);
                 }
             }
-            runAll(todo, file, timings, options.threads(), progress);
+            runAll(todo, file, timings, options.threads(), options.semantics(), progress);
             rewriteSorted(outDir);
             return new Summary(file, jobs.size(), todo.size(), jobs.size() - todo.size());
         } catch (IOException e) {
@@ -213,13 +234,19 @@ public final class ExperimentRunner {
 
     /** Plays one job: builds its instance and strategy, runs it; the row is the caller's to write. */
     public static RunResult play(Job job) {
+        return play(job, Semantics.STANDARD);
+    }
+
+    /** As {@link #play(Job)} under the given semantics. */
+    public static RunResult play(Job job, Semantics semantics) {
         return new Simulation(job.instance().apply(job.seed()), Strategies.create(job.strategy(), job.params()), job.seed())
                 .attackers(AttackerStrategies.create(job.twoSided() ? job.attackerStrategy() : AttackerStrategies.defaultName(), job.params()))
                 .params(job.params())
+                .semantics(semantics)
                 .run();
     }
 
-    private static void runAll(List<Job> todo, Path file, Path timings, int threads, Progress progress)
+    private static void runAll(List<Job> todo, Path file, Path timings, int threads, Semantics semantics, Progress progress)
             throws IOException, InterruptedException {
         if (todo.isEmpty()) {
             return;
@@ -233,7 +260,7 @@ public final class ExperimentRunner {
                 FileChannel times = FileChannel.open(timings, StandardOpenOption.WRITE, StandardOpenOption.APPEND)) {
             ExecutorCompletionService<ResultsCsv.Row> done = new ExecutorCompletionService<>(pool);
             for (Job j : todo) {
-                done.submit(() -> ResultsCsv.Row.of(j, play(j)));
+                done.submit(() -> ResultsCsv.Row.of(j, play(j, semantics)));
             }
             for (int i = 0; i < todo.size(); i++) {
                 Future<ResultsCsv.Row> f = done.take();

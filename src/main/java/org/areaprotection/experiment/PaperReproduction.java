@@ -16,6 +16,7 @@ import org.areaprotection.Version;
 import org.areaprotection.InputException;
 import org.areaprotection.Params;
 import org.areaprotection.scenario.Scenario;
+import org.areaprotection.sim.Semantics;
 
 /**
  * The project's main job: runs the paper's matrix, the two empty-map sweeps and the single
@@ -49,6 +50,12 @@ public final class PaperReproduction {
      */
     public static double run(Map<String, Scenario> scenarios, Path out, int threads, boolean resume, PrintStream log,
             boolean terminal) throws InterruptedException {
+        return run(scenarios, out, threads, resume, log, terminal, Semantics.STANDARD);
+    }
+
+    /** As {@link #run(Map, Path, int, boolean, PrintStream, boolean)}, every run under {@code semantics}. */
+    public static double run(Map<String, Scenario> scenarios, Path out, int threads, boolean resume, PrintStream log,
+            boolean terminal, Semantics semantics) throws InterruptedException {
         Objects.requireNonNull(scenarios, "scenarios");
         for (String name : SCENARIOS) {
             if (!scenarios.containsKey(name)) {
@@ -74,16 +81,24 @@ public final class PaperReproduction {
                 }
             }
             ExperimentRunner.run(ScenarioJobs.of(scenarios.get(name), List.of(), Params.empty()), dir,
-                    new ExperimentRunner.Options(threads, true, 1, 1), progress, ScenarioJobs.origin(scenarios.get(name)));
+                    new ExperimentRunner.Options(threads, true, 1, 1, semantics), progress, ScenarioJobs.origin(scenarios.get(name)));
         }
         progress.finish();
         double seconds = (System.nanoTime() - t0) / 1e9;
-        writeReport(scenarios, out, seconds, threads);
+        writeReport(scenarios, out, seconds, threads, semantics);
         return seconds;
     }
 
     /** Writes tables, figures and the index page from the runs.csv files already in {@code out}. */
     public static void writeReport(Map<String, Scenario> scenarios, Path out, double seconds, int threads) {
+        writeReport(scenarios, out, seconds, threads, Semantics.STANDARD);
+    }
+
+    /**
+     * As {@link #writeReport(Map, Path, double, int)} for runs played under {@code semantics}; a NaN
+     * {@code seconds} (a report rewritten without running) leaves the timings page as it is.
+     */
+    public static void writeReport(Map<String, Scenario> scenarios, Path out, double seconds, int threads, Semantics semantics) {
         List<ResultsCsv.Row> matrix = ResultsCsv.read(out.resolve(MATRIX).resolve(ExperimentRunner.RUNS_FILE));
         List<ResultsCsv.Row> side = ResultsCsv.read(out.resolve(SIDE_BY_SIDE).resolve(ExperimentRunner.RUNS_FILE));
         List<ResultsCsv.Row> opposite = ResultsCsv.read(out.resolve(OPPOSITE).resolve(ExperimentRunner.RUNS_FILE));
@@ -111,14 +126,22 @@ public final class PaperReproduction {
                 "One instance on orthogonal rooms (overlap)"));
 
         StringBuilder readme = new StringBuilder();
-        readme.append("# Results: the paper reproduced\n\n");
+        boolean prototype = semantics == Semantics.PROTOTYPE;
+        String up = prototype ? "../../" : "../"; // results/prototype/ is one level deeper
+        readme.append(prototype ? "# Results under the prototype's semantics\n\n" : "# Results: the paper reproduced\n\n");
+        if (prototype) {
+            readme.append("Every run here played under `--semantics prototype`: the authors' 2017 prototype reproduced run for run ")
+                    .append("(random, greedy and bottleneck are its RND, GRD and SIM; see [../crosscheck.md](../crosscheck.md)). ")
+                    .append("The standard semantics' results, beside these, are in [../README.md](../README.md).\n\n");
+        }
         readme.append("Software: area-protection ").append(Version.get()).append(" (`java -jar target/area-protection.jar --version`).\n\n");
-        readme.append("Written by `java -jar target/area-protection.jar paper` (do not edit by hand: it is regenerated, ")
+        readme.append("Written by `java -jar target/area-protection.jar paper" + (prototype ? " --semantics prototype" : "")
+                + "` (do not edit by hand: it is regenerated, ")
                 .append("byte for byte the same on every machine). Wall times differ between runs, so they are kept out of the ")
                 .append("committed files: each experiment's `timings.csv` and `timings.md` here, both ignored by git.\n\n");
         readme.append("Maps: our own drawings of *orthogonal rooms* and *ruins*, a crop of MovingAI *darkforest* for *dark forest*, ")
                 .append("and a crop of MovingAI *mysticisles* as a **substitute** for *waterfront*, whose file could not be identified ")
-                .append("(see [maps/README.md](../maps/README.md)). Scenarios: [scenarios/](../scenarios/).\n\n");
+                .append("(see [maps/README.md](" + up + "maps/README.md)). Scenarios: [scenarios/](" + up + "scenarios/).\n\n");
         readme.append("| experiment | runs | file |\n|---|---:|---|\n");
         readme.append("| the paper's matrix (Tables 1-4) | ").append(matrix.size()).append(" | [paper/runs.csv](paper/runs.csv) |\n");
         readme.append("| empty map, teams side by side | ").append(side.size()).append(" | [empty-side-by-side/runs.csv](empty-side-by-side/runs.csv) |\n");
@@ -130,15 +153,46 @@ public final class PaperReproduction {
         readme.append("![One instance on orthogonal rooms](figures/single-orthogonal-rooms.svg)\n\n");
         readme.append(tables.toString().replaceFirst("# The paper's Tables 1-4 beside ours", "## Tables 1-4 beside the paper's").replace("\n## ", "\n### "));
         readme.append(Findings.markdown(stats, side, opposite, paper, matrixStrategies));
-        Path adversarial = out.resolve(ADVERSARIAL).resolve(ExperimentRunner.RUNS_FILE);
-        if (Files.isRegularFile(adversarial)) { // made by experiment scenarios/adversarial.scenario, then report
-            readme.append('\n').append(Report.summary(ResultsCsv.read(adversarial), ADVERSARIAL));
+        if (!prototype) {
+            SemanticsComparison.markdown(out, stats, paper).ifPresent(section -> readme.append('\n').append(section));
+            if (Files.isRegularFile(out.resolve("crosscheck.md"))) {
+                readme.append("\n## Cross-check against the authors' prototype\n\n")
+                        .append("Every run of the authors' own prototype in `scenarios/crosscheck/`, replayed under both semantics by ")
+                        .append("`java -jar target/area-protection.jar crosscheck --out results/crosscheck.md`: see ")
+                        .append("[crosscheck.md](crosscheck.md).\n\n").append(crossCheckSummary(out.resolve("crosscheck.md")));
+            }
+            Path adversarial = out.resolve(ADVERSARIAL).resolve(ExperimentRunner.RUNS_FILE);
+            if (Files.isRegularFile(adversarial)) { // made by experiment scenarios/adversarial.scenario, then report
+                readme.append('\n').append(Report.summary(ResultsCsv.read(adversarial), ADVERSARIAL));
+            }
         }
         AtomicFile.writeText(out.resolve("README.md"), readme.toString());
+        if (Double.isNaN(seconds)) {
+            return;
+        }
         AtomicFile.writeText(out.resolve(TIMINGS_PAGE), String.format(Locale.ROOT,
                 "# Wall time of the last paper run%n%nThe last run took %.1f s of wall time with %d worker threads on a machine "
                         + "with %d cores (%s, Java %s). Per-run times: each experiment's timings.csv.%n",
                 seconds, threads, Runtime.getRuntime().availableProcessors(), System.getProperty("os.arch"), System.getProperty("java.version")));
+    }
+
+    /** The first table of a crosscheck report (its summary), or nothing. */
+    private static String crossCheckSummary(Path report) {
+        try {
+            StringBuilder sb = new StringBuilder();
+            boolean inTable = false;
+            for (String line : Files.readAllLines(report, java.nio.charset.StandardCharsets.UTF_8)) {
+                if (line.startsWith("|")) {
+                    inTable = true;
+                    sb.append(line).append('\n');
+                } else if (inTable) {
+                    break;
+                }
+            }
+            return sb.toString();
+        } catch (IOException e) {
+            throw new InputException(report + ": cannot read (" + e.getMessage() + ")");
+        }
     }
 
     /** Strategies present in the rows, in the project's usual column order. */

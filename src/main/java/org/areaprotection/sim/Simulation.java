@@ -43,6 +43,7 @@ public final class Simulation {
     private Params params = Params.empty();
     private boolean recording;
     private AttackerStrategy attack;
+    private Semantics semantics = Semantics.STANDARD;
     private IntConsumer afterStep;
 
     public Simulation(Instance instance, Strategy strategy, long seed) {
@@ -87,7 +88,21 @@ public final class Simulation {
         return this;
     }
 
+    /** The model of play (default {@link Semantics#STANDARD}). */
+    public Simulation semantics(Semantics s) {
+        this.semantics = Objects.requireNonNull(s, "semantics");
+        return this;
+    }
+
     public RunResult run() {
+        if (semantics == Semantics.PROTOTYPE) {
+            if (attack != null && attack.replans()) {
+                // the prototype's model has its own fixed attackers; re-planning ones have no place in it
+                throw new org.areaprotection.InputException("--semantics prototype plays the paper's fixed attackers only; attacker strategy "
+                        + attack.name() + " is refused");
+            }
+            return org.areaprotection.prototype.PrototypeRun.play(instance, strategy, params, seed, recording);
+        }
         GridMap map = instance.map();
         int m = instance.attackers();
         int n = instance.defenders();

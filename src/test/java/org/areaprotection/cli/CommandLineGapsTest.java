@@ -104,7 +104,7 @@ class CommandLineGapsTest {
 
         Outcome bad = Cli.run("run", "--map", map.toString(), "--attackers", "1", "--defenders", "0", "--instance-format", "csv",
                 "--save-instance", scen.toString());
-        assertEquals(List.of("area-protection run: --instance-format: expected instance or scen, got 'csv'"), bad.errLines());
+        assertEquals(List.of("area-protection run: --instance-format: expected instance, scen or prototype, got 'csv'"), bad.errLines());
         Outcome alone = Cli.run("run", "--map", map.toString(), "--attackers", "1", "--defenders", "0", "--instance-format", "scen");
         assertEquals(List.of("area-protection run: --instance-format needs --save-instance FILE"), alone.errLines());
     }

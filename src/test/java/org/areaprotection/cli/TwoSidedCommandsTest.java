@@ -33,6 +33,12 @@ class TwoSidedCommandsTest {
         o = Cli.run("run", "--scenario", s.toString(), "--ratio", "1:1", "--param", "detour.every=0");
         assertEquals(2, o.code());
         assertTrue(o.err().contains("parameter detour.every=0: must be in 1..1000000"), o.err());
+        o = Cli.run("run", "--scenario", s.toString(), "--ratio", "1:1", "--semantics", "prototype", "--attacker-strategy", "detour");
+        assertEquals(2, o.code());
+        assertEquals("area-protection run: --semantics prototype plays the paper's fixed attackers only; attacker strategy detour is refused",
+                o.err().strip());
+        assertEquals(0, Cli.run("run", "--scenario", s.toString(), "--ratio", "1:1", "--semantics", "prototype",
+                "--attacker-strategy", "fixed").code());
         Path bad = scenario(dir, "attacker-strategies = fixed sneaky\n");
         o = Cli.run("experiment", bad.toString(), "--out", dir.resolve("out").toString());
         assertEquals(2, o.code());
