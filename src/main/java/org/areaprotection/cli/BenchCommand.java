@@ -37,6 +37,7 @@ final class BenchCommand implements Command {
                        bench --only two-rooms
                        bench --only prototype [--quick] [--map FILE] [--crosscheck DIR]
                        java -Xmx1g -jar ... bench --only scale [--strategy A,B]
+                       bench [--quick] --only attack [--map FILE]
                        bench --only paper-matrix [--seeds K] [--scenario FILE]
 
                 Prints Markdown: the floor (one BFS distance field times the distinct goals of a run), one
@@ -62,6 +63,9 @@ final class BenchCommand implements Command {
                                prototype: --semantics prototype: every run of the cross-check set beside
                                the prototype's own seconds, and RND, GRD and SIM with 100 + 100 agents for
                                150 steps on the map
+                               attack: one reassign re-matching of 100 attackers on a 100 x 100 map, and
+                               two-sided against one-sided runs per defence on maps/waterfront.map (the
+                               paper's separated cell, 1:2)
                                paper-matrix: the paper's matrix on one thread, seeds 1..K of every
                                cell (default 2; 10 is the whole matrix), after a warm-up pass of seed 1:
                                per strategy thread CPU and wall time per run, its ratio to greedy's,
@@ -80,8 +84,10 @@ final class BenchCommand implements Command {
         Args args = new Args("bench").flag("--quick").option("--only").option("--map")
                 .option("--strategy").option("--param").option("--seeds").option("--crosscheck").option("--scenario").parse(argList);
         String only = args.get("--only", "all");
-        if (!List.of("all", "run", "mover", "memory", "allocation", "two-rooms", "scale", "prototype", "paper-matrix").contains(only)) {
-            throw new InputException("--only: expected run, mover, memory, allocation, two-rooms, scale, prototype or paper-matrix, got "
+        if (!List.of("all", "run", "mover", "memory", "allocation", "two-rooms", "scale", "prototype", "attack", "paper-matrix")
+                .contains(only)) {
+            throw new InputException("--only: expected run, mover, memory, allocation, two-rooms, scale, prototype, attack or"
+                    + " paper-matrix, got "
                     + Echo.quote(only));
         }
         if (args.has("--crosscheck") && !only.equals("prototype")) {
@@ -113,6 +119,16 @@ final class BenchCommand implements Command {
                 Strategies.create(s, org.areaprotection.Params.empty()); // an unknown name fails before any run
             }
             ScaleBench.run(names, out);
+            return 0;
+        }
+        if (only.equals("attack")) {
+            Path water = Path.of(args.get("--map", "maps/waterfront.map"));
+            if (!Files.exists(water)) {
+                throw new InputException(water + ": no such file (give --map)");
+            }
+            boolean quick = args.has("--quick");
+            new org.areaprotection.bench.AttackBench(quick ? 1 : 3, quick ? 3 : 7, out).run(GridMap.load(water),
+                    new Placement(new Rect(25, 70, 44, 89), new Rect(50, 30, 69, 49), new Rect(20, 1, 39, 20)));
             return 0;
         }
         Path mapFile = Path.of(args.get("--map", "maps/movingai/darkforest.map"));

@@ -21,6 +21,7 @@ import java.util.concurrent.Executors;
 import java.util.concurrent.Future;
 import org.areaprotection.AtomicFile;
 import org.areaprotection.InputException;
+import org.areaprotection.attack.AttackerStrategies;
 import org.areaprotection.sim.RunResult;
 import org.areaprotection.sim.Semantics;
 import org.areaprotection.sim.Simulation;
@@ -133,6 +134,12 @@ public final class ExperimentRunner {
         List<Job> jobs = shard(allJobs, options.shardIndex(), options.shardCount());
         checkUniqueKeys(jobs);
         if (options.semantics() != Semantics.STANDARD) {
+            for (Job j : allJobs) {
+                if (j.twoSided() && !j.attackerStrategy().equals(AttackerStrategies.defaultName())) {
+                    throw new InputException("--semantics " + options.semantics().key() + " plays the paper's fixed attackers only; "
+                            + "attacker strategy " + j.attackerStrategy() + " is refused");
+                }
+            }
             // recorded, so that a standard batch is never resumed or merged with prototype runs (standard records unchanged)
             Map<String, String> withSemantics = new java.util.TreeMap<>(origin);
             withSemantics.put("semantics", options.semantics().key());
@@ -166,11 +173,12 @@ public final class ExperimentRunner {
             }
             Files.createDirectories(outDir);
             batch.write(record);
+            boolean twoSided = allJobs.stream().anyMatch(Job::twoSided);
             if (fresh || Files.size(file) == 0) {
-                Files.writeString(file, ResultsCsv.HEADER + "\n", StandardCharsets.UTF_8);
+                Files.writeString(file, ResultsCsv.header(Column.Role.RESULT, twoSided) + "\n", StandardCharsets.UTF_8);
             }
             if (fresh || !Files.exists(timings) || Files.size(timings) == 0) {
-                Files.writeString(timings, ResultsCsv.TIMINGS_HEADER + "\n", StandardCharsets.UTF_8);
+                Files.writeString(timings, ResultsCsv.header(Column.Role.TIMING, twoSided) + "\n", StandardCharsets.UTF_8);
             }
             List<Job> todo = new ArrayList<>();
             for (Job j : jobs) {
@@ -232,6 +240,7 @@ public final class ExperimentRunner {
     /** As {@link #play(Job)} under the given semantics. */
     public static RunResult play(Job job, Semantics semantics) {
         return new Simulation(job.instance().apply(job.seed()), Strategies.create(job.strategy(), job.params()), job.seed())
+                .attackers(AttackerStrategies.create(job.twoSided() ? job.attackerStrategy() : AttackerStrategies.defaultName(), job.params()))
                 .params(job.params())
                 .semantics(semantics)
                 .run();

@@ -21,6 +21,9 @@ import org.areaprotection.strategy.Allocation;
  * @param simulationNanos    wall time of the T steps, reallocations included
  * @param searches           A* searches the movers ran
  * @param expansions         A* node expansions in those searches
+ * @param attackerStrategy   the attackers' strategy's registry name ({@code fixed} for one-sided runs)
+ * @param attackerTargets    per attacker, the target it was assigned at the end (the instance's for {@code fixed})
+ * @param attackerExplanation the attackers' strategy's account of its re-planning
  * @param failedSearches     those searches that found no path, for benchmarks
  * @param reallocations      the steps at which the strategy gave the defenders new goals
  * @param reallocationNanos  wall time spent in the strategy's reallocation calls (part of simulationNanos)
@@ -28,15 +31,26 @@ import org.areaprotection.strategy.Allocation;
  */
 public record RunResult(Instance instance, String strategy, long seed, Allocation allocation, int arrived,
         int[] arrivalStep, int[] finalCells, long finalDistanceSum, long capturedSteps, Trajectory trajectory,
-        long allocationNanos, long simulationNanos, long searches, long expansions, long failedSearches, int reallocations,
+        long allocationNanos, long simulationNanos, long searches, long expansions, String attackerStrategy,
+        int[] attackerTargets, java.util.List<String> attackerExplanation, long failedSearches, int reallocations,
         long reallocationNanos, long simulationCpuNanos) {
 
-    /** A result without the benchmark-only figures (failed searches, reallocations, CPU time: 0, 0, 0, -1). */
+    /** A one-sided run: {@code fixed} attackers on the instance's targets; no benchmark-only figures (0, 0, 0, -1). */
     public RunResult(Instance instance, String strategy, long seed, Allocation allocation, int arrived, int[] arrivalStep,
             int[] finalCells, long finalDistanceSum, long capturedSteps, Trajectory trajectory, long allocationNanos,
             long simulationNanos, long searches, long expansions) {
         this(instance, strategy, seed, allocation, arrived, arrivalStep, finalCells, finalDistanceSum, capturedSteps, trajectory,
-                allocationNanos, simulationNanos, searches, expansions, 0, 0, 0, -1);
+                allocationNanos, simulationNanos, searches, expansions, "fixed", instance.attackerTargets(), java.util.List.of());
+    }
+
+    /** A result without the benchmark-only figures (failed searches, reallocations, CPU time: 0, 0, 0, -1). */
+    public RunResult(Instance instance, String strategy, long seed, Allocation allocation, int arrived, int[] arrivalStep,
+            int[] finalCells, long finalDistanceSum, long capturedSteps, Trajectory trajectory, long allocationNanos,
+            long simulationNanos, long searches, long expansions, String attackerStrategy, int[] attackerTargets,
+            java.util.List<String> attackerExplanation) {
+        this(instance, strategy, seed, allocation, arrived, arrivalStep, finalCells, finalDistanceSum, capturedSteps, trajectory,
+                allocationNanos, simulationNanos, searches, expansions, attackerStrategy, attackerTargets, attackerExplanation,
+                0, 0, 0, -1);
     }
 
     /** Copies the arrays, so that the result does not change when the caller's arrays do. */

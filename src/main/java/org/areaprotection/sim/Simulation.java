@@ -6,6 +6,10 @@ import java.util.Objects;
 import java.util.SplittableRandom;
 import java.util.function.IntConsumer;
 import org.areaprotection.Params;
+import org.areaprotection.attack.AttackerStrategies;
+import org.areaprotection.attack.AttackerStrategy;
+import org.areaprotection.attack.AttackerView;
+import org.areaprotection.attack.Orders;
 import org.areaprotection.grid.DistanceFields;
 import org.areaprotection.grid.GridMap;
 import org.areaprotection.move.Mover;
@@ -38,6 +42,7 @@ public final class Simulation {
     private final long seed;
     private Params params = Params.empty();
     private boolean recording;
+    private AttackerStrategy attack;
     private Semantics semantics = Semantics.STANDARD;
     private IntConsumer afterStep;
 
@@ -56,6 +61,15 @@ public final class Simulation {
     public Simulation params(Params p) {
         Objects.requireNonNull(p, "params").check(Strategies.runParameters());
         this.params = p;
+        return this;
+    }
+
+    /**
+     * The attackers' strategy ({@link AttackerStrategies}); without one, or with {@code fixed}, every
+     * attacker keeps the instance's target and the run is the one-sided run of before, move for move.
+     */
+    public Simulation attackers(AttackerStrategy strategy) {
+        this.attack = Objects.requireNonNull(strategy, "strategy");
         return this;
     }
 
@@ -82,6 +96,11 @@ public final class Simulation {
 
     public RunResult run() {
         if (semantics == Semantics.PROTOTYPE) {
+            if (attack != null && attack.replans()) {
+                // the prototype's model has its own fixed attackers; re-planning ones have no place in it
+                throw new org.areaprotection.InputException("--semantics prototype plays the paper's fixed attackers only; attacker strategy "
+                        + attack.name() + " is refused");
+            }
             return org.areaprotection.prototype.PrototypeRun.play(instance, strategy, params, seed, recording);
         }
         GridMap map = instance.map();
@@ -125,16 +144,21 @@ public final class Simulation {
         int[] currentGoals = allocation.goals();
         int reallocations = 0;
         long reallocationNanos = 0;
+        Attack side = new Attack(attack == null ? AttackerStrategies.create(AttackerStrategies.defaultName(), params) : attack,
+                map, instance, arrivalStep, root.split());
+        validator.targets(side.targets);
         for (int t = 1; t <= steps; t++) {
+            side.beforePhase(t, prev, arrivalStep, mover);
             mover.movePhase(Team.ATTACKERS);
             for (int a = 0; a < m; a++) {
-                if (arrivalStep[a] == 0 && mover.cellOf(a) == instance.attackerTarget(a)) {
+                if (arrivalStep[a] == 0 && mover.cellOf(a) == side.targets[a]) {
                     arrivalStep[a] = t;
                     arrived++;
                     mover.freeze(a);
                 }
             }
             record(mover, validator, 2 * t - 1, prev, next, trajectory, problems);
+            side.afterPhase(prev, next, arrivalStep, mover);
             int[] swap = prev;
             prev = next;
             next = swap;
@@ -168,6 +192,7 @@ public final class Simulation {
 
         long distanceSum = 0;
         long captured = 0;
+        side.headForTargets(arrivalStep, mover); // objective 3 measures to the targets, not to waypoints
         for (int a = 0; a < m; a++) {
             if (arrivalStep[a] > 0) {
                 captured += steps - arrivalStep[a] + 1;
@@ -183,7 +208,8 @@ public final class Simulation {
         mover.release();
         validator.release();
         return new RunResult(instance, strategy.name(), seed, allocation, arrived, arrivalStep, prev, distanceSum,
-                captured, trajectory, allocationNanos, simulationNanos, searches, expansions, failed, reallocations, reallocationNanos,
+                captured, trajectory, allocationNanos, simulationNanos, searches, expansions,
+                side.strategy.name(), side.targets.clone(), side.strategy.explanation(), failed, reallocations, reallocationNanos,
                 simulationCpuNanos);
     }
 
