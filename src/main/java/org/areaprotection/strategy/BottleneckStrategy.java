@@ -14,7 +14,8 @@ import org.areaprotection.grid.GridMap;
  * <ol>
  * <li>Guess every attacker's target: a random permutation of the targets (the run's generator).</li>
  * <li>Estimate each attacker's path: a shortest path to its guessed target avoiding the forbidden set F
- *     ({@link PathEstimator}; F is empty at first).</li>
+ *     ({@link PathEstimator}; F is empty at first): a bidirectional BFS while attackers x cells is at most
+ *     {@code bottleneck.searchBudget}, above it A* with the Manhattan heuristic (another shortest path).</li>
  * <li>f(v) = number of estimated paths through v. Candidates are taken by largest f, then nearest to the
  *     centroid of the defenders' starts (squared Euclidean distance, exact in integers), then lower cell.</li>
  * <li>Search the vicinity of the candidate w ({@link Vicinity}); cells in F and rejected cells count as
@@ -56,6 +57,7 @@ final class BottleneckStrategy implements Strategy {
     private final boolean borderBlocked;
     private final boolean stopAtFirstMiss;
     private final boolean rejectFalse;
+    private final long searchBudget;
 
     /** A strategy with these settings (their ranges are checked by the record). */
     BottleneckStrategy(StrategySettings.Bottleneck settings) {
@@ -63,6 +65,7 @@ final class BottleneckStrategy implements Strategy {
         this.borderBlocked = settings.borderBlocked();
         this.stopAtFirstMiss = settings.stopAtFirstMiss();
         this.rejectFalse = settings.rejectFalse();
+        this.searchBudget = settings.searchBudget();
     }
 
     @Override
@@ -116,7 +119,7 @@ final class BottleneckStrategy implements Strategy {
             this.guess = new int[m];
             this.paths = new int[m][];
             this.f = new int[map.cells()];
-            this.estimator = new PathEstimator(map);
+            this.estimator = new PathEstimator(map, (long) m * map.cells() > searchBudget);
             this.vicinity = new Vicinity(map, radius, borderBlocked);
             this.tried = new boolean[map.cells()];
             this.vicinityBlocked = new boolean[map.cells()];
@@ -138,6 +141,10 @@ final class BottleneckStrategy implements Strategy {
         Allocation allocate() {
             notes.add("parameters: " + RADIUS + "=" + radius + " " + BORDER_BLOCKED + "=" + borderBlocked + " "
                     + STOP_AT_FIRST_MISS + "=" + stopAtFirstMiss + " " + REJECT_FALSE + "=" + rejectFalse);
+            if (estimator.guided()) {
+                notes.add("paths estimated by A* with the Manhattan heuristic: " + m + " attackers x " + map.cells()
+                        + " cells is above " + StrategySettings.Bottleneck.SEARCH_BUDGET.key() + "=" + searchBudget);
+            }
             if (m != view.targetCount()) {
                 throw new IllegalArgumentException(m + " attackers but " + view.targetCount() + " targets");
             }

@@ -4,7 +4,6 @@ import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
 import java.util.SplittableRandom;
-import org.areaprotection.grid.DistanceField;
 import org.areaprotection.grid.GridMap;
 
 /**
@@ -13,7 +12,8 @@ import org.areaprotection.grid.GridMap;
  *
  * <p>Before every defenders' phase it watches the attackers' moves and, for every attacker and target,
  * counts the moves that did not bring the attacker closer to that target (on a grid every move changes
- * the distance by exactly one). An attacker's likely targets are those within {@code multi-stage.slack} (default
+ * the distance by exactly one). The distances are exact BFS fields while targets x cells is at most
+ * {@code multi-stage.fieldBudget}, Manhattan distances above it ({@link TargetDistances}). An attacker's likely targets are those within {@code multi-stage.slack} (default
  * 2) such moves of its most consistent one. It plans again
  * <ul>
  * <li>every {@code multi-stage.every} steps (default 10; 0: only on events),</li>
@@ -38,11 +38,12 @@ final class MultiStageStrategy implements Strategy {
     private final int stuck;
     private final int slack;
     private final int margin;
+    private final long fieldBudget;
 
     private GridMap map;
     private int[] targets;
     private boolean[] isTarget;
-    private DistanceField[] targetFields;
+    private TargetDistances targetDistances;
     private int[] prevAttackers;
     private int[] prevDefenders;
     private int[] misses;
@@ -63,6 +64,7 @@ final class MultiStageStrategy implements Strategy {
         this.stuck = settings.stuck();
         this.slack = settings.slack();
         this.margin = settings.raceMargin();
+        this.fieldBudget = settings.fieldBudget();
     }
 
     @Override
@@ -80,11 +82,10 @@ final class MultiStageStrategy implements Strategy {
         map = view.map();
         targets = view.targets();
         isTarget = new boolean[map.cells()];
-        targetFields = new DistanceField[targets.length];
-        for (int j = 0; j < targets.length; j++) {
-            isTarget[targets[j]] = true;
-            targetFields[j] = map.distances().field(targets[j]);
+        for (int t : targets) {
+            isTarget[t] = true;
         }
+        targetDistances = TargetDistances.of(map, targets, fieldBudget);
         prevAttackers = view.attackerStarts();
         prevDefenders = view.defenderStarts();
         misses = new int[view.attackers() * targets.length];
@@ -152,12 +153,12 @@ final class MultiStageStrategy implements Strategy {
     /** Counts, per attacker that moved and target, a move that did not bring it closer. */
     private void learn(int[] attackers) {
         int k = targets.length;
+        TargetDistances dist = targetDistances;
         for (int j = 0; j < k; j++) {
-            DistanceField field = targetFields[j];
             for (int a = 0; a < attackers.length; a++) {
                 int from = prevAttackers[a];
                 int to = attackers[a];
-                if (from != to && field.at(to) >= field.at(from)) {
+                if (from != to && dist.at(j, to) >= dist.at(j, from)) {
                     misses[a * k + j]++;
                 }
             }

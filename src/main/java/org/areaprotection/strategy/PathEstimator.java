@@ -17,6 +17,13 @@ import org.areaprotection.grid.GridMap;
  * ones. When a search fails, the components of the map without F are labelled (once until F changes), so
  * the many searches that fail after a door is closed cost O(1) each.
  *
+ * <p>Constructed {@code guided}, it finds another shortest path instead, by A* with the Manhattan
+ * heuristic (consistent on a 4-connected grid, so the first time the goal is taken its g is the distance).
+ * On such a grid f = g + h changes by 0 or 2 with every move, so the open list is two stacks (f and f + 2);
+ * within one f the cell pushed last is taken first, which follows one straight run towards the goal on
+ * an open map: it explores about as many cells as the path is long where the BFS explores the disc
+ * around it. Ties are thus a fixed function of (map, F, start, goal) too, but not the BFS's.
+ *
  * <p>The start is never blocked (an attacker may stand on a forbidden cell); a forbidden goal has no path.
  * Not thread-safe; one estimator per allocation.
  */
@@ -41,9 +48,14 @@ final class PathEstimator {
     private int meetU;
     private int meetV;
     private int searchId;
+    private final boolean guided;
+    private final int[] g; // guided only: cost from the start, valid where state[2c] holds the search id
 
-    PathEstimator(GridMap map) {
+    /** An estimator by bidirectional BFS, or with {@code guided} by A*; O(cells) memory, allocated once. */
+    PathEstimator(GridMap map, boolean guided) {
         this.map = map;
+        this.guided = guided;
+        this.g = guided ? new int[map.cells()] : null;
         int cells = map.cells();
         forbidden = new boolean[cells];
         component = new int[cells];
@@ -61,6 +73,11 @@ final class PathEstimator {
         }
         int w = map.width();
         back = new int[] {w, 1, -1, -w};
+    }
+
+    /** Whether paths are found by A* rather than by the bidirectional BFS. */
+    boolean guided() {
+        return guided;
     }
 
     boolean isForbidden(int cell) {
@@ -94,11 +111,22 @@ final class PathEstimator {
         if (labelledVersion == version && !forbidden[start] && component[start] != component[goal]) {
             return null;
         }
-        if (!search(start, goal)) {
+        if (!(guided ? searchGuided(start, goal) : search(start, goal))) {
             if (labelledVersion != version) {
                 label();
             }
             return null;
+        }
+        if (guided) {
+            int[] out = new int[g[goal] + 1];
+            int i = out.length - 1;
+            for (int c = goal; ; c = parent(c, 0)) {
+                out[i--] = c;
+                if (c == start) {
+                    break;
+                }
+            }
+            return out;
         }
         // meetU was reached from the start side, meetV from the goal side, and they are adjacent
         int len = 1;
@@ -218,6 +246,92 @@ final class PathEstimator {
             }
         }
         return false;
+    }
+
+    /**
+     * A* from start to goal with h = Manhattan distance; true when the goal was reached (its parents lead
+     * back to the start on side 0 and g[goal] is the distance). state[2c] marks a cell seen (with the
+     * direction it was reached by), state[2c + 1] a cell expanded. Each of the two stacks holds a cell at
+     * most once per f (a cell is pushed again only with a smaller g), so cells entries suffice.
+     */
+    private boolean searchGuided(int start, int goal) {
+        int id = nextId() << 2;
+        int w = map.width();
+        int cells = map.cells();
+        int gx = goal % w;
+        int gy = goal / w;
+        int[] cur = queueF;
+        int[] next = queueB;
+        int curN = 0;
+        int nextN = 0;
+        int curF = Math.abs(start % w - gx) + Math.abs(start / w - gy);
+        state[2 * start] = id;
+        g[start] = 0;
+        cur[curN++] = start;
+        while (true) {
+            if (curN == 0) {
+                if (nextN == 0) {
+                    return false;
+                }
+                int[] t = cur;
+                cur = next;
+                next = t;
+                curN = nextN;
+                nextN = 0;
+                curF += 2;
+            }
+            int c = cur[--curN];
+            if (state[2 * c + 1] == id) {
+                continue; // already expanded from a smaller f
+            }
+            if (c == goal) {
+                return true;
+            }
+            state[2 * c + 1] = id;
+            int x = c % w;
+            int ng = g[c] + 1;
+            for (int dir = 0; dir < 4; dir++) {
+                int v;
+                int vx = x;
+                if (dir == 0) {
+                    if (c < w) {
+                        continue;
+                    }
+                    v = c - w;
+                } else if (dir == 1) {
+                    if (x == 0) {
+                        continue;
+                    }
+                    v = c - 1;
+                    vx = x - 1;
+                } else if (dir == 2) {
+                    if (x == w - 1) {
+                        continue;
+                    }
+                    v = c + 1;
+                    vx = x + 1;
+                } else {
+                    if (c + w >= cells) {
+                        continue;
+                    }
+                    v = c + w;
+                }
+                if ((closed[v >>> 6] & (1L << v)) != 0 || state[2 * v + 1] == id) {
+                    continue; // blocked, forbidden or expanded
+                }
+                if ((state[2 * v] & ~3) == id && g[v] <= ng) {
+                    continue;
+                }
+                state[2 * v] = id | dir;
+                g[v] = ng;
+                int fv = ng + Math.abs(vx - gx) + Math.abs(v / w - gy);
+                if (fv == curF) {
+                    cur[curN++] = v;
+                } else {
+                    next[nextN++] = v;
+                }
+            }
+        }
     }
 
     /** Labels the components of (passable minus F), 4-connected. */

@@ -204,7 +204,8 @@ class MultiStageStrategyTest {
     @Test
     void registeredWithItsParameters() {
         assertTrue(Strategies.names().contains("multi-stage"));
-        assertEquals(List.of("multi-stage.every", "multi-stage.stuck", "multi-stage.slack", "multi-stage.raceMargin"),
+        assertEquals(List.of("multi-stage.every", "multi-stage.stuck", "multi-stage.slack", "multi-stage.raceMargin",
+                "multi-stage.fieldBudget"),
                 Strategies.entries().get("multi-stage").parameters().stream().map(org.areaprotection.Parameter::key).toList());
         assertTrue(Strategies.create("multi-stage", Params.empty()).reallocates());
     }

@@ -25,7 +25,7 @@ class PathEstimatorTest {
                 passable[c] = rng.nextInt(100) >= 25;
             }
             GridMap map = new GridMap("random", w, h, passable);
-            PathEstimator est = new PathEstimator(map);
+            PathEstimator est = new PathEstimator(map, false);
             for (int round = 0; round < 4; round++) {
                 // a new F each round: labels from an earlier failure must not leak into the next round
                 boolean[] forbidden = new boolean[w * h];
@@ -74,8 +74,8 @@ class PathEstimatorTest {
     @Test
     void samePathEveryTime() {
         GridMap map = GridMap.fromRows("open", "..........", "..........", "..........", "..........");
-        PathEstimator a = new PathEstimator(map);
-        PathEstimator b = new PathEstimator(map);
+        PathEstimator a = new PathEstimator(map, false);
+        PathEstimator b = new PathEstimator(map, false);
         int s = map.cell(0, 0);
         int g = map.cell(9, 3);
         int[] first = a.path(s, g);

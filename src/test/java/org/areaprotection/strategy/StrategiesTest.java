@@ -22,7 +22,8 @@ class StrategiesTest {
 
     @Test
     void declaresTheBottleneckParameters() {
-        assertEquals(List.of("bottleneck.radius", "bottleneck.borderBlocked", "bottleneck.stopAtFirstMiss", "bottleneck.rejectFalse"),
+        assertEquals(List.of("bottleneck.radius", "bottleneck.borderBlocked", "bottleneck.stopAtFirstMiss", "bottleneck.rejectFalse",
+                "bottleneck.searchBudget"),
                 Strategies.entries().get("bottleneck").parameters().stream().map(org.areaprotection.Parameter::key).toList());
         assertTrue(Strategies.runParameters().containsAll(StrategySettings.Bottleneck.PARAMETERS));
     }
@@ -38,7 +39,7 @@ class StrategiesTest {
         InputException e = assertThrows(InputException.class,
                 () -> Strategies.create("bottleneck", Params.empty().with("bottleneck.raduis=3")));
         assertEquals("unknown parameter bottleneck.raduis for bottleneck (known: bottleneck.borderBlocked, bottleneck.radius, "
-                + "bottleneck.rejectFalse, bottleneck.stopAtFirstMiss)", e.getMessage());
+                + "bottleneck.rejectFalse, bottleneck.searchBudget, bottleneck.stopAtFirstMiss)", e.getMessage());
         e = assertThrows(InputException.class, () -> Strategies.create("bottleneck", Params.empty().with("bottleneck.radius=0")));
         assertEquals("parameter bottleneck.radius=0: must be in 1..100", e.getMessage());
         e = assertThrows(InputException.class, () -> Strategies.create("bottleneck", Params.empty().with("bottleneck.radius=x")));
