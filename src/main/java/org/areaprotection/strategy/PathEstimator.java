@@ -44,6 +44,7 @@ final class PathEstimator {
     private final int[] state;
     // bit per cell: impassable or in F; the inner loop reads this (cells / 8 bytes) instead of two arrays
     private final long[] closed;
+    private static final int[] DX = {0, -1, 1, 0}; // column change per direction
     private final int[] back; // cell offset from a cell to its parent, per direction
     private int meetU;
     private int meetV;
@@ -197,31 +198,11 @@ final class PathEstimator {
                 int x = col[head];
                 // neighbours in the fixed order up, left, right, down, as GridMap.neighbours gives them
                 for (int dir = 0; dir < 4; dir++) {
-                    int v;
-                    int vx = x;
-                    if (dir == 0) {
-                        if (c < w) {
-                            continue;
-                        }
-                        v = c - w;
-                    } else if (dir == 1) {
-                        if (x == 0) {
-                            continue;
-                        }
-                        v = c - 1;
-                        vx = x - 1;
-                    } else if (dir == 2) {
-                        if (x == w - 1) {
-                            continue;
-                        }
-                        v = c + 1;
-                        vx = x + 1;
-                    } else {
-                        if (c + w >= cells) {
-                            continue;
-                        }
-                        v = c + w;
+                    int v = step(c, x, dir, w, cells);
+                    if (v < 0) {
+                        continue;
                     }
+                    int vx = x + DX[dir];
                     if ((closed[v >>> 6] & (1L << v)) != 0) {
                         continue; // blocked or forbidden
                     }
@@ -291,31 +272,11 @@ final class PathEstimator {
             int x = c % w;
             int ng = g[c] + 1;
             for (int dir = 0; dir < 4; dir++) {
-                int v;
-                int vx = x;
-                if (dir == 0) {
-                    if (c < w) {
-                        continue;
-                    }
-                    v = c - w;
-                } else if (dir == 1) {
-                    if (x == 0) {
-                        continue;
-                    }
-                    v = c - 1;
-                    vx = x - 1;
-                } else if (dir == 2) {
-                    if (x == w - 1) {
-                        continue;
-                    }
-                    v = c + 1;
-                    vx = x + 1;
-                } else {
-                    if (c + w >= cells) {
-                        continue;
-                    }
-                    v = c + w;
+                int v = step(c, x, dir, w, cells);
+                if (v < 0) {
+                    continue;
                 }
+                int vx = x + DX[dir];
                 if ((closed[v >>> 6] & (1L << v)) != 0 || state[2 * v + 1] == id) {
                     continue; // blocked, forbidden or expanded
                 }
@@ -331,6 +292,20 @@ final class PathEstimator {
                     next[nextN++] = v;
                 }
             }
+        }
+    }
+
+    /** The neighbour of c (column x) in direction dir (0 up, 1 left, 2 right, 3 down), or -1 off the map. */
+    private static int step(int c, int x, int dir, int w, int cells) {
+        switch (dir) {
+            case 0:
+                return c < w ? -1 : c - w;
+            case 1:
+                return x == 0 ? -1 : c - 1;
+            case 2:
+                return x == w - 1 ? -1 : c + 1;
+            default:
+                return c + w >= cells ? -1 : c + w;
         }
     }
 
