@@ -28,6 +28,7 @@ public final class Main {
                 new ExperimentCommand(),
                 new TuneCommand(),
                 new MergeCommand(),
+                new ReportCommand(),
                 new BenchCommand(),
                 new CrossCheckCommand(),
                 new ReplayCommand(),

@@ -31,6 +31,8 @@ public final class PaperReproduction {
     public static final String OPPOSITE = "empty-opposite";
     public static final String SINGLE = "single-orthogonal-rooms";
     public static final List<String> SCENARIOS = List.of(MATRIX, SIDE_BY_SIDE, OPPOSITE, SINGLE);
+    /** The two-sided experiment's folder beside the paper's, summarised in README.md when present. */
+    static final String ADVERSARIAL = "adversarial";
     /** The page with the wall time of the last run, beside README.md; ignored by git. */
     public static final String TIMINGS_PAGE = "timings.md";
     private static final List<String> MAPS = List.of("orthogonal-rooms", "ruins", "waterfront", "dark-forest");
@@ -158,6 +160,10 @@ public final class PaperReproduction {
                         .append("Every run of the authors' own prototype in `scenarios/crosscheck/`, replayed under both semantics by ")
                         .append("`java -jar target/area-protection.jar crosscheck --out results/crosscheck.md`: see ")
                         .append("[crosscheck.md](crosscheck.md).\n\n").append(crossCheckSummary(out.resolve("crosscheck.md")));
+            }
+            Path adversarial = out.resolve(ADVERSARIAL).resolve(ExperimentRunner.RUNS_FILE);
+            if (Files.isRegularFile(adversarial)) { // made by experiment scenarios/adversarial.scenario, then report
+                readme.append('\n').append(Report.summary(ResultsCsv.read(adversarial), ADVERSARIAL));
             }
         }
         AtomicFile.writeText(out.resolve("README.md"), readme.toString());

@@ -1,0 +1,177 @@
+package org.areaprotection.attack;
+
+import java.util.ArrayList;
+import java.util.List;
+import java.util.SplittableRandom;
+import org.areaprotection.Parameter;
+import org.areaprotection.Params;
+
+/**
+ * {@code detour}: at step 1 and every {@code detour.every} steps, each attacker not yet arrived and
+ * without a waypoint looks at its shortest way on the static map; if that way passes a guarded cell (a
+ * defender's current cell or one next to it), it takes the least-guarded way in instead (fewest guarded
+ * cells, then shortest, to the nearest free target: {@link AttackGrid#waysTo}), provided it passes fewer
+ * guarded cells and the way by the waypoint is at most {@code detour.maxExtra} steps longer. The waypoint
+ * is the first cell of that way from which the rest of it is unguarded and no shortest way to the
+ * attacker's own target passes a guarded cell: the attacker walks there, then on to its target as usual.
+ * An attacker that found no better way looks again only once the defenders have moved. An attacker blocked with a waypoint for {@code detour.every} phases drops it.
+ *
+ * <p>Cost per look: one multi-source Dijkstra over the map (O(cells log cells)) when some attacker's way
+ * is guarded, and one BFS (O(cells)) per attacker for which the least-guarded way is better.
+ */
+final class DetourAttack implements AttackerStrategy {
+    static final String NAME = "detour";
+    static final Parameter EVERY = Parameter.integer("detour.every", 5, 1, 1_000_000,
+            "steps between looks at the attackers' ways for guarded cells (one also at step 1)");
+    static final Parameter MAX_EXTRA = Parameter.integer("detour.maxExtra", 60, 0, 1_000_000,
+            "most steps a detour may add to an attacker's shortest way");
+    static final List<Parameter> PARAMETERS = List.of(EVERY, MAX_EXTRA);
+    private static final int EXPLAINED = 12;
+
+    private final int every;
+    private final int maxExtra;
+    private AttackGrid grid;
+    /** Per attacker, the guard signature at its last look that found no detour (skip while it holds). */
+    private long[] noDetourAt;
+    private int[] freeTargets;
+    private long[] ways;
+    private boolean waysReady;
+    private int detours;
+    private final int[] nb = new int[4];
+    private final List<String> explanation = new ArrayList<>();
+
+    DetourAttack(Params p) {
+        this(EVERY.intValue(p), MAX_EXTRA.intValue(p));
+    }
+
+    DetourAttack(int every, int maxExtra) {
+        this.every = every;
+        this.maxExtra = maxExtra;
+    }
+
+    @Override
+    public String name() {
+        return NAME;
+    }
+
+    @Override
+    public void start(AttackerView view, SplittableRandom rng) {
+        grid = new AttackGrid(view.map());
+        noDetourAt = new long[view.attackers()];
+        freeTargets = new int[view.attackers()];
+    }
+
+    @Override
+    public void replan(AttackerView view, Orders orders) {
+        int t = view.step();
+        for (int a = 0; a < view.attackers(); a++) {
+            if (!view.arrived(a) && view.waypointOf(a) != AttackerView.NO_WAYPOINT && view.stuckPhases(a) >= every) {
+                orders.send(a, view.targetOf(a)); // the detour is shut too: straight on
+            }
+        }
+        if ((t - 1) % every != 0) {
+            return;
+        }
+        grid.guardAround(view);
+        // where the defenders stand, as one number: an attacker that found no better way in looks again
+        // only when they have moved (or when it is stuck), so defenders holding still cost nothing
+        long signature = 1;
+        for (int d = 0; d < view.defenders(); d++) {
+            signature = signature * 1_000_003L + view.defenderCell(d);
+        }
+        signature |= 1; // never 0, the value of "not looked yet"
+        waysReady = false;
+        for (int a = 0; a < view.attackers(); a++) {
+            if (!view.arrived(a) && view.waypointOf(a) == AttackerView.NO_WAYPOINT
+                    && (noDetourAt[a] != signature || view.stuckPhases(a) >= every)) {
+                noDetourAt[a] = consider(view, orders, a) ? 0 : signature;
+            }
+        }
+    }
+
+    /** The least-guarded ways into the free targets, computed at most once per look, when first needed. */
+    private long[] ways(AttackerView view) {
+        if (!waysReady) {
+            int k = 0;
+            for (int a = 0; a < view.attackers(); a++) {
+                if (!view.arrived(a)) {
+                    freeTargets[k++] = view.targetOf(a);
+                }
+            }
+            ways = grid.waysTo(freeTargets, k);
+            waysReady = true;
+        }
+        return ways;
+    }
+
+    /** Sends attacker a by a detour if one is better; returns whether it did. */
+    private boolean consider(AttackerView view, Orders orders, int a) {
+        int target = view.targetOf(a);
+        int from = view.attackerCell(a);
+        int[] field = view.map().distances().to(target);
+        int length = field[from];
+        if (length == Integer.MAX_VALUE || length == 0) {
+            return false;
+        }
+        // guarded cells on the shortest way the field gives (lowest-numbered neighbour on ties)
+        int guards = 0;
+        for (int c = from; c != target;) {
+            int k = view.map().neighbours(c, nb);
+            int next = -1;
+            for (int i = 0; i < k; i++) {
+                if (field[nb[i]] == field[c] - 1 && (next < 0 || nb[i] < next)) {
+                    next = nb[i];
+                }
+            }
+            c = next;
+            if (grid.isGuarded(c)) {
+                guards++;
+            }
+        }
+        if (guards == 0) {
+            return false;
+        }
+        long[] in = ways(view);
+        if (in[from] == Long.MAX_VALUE || grid.guardsOf(in[from]) >= guards) {
+            return false;
+        }
+        // the waypoint: the first cell of the least-guarded way in from which the rest of that way is
+        // unguarded and no shortest way to the attacker's own target passes a guarded cell (so the mover,
+        // whatever its tie-breaks, goes on unguarded)
+        int[] guardedWay = grid.guardedWaysTo(target);
+        int walked = 1;
+        int w = grid.nextOnWay(from);
+        while (w >= 0 && !(grid.guardsOf(in[w]) == 0 && guardedWay[w] > field[w])) {
+            if (in[w] == 0) {
+                return false; // reached a target of the area without finding one
+            }
+            w = grid.nextOnWay(w);
+            walked++;
+        }
+        if (w < 0 || w == target || field[w] == Integer.MAX_VALUE) {
+            return false;
+        }
+        long detourGuards = grid.guardsOf(in[from]);
+        long detourLength = walked + (long) field[w];
+        if (detourLength - length > maxExtra) {
+            return false;
+        }
+        orders.via(a, w, target);
+        detours++;
+        if (explanation.size() < EXPLAINED) {
+            explanation.add("step " + view.step() + ": attacker " + a + " at " + view.map().format(from) + " detours by "
+                    + view.map().format(w) + " to " + view.map().format(target) + ": " + guards + " guarded cells on its "
+                    + length + "-step way, " + detourGuards + " on the " + detourLength + "-step detour");
+        }
+        return true;
+    }
+
+    @Override
+    public List<String> explanation() {
+        List<String> out = new ArrayList<>();
+        out.add("detour: every " + every + " steps, attackers whose shortest way passes next to a defender take the "
+                + "least-guarded way in (at most " + maxExtra + " steps longer); " + detours + " detours");
+        out.addAll(explanation);
+        return out;
+    }
+}
