@@ -25,10 +25,11 @@ final class CutManning {
     private final boolean fields;
     private int[] memberCells = new int[0];
 
-    CutManning(GridMap map) {
+    /** @param cachedFields whether distances may come from (and add to) the map's field cache on small maps */
+    CutManning(GridMap map, boolean cachedFields) {
         this.map = map;
         this.bfs = new BoundedBfs(map);
-        this.fields = map.cells() <= FIELD_CELLS;
+        this.fields = cachedFields && map.cells() <= FIELD_CELLS;
     }
 
     /** Makes {@code cells} the members that {@link #distancesToMembers} measures to. */

@@ -101,7 +101,16 @@ final class CutPlanner {
     private final Goals.Nearest nearest;
     private final CellPieces groups;
 
+    /** A planner that may read and add to the map's cached distance fields (see {@link CutManning}). */
     CutPlanner(GridMap map) {
+        this(map, true);
+    }
+
+    /**
+     * @param cachedFields false for a caller that keeps no field per cell in the map's cache (multi-stage
+     *                     above its field budget): distances then come from bounded searches only
+     */
+    CutPlanner(GridMap map, boolean cachedFields) {
         this.map = Objects.requireNonNull(map, "map");
         this.cells = map.cells();
         queue = new int[cells];
@@ -113,7 +122,7 @@ final class CutPlanner {
         taken = new boolean[cells];
         keepOwner = new int[cells];
         Arrays.fill(keepOwner, -1);
-        manning = new CutManning(map);
+        manning = new CutManning(map, cachedFields);
         vc = new VertexCut(map);
         nearest = new Goals.Nearest(map);
         groups = new CellPieces(map);

@@ -102,7 +102,9 @@ final class MultiStageStrategy implements Strategy {
         reusedPlans = 0;
         lastSituation = null;
         lastPlan = null;
-        planner = new CutPlanner(map);
+        // multi-stage's fields are budgeted (multi-stage.fieldBudget: one per target at most), so its planner
+        // adds none of its own to the map's cache
+        planner = new CutPlanner(map, false);
         adoptQueue = new int[map.cells()];
         seen = new boolean[map.cells()];
         CutPlanner.Plan plan = planner.plan(new CutPlanner.Situation(map, view.attackerStarts(), targets,
