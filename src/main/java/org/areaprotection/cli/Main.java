@@ -27,6 +27,7 @@ public final class Main {
                 new TuneCommand(),
                 new MergeCommand(),
                 new BenchCommand(),
+                new CalibrateCommand(),
                 new CrossCheckCommand(),
                 new ReplayCommand(),
                 new RenderCommand())) {

@@ -1,0 +1,123 @@
+package org.areaprotection.calibration;
+
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.LinkedHashSet;
+import java.util.List;
+import java.util.Objects;
+import java.util.Set;
+import org.areaprotection.InputException;
+import org.areaprotection.grid.GridMap;
+
+/**
+ * Families of candidate maps: the square windows of a large map (each in up to 8 orientations), or a list
+ * of map files.
+ */
+public final class Families {
+    /** Most candidates one family may hold. */
+    public static final int MAX_CANDIDATES = 100_000;
+    /** The 8 orientations' names: r0..r3 turn a quarter clockwise per step; m0..m3 mirror (left-right) first. */
+    static final String[] TRANSFORMS = {"r0", "r1", "r2", "r3", "m0", "m1", "m2", "m3"};
+
+    private Families() {
+    }
+
+    /**
+     * The {@code size x size} windows of {@code source} whose top-left corner (x0, y0) lies in the region
+     * {@code [rx0, rx1] x [ry0, ry1]} on a grid of step {@code stride} from (rx0, ry0), each in the first
+     * {@code orientations} of {@link #TRANSFORMS} (1 or 8). Windows that reach past the map are left out.
+     * Labels are {@code NAME-xX0-yY0-T}. Cost: O(candidates x size^2).
+     *
+     * @throws InputException for a size or stride below 1, orientations not 1 or 8, an empty region, or
+     *                        more than {@link #MAX_CANDIDATES} candidates
+     */
+    public static List<Candidate> windows(GridMap source, String name, int size, int stride, int[] region, int orientations) {
+        Objects.requireNonNull(source, "source");
+        if (size < 1 || size > Math.min(source.width(), source.height())) {
+            throw new InputException("--size " + size + ": must be 1.." + Math.min(source.width(), source.height()) + " for " + name);
+        }
+        if (stride < 1) {
+            throw new InputException("--stride " + stride + ": must be at least 1");
+        }
+        if (orientations != 1 && orientations != 8) {
+            throw new InputException("--orientations " + orientations + ": must be 1 or 8");
+        }
+        int rx0 = region == null ? 0 : region[0];
+        int ry0 = region == null ? 0 : region[1];
+        int rx1 = Math.min(region == null ? Integer.MAX_VALUE : region[2], source.width() - size);
+        int ry1 = Math.min(region == null ? Integer.MAX_VALUE : region[3], source.height() - size);
+        if (rx0 < 0 || ry0 < 0 || rx0 > rx1 || ry0 > ry1) {
+            throw new InputException("--region: no " + size + "x" + size + " window of " + name + " (" + source.width() + "x"
+                    + source.height() + ") has its top-left corner there");
+        }
+        long count = (long) ((rx1 - rx0) / stride + 1) * ((ry1 - ry0) / stride + 1) * orientations;
+        if (count > MAX_CANDIDATES) {
+            throw new InputException("the windows are " + count + " candidates, more than " + MAX_CANDIDATES + ": raise --stride or narrow --region");
+        }
+        List<Candidate> out = new ArrayList<>();
+        for (int y0 = ry0; y0 <= ry1; y0 += stride) {
+            for (int x0 = rx0; x0 <= rx1; x0 += stride) {
+                for (int t = 0; t < orientations; t++) {
+                    String label = name + "-x" + x0 + "-y" + y0 + "-" + TRANSFORMS[t];
+                    out.add(new Candidate(label, window(source, label, x0, y0, size, t),
+                            name + " window at x " + x0 + ", y " + y0 + ", " + size + "x" + size + ", " + describe(t)));
+                }
+            }
+        }
+        return out;
+    }
+
+    /**
+     * One window: cell (x, y) of the result is the cell of the {@code size x size} window at (x0, y0) that
+     * transform {@code t} brings there. {@code r1} turns the window a quarter clockwise; {@code m0} mirrors
+     * it left to right; {@code mK} is {@code m0} then {@code rK}.
+     */
+    static GridMap window(GridMap source, String label, int x0, int y0, int size, int t) {
+        boolean[] passable = new boolean[size * size];
+        for (int y = 0; y < size; y++) {
+            for (int x = 0; x < size; x++) {
+                // undo the quarter turns (clockwise: (u, v) -> (size-1-v, u)), then the mirror
+                int u = x;
+                int v = y;
+                for (int k = 0; k < t % 4; k++) {
+                    int pu = v;
+                    int pv = size - 1 - u;
+                    u = pu;
+                    v = pv;
+                }
+                if (t >= 4) {
+                    u = size - 1 - u;
+                }
+                passable[y * size + x] = source.isPassable(x0 + u, y0 + v);
+            }
+        }
+        return new GridMap(label, size, size, passable);
+    }
+
+    private static String describe(int t) {
+        String turn = (t % 4 == 0 ? "not turned" : "turned " + (t % 4) * 90 + " degrees clockwise");
+        return t >= 4 ? "mirrored left-right, " + turn : turn;
+    }
+
+    /**
+     * Map files as candidates, labelled by their file names without {@code .map} (which must differ).
+     *
+     * @throws InputException for an empty list, a file that cannot be read, or two files of one name
+     */
+    public static List<Candidate> files(List<Path> files) {
+        if (files.isEmpty()) {
+            throw new InputException("--files: the family is empty");
+        }
+        List<Candidate> out = new ArrayList<>();
+        Set<String> labels = new LinkedHashSet<>();
+        for (Path f : files) {
+            String label = f.getFileName().toString().replaceFirst("\\.map$", "").replaceAll("[^A-Za-z0-9._+-]", "_");
+            if (!labels.add(label)) {
+                throw new InputException("--files: two files are named " + label + "; candidates need distinct names");
+            }
+            GridMap m = GridMap.load(f);
+            out.add(new Candidate(label, m, "file " + f));
+        }
+        return out;
+    }
+}

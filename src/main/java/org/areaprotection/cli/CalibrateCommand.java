@@ -1,0 +1,197 @@
+package org.areaprotection.cli;
+
+import java.io.PrintStream;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.List;
+import java.util.Locale;
+import org.areaprotection.AtomicFile;
+import org.areaprotection.InputException;
+import org.areaprotection.calibration.Calibration;
+import org.areaprotection.calibration.CalibrationReport;
+import org.areaprotection.calibration.Candidate;
+import org.areaprotection.calibration.Families;
+import org.areaprotection.calibration.TargetTable;
+import org.areaprotection.experiment.ExperimentRunner;
+import org.areaprotection.experiment.Progress;
+import org.areaprotection.grid.GridMap;
+import org.areaprotection.scenario.Scenario;
+import org.areaprotection.sim.Semantics;
+
+/** {@code calibrate SCENARIO --map NAME --out DIR (--windows FILE | --files A,B)}: choose the map that fits the targets. */
+final class CalibrateCommand implements Command {
+    @Override
+    public String name() {
+        return "calibrate";
+    }
+
+    @Override
+    public String summary() {
+        return "choose, from a family of candidate maps, the one whose baselines fit the paper's numbers";
+    }
+
+    @Override
+    public String help() {
+        return """
+                usage: calibrate SCENARIO --map NAME --out DIR (--windows FILE [--size N] [--stride N] [--region X0,Y0,X1,Y1]
+                                 [--orientations 1|8] | --files A.map,B.map,...) [--target CSV] [--fit RND,GRD]
+                                 [--held-out SIM] [--seeds 1..5] [--coarse 2] [--test 6..10] [--keep 8] [--threads N]
+                                 [--resume] [--semantics prototype]
+
+                Plays the scenario's cells of map NAME (its placements, ratios, rectangles and counts) on every
+                candidate map of the family and ranks the candidates by the root-mean-square gap between their
+                mean arrivals and the target numbers on the fitted columns. Coarse to fine: every candidate on
+                the first --coarse fitting seeds (DIR/coarse), the --keep best and the scenario's own map
+                ('current') on all of them (DIR/fine); the best on all fitting seeds is chosen. The chosen map
+                and the current one then play the fitted and held-out columns on the test seeds (DIR/test-*),
+                under the fitting semantics and the other one; report DIR/calibration.md.
+
+                Families (exactly one):
+                  --windows FILE     the SIZE x SIZE windows of a large map whose top-left corners lie on a grid
+                                     of step STRIDE (within REGION, corners inclusive), each in 1 or 8 orientations
+                                     (the 4 quarter turns, with and without a left-right mirror); defaults: size
+                                     of the scenario's map, stride 32, the whole map, 8 orientations
+                  --files A,B        these map files (they must be the scenario map's size for its rectangles)
+
+                  --map NAME         the scenario's map to calibrate (required)
+                  --out DIR          output folder (required); existing results need --resume
+                  --target CSV       targets, header map,placement,ratio,COLUMNS (RND, GRD, SIM or strategy
+                                     names); default: the paper's Tables 1-4
+                  --fit A,B          the target columns fitted (default RND,GRD: random and greedy)
+                  --held-out C       columns reported on the test seeds only (default: the target's other columns)
+                  --seeds SEEDS      fitting seeds (default 1..5); --coarse N: the first N play on all candidates
+                                     (default 2)
+                  --test SEEDS       test seeds, disjoint from the fitting seeds (default 6..10)
+                  --keep N           candidates refined on all fitting seeds (default 8)
+                  --threads N        worker threads (default: all cores)
+                  --resume           keep finished runs in DIR and play only what is missing
+                  --semantics S      the semantics fitted under: prototype (default; the paper's numbers came from
+                                     the prototype's code) or standard; the test stage plays both
+                """;
+    }
+
+    @Override
+    public int run(List<String> argList, PrintStream out, PrintStream err) throws Exception {
+        Args args = new Args("calibrate").option("--map").option("--out").option("--windows").option("--size").option("--stride")
+                .option("--region").option("--orientations").option("--files").option("--target").option("--fit").option("--held-out")
+                .option("--seeds").option("--coarse").option("--test").option("--keep").option("--threads").flag("--resume")
+                .option(SemanticsFlag.FLAG).parse(argList);
+        if (args.positional().size() != 1) {
+            throw new InputException("calibrate needs exactly one scenario file (see: calibrate --help)");
+        }
+        if (args.has("--windows") == args.has("--files")) {
+            throw new InputException("give exactly one family: --windows FILE or --files A,B (see: calibrate --help)");
+        }
+        if (args.has("--files")) {
+            for (String f : List.of("--size", "--stride", "--region", "--orientations")) {
+                if (args.has(f)) {
+                    throw new InputException(f + " belongs to --windows, not --files");
+                }
+            }
+        }
+        String mapName = args.require("--map");
+        Path outDir = Path.of(args.require("--out"));
+        long[] fitSeeds = TuneCommand.seeds(args.get("--seeds", "1..5"), "--seeds");
+        long[] testSeeds = TuneCommand.seeds(args.get("--test", "6..10"), "--test");
+        for (long t : testSeeds) {
+            if (Arrays.stream(fitSeeds).anyMatch(f -> f == t)) {
+                throw new InputException("--seeds and --test share seed " + t + ": test seeds must not be used to choose");
+            }
+        }
+        int coarse = args.getInt("--coarse", Math.min(2, fitSeeds.length), 1);
+        if (coarse > fitSeeds.length) {
+            throw new InputException("--coarse " + coarse + ": more than the " + fitSeeds.length + " fitting seeds");
+        }
+        int keep = args.getInt("--keep", 8, 1);
+        int threads = args.getInt("--threads", Runtime.getRuntime().availableProcessors(), 1);
+        Semantics semantics = args.has(SemanticsFlag.FLAG) ? SemanticsFlag.of(args, Semantics.PROTOTYPE) : Semantics.PROTOTYPE;
+        List<String> fit = columns(args.get("--fit", "RND,GRD"), "--fit");
+        TargetTable target = args.has("--target") ? TargetTable.load(Path.of(args.get("--target", null))) : TargetTable.paper();
+        List<String> heldOut = new ArrayList<>();
+        if (args.has("--held-out")) {
+            heldOut.addAll(columns(args.get("--held-out", null), "--held-out"));
+        } else {
+            target.columns().stream().filter(col -> !fit.contains(col)).forEach(heldOut::add);
+        }
+        for (String col : heldOut) {
+            if (fit.contains(col)) {
+                throw new InputException("--held-out " + col + " is also fitted (--fit)");
+            }
+        }
+
+        Scenario scenario = Scenario.load(Path.of(args.positional().get(0)));
+        target.requireCells(scenario);
+        List<String> strategies = new ArrayList<>();
+        fit.forEach(col -> strategies.add(TargetTable.strategyOf(col)));
+        heldOut.forEach(col -> strategies.add(TargetTable.strategyOf(col)));
+        for (Semantics s : Semantics.values()) {
+            SemanticsFlag.check(s, strategies.stream().filter(x -> org.areaprotection.strategy.Strategies.names().contains(x)).toList(),
+                    scenario.params());
+        }
+        if (!scenario.mapNames().contains(mapName)) {
+            throw new InputException("--map " + mapName + ": not a map of scenario " + scenario.name() + " (maps "
+                    + String.join(" ", scenario.mapNames()) + ")");
+        }
+        List<Candidate> family;
+        if (args.has("--windows")) {
+            Path file = Path.of(args.get("--windows", null));
+            GridMap source = GridMap.load(file);
+            String name = file.getFileName().toString().replaceFirst("\\.map$", "").replaceAll("[^A-Za-z0-9._+-]", "_");
+            GridMap current = scenario.map(mapName);
+            int size = args.getInt("--size", Math.max(current.width(), current.height()), 1);
+            family = Families.windows(source, name, size, args.getInt("--stride", 32, 1), region(args.get("--region", null)),
+                    args.getInt("--orientations", 8, 1));
+        } else {
+            List<Path> files = new ArrayList<>();
+            for (String f : args.get("--files", "").split(",", -1)) {
+                if (!f.isBlank()) {
+                    files.add(Path.of(f.trim()));
+                }
+            }
+            family = Families.files(files);
+        }
+
+        long t0 = System.nanoTime();
+        boolean terminal = Progress.stderrIsTerminal();
+        Calibration.Result r = Calibration.run(new Calibration.Config(scenario, mapName, family, target, fit, heldOut, fitSeeds, coarse,
+                testSeeds, keep, semantics), outDir, new ExperimentRunner.Options(threads, args.has("--resume"), 1, 1, semantics),
+                (label, total) -> new Progress("calibrate " + label, total, err, terminal));
+        Path report = outDir.resolve(CalibrationReport.FILE);
+        AtomicFile.writeText(report, CalibrationReport.markdown(r));
+        out.print(CalibrationReport.summary(r));
+        out.printf(Locale.ROOT, "%d runs played in %.1f s; report %s%n", r.ran(), (System.nanoTime() - t0) / 1e9, report);
+        return 0;
+    }
+
+    private static List<String> columns(String text, String flag) {
+        List<String> cols = new ArrayList<>();
+        for (String s : text.split(",", -1)) {
+            String col = s.trim();
+            if (col.isEmpty() || cols.contains(col)) {
+                throw new InputException(flag + " " + text + ": " + (col.isEmpty() ? "an empty column name" : "column " + col + " twice"));
+            }
+            cols.add(col);
+        }
+        return cols;
+    }
+
+    private static int[] region(String text) {
+        if (text == null) {
+            return null;
+        }
+        String[] f = text.split(",", -1);
+        if (f.length != 4) {
+            throw new InputException("--region " + text + ": expected X0,Y0,X1,Y1");
+        }
+        int[] r = new int[4];
+        for (int i = 0; i < 4; i++) {
+            try {
+                r[i] = Integer.parseInt(f[i].trim());
+            } catch (NumberFormatException e) {
+                throw new InputException("--region " + text + ": expected four whole numbers X0,Y0,X1,Y1");
+            }
+        }
+        return r;
+    }
+}
