@@ -24,14 +24,14 @@ public final class Families {
 
     /**
      * The {@code size x size} windows of {@code source} whose top-left corner (x0, y0) lies in the region
-     * {@code [rx0, rx1] x [ry0, ry1]} on a grid of step {@code stride} from (rx0, ry0), each in the first
-     * {@code orientations} of {@link #TRANSFORMS} (1 or 8). Windows that reach past the map are left out.
+     * {@code [rx0, rx1] x [ry0, ry1]} on a grid of step {@code stride} from (rx0, ry0), each in the
+     * orientations given (indices into {@link #TRANSFORMS}). Windows that reach past the map are left out.
      * Labels are {@code NAME-xX0-yY0-T}. Cost: O(candidates x size^2).
      *
-     * @throws InputException for a size or stride below 1, orientations not 1 or 8, an empty region, or
+     * @throws InputException for a size or stride below 1, no orientation, an empty region, or
      *                        more than {@link #MAX_CANDIDATES} candidates
      */
-    public static List<Candidate> windows(GridMap source, String name, int size, int stride, int[] region, int orientations) {
+    public static List<Candidate> windows(GridMap source, String name, int size, int stride, int[] region, List<Integer> orientations) {
         Objects.requireNonNull(source, "source");
         if (size < 1 || size > Math.min(source.width(), source.height())) {
             throw new InputException("--size " + size + ": must be 1.." + Math.min(source.width(), source.height()) + " for " + name);
@@ -39,8 +39,8 @@ public final class Families {
         if (stride < 1) {
             throw new InputException("--stride " + stride + ": must be at least 1");
         }
-        if (orientations != 1 && orientations != 8) {
-            throw new InputException("--orientations " + orientations + ": must be 1 or 8");
+        if (orientations.isEmpty()) {
+            throw new InputException("--orientations: none given");
         }
         int rx0 = region == null ? 0 : region[0];
         int ry0 = region == null ? 0 : region[1];
@@ -50,14 +50,14 @@ public final class Families {
             throw new InputException("--region: no " + size + "x" + size + " window of " + name + " (" + source.width() + "x"
                     + source.height() + ") has its top-left corner there");
         }
-        long count = (long) ((rx1 - rx0) / stride + 1) * ((ry1 - ry0) / stride + 1) * orientations;
+        long count = (long) ((rx1 - rx0) / stride + 1) * ((ry1 - ry0) / stride + 1) * orientations.size();
         if (count > MAX_CANDIDATES) {
             throw new InputException("the windows are " + count + " candidates, more than " + MAX_CANDIDATES + ": raise --stride or narrow --region");
         }
         List<Candidate> out = new ArrayList<>();
         for (int y0 = ry0; y0 <= ry1; y0 += stride) {
             for (int x0 = rx0; x0 <= rx1; x0 += stride) {
-                for (int t = 0; t < orientations; t++) {
+                for (int t : orientations) {
                     String label = name + "-x" + x0 + "-y" + y0 + "-" + TRANSFORMS[t];
                     out.add(new Candidate(label, window(source, label, x0, y0, size, t),
                             name + " window at x " + x0 + ", y " + y0 + ", " + size + "x" + size + ", " + describe(t)));
@@ -92,6 +92,31 @@ public final class Families {
             }
         }
         return new GridMap(label, size, size, passable);
+    }
+
+    /**
+     * Orientations as typed: {@code 1} (only r0), {@code 8} (all), or names of {@link #TRANSFORMS} such as
+     * {@code r0,m2}.
+     *
+     * @throws InputException for anything else or a name given twice
+     */
+    public static List<Integer> orientations(String text) {
+        if (text.trim().equals("1")) {
+            return List.of(0);
+        }
+        if (text.trim().equals("8")) {
+            return List.of(0, 1, 2, 3, 4, 5, 6, 7);
+        }
+        List<Integer> out = new ArrayList<>();
+        for (String s : text.split(",", -1)) {
+            int t = List.of(TRANSFORMS).indexOf(s.trim());
+            if (t < 0 || out.contains(t)) {
+                throw new InputException("--orientations " + text + ": expected 1, 8 or distinct names among "
+                        + String.join(",", TRANSFORMS));
+            }
+            out.add(t);
+        }
+        return out;
     }
 
     private static String describe(int t) {

@@ -35,7 +35,7 @@ final class CalibrateCommand implements Command {
     public String help() {
         return """
                 usage: calibrate SCENARIO --map NAME --out DIR (--windows FILE [--size N] [--stride N] [--region X0,Y0,X1,Y1]
-                                 [--orientations 1|8] | --files A.map,B.map,...) [--target CSV] [--fit RND,GRD]
+                                 [--orientations 1|8|r0,m1,...] | --files A.map,B.map,...) [--target CSV] [--fit RND,GRD]
                                  [--held-out SIM] [--seeds 1..5] [--coarse 2] [--test 6..10] [--keep 8] [--threads N]
                                  [--resume] [--semantics prototype]
 
@@ -50,7 +50,8 @@ final class CalibrateCommand implements Command {
                 Families (exactly one):
                   --windows FILE     the SIZE x SIZE windows of a large map whose top-left corners lie on a grid
                                      of step STRIDE (within REGION, corners inclusive), each in 1 or 8 orientations
-                                     (the 4 quarter turns, with and without a left-right mirror); defaults: size
+                                     (r0-r3: 0-3 quarter turns clockwise; m0-m3: the same after a left-right
+                                     mirror) or those named, e.g. r2,m1; defaults: size
                                      of the scenario's map, stride 32, the whole map, 8 orientations
                   --files A,B        these map files (they must be the scenario map's size for its rectangles)
 
@@ -141,7 +142,7 @@ final class CalibrateCommand implements Command {
             GridMap current = scenario.map(mapName);
             int size = args.getInt("--size", Math.max(current.width(), current.height()), 1);
             family = Families.windows(source, name, size, args.getInt("--stride", 32, 1), region(args.get("--region", null)),
-                    args.getInt("--orientations", 8, 1));
+                    Families.orientations(args.get("--orientations", "8")));
         } else {
             List<Path> files = new ArrayList<>();
             for (String f : args.get("--files", "").split(",", -1)) {

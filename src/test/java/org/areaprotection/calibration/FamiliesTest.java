@@ -1,0 +1,59 @@
+package org.areaprotection.calibration;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertThrows;
+
+import java.util.HashSet;
+import java.util.List;
+import java.util.Set;
+import org.areaprotection.InputException;
+import org.areaprotection.grid.GridMap;
+import org.junit.jupiter.api.Test;
+
+/** Windows of a large map: positions, sizes, the 8 orientations cell by cell. */
+class FamiliesTest {
+    // 5 x 4; the 3 x 3 window at (1, 0) is "@@@" / "..." / "@.." (no symmetry)
+    private static final GridMap SOURCE = GridMap.fromRows("src", ".@@@.", "....@", ".@...", "@@@@@");
+
+    private static List<String> rows(GridMap m) {
+        List<String> out = new java.util.ArrayList<>();
+        for (int y = 0; y < m.height(); y++) {
+            StringBuilder sb = new StringBuilder();
+            for (int x = 0; x < m.width(); x++) {
+                sb.append(m.isPassable(x, y) ? '.' : '@');
+            }
+            out.add(sb.toString());
+        }
+        return out;
+    }
+
+    @Test
+    void theEightOrientationsTurnAndMirrorTheWindow() {
+        List<Candidate> w = Families.windows(SOURCE, "src", 3, 5, new int[] {1, 0, 1, 0}, Families.orientations("8"));
+        assertEquals(8, w.size());
+        assertEquals(List.of("@@@", "...", "@.."), rows(w.get(0).map()));
+        assertEquals("src-x1-y0-r0", w.get(0).label());
+        assertEquals(List.of("@.@", "..@", "..@"), rows(w.get(1).map()), "a quarter turn clockwise");
+        assertEquals(List.of("..@", "...", "@@@"), rows(w.get(2).map()), "a half turn");
+        assertEquals(List.of("@@@", "...", "..@"), rows(w.get(4).map()), "mirrored left-right");
+        Set<List<String>> distinct = new HashSet<>();
+        for (Candidate c : w) {
+            distinct.add(rows(c.map()));
+        }
+        assertEquals(8, distinct.size(), "an asymmetric window has 8 different orientations");
+    }
+
+    @Test
+    void windowsStepByTheStrideInsideTheRegionAndTheMap() {
+        List<Candidate> w = Families.windows(SOURCE, "src", 2, 2, null, Families.orientations("1"));
+        assertEquals(List.of("src-x0-y0-r0", "src-x2-y0-r0", "src-x0-y2-r0", "src-x2-y2-r0"), w.stream().map(Candidate::label).toList());
+        assertEquals(List.of(".@", ".."), rows(w.get(0).map()));
+        assertEquals(List.of("m1", "r3"), Families.orientations("m1,r3").stream().map(t -> Families.TRANSFORMS[t]).toList());
+        assertThrows(InputException.class, () -> Families.orientations("r0,r0"));
+        assertThrows(InputException.class, () -> Families.windows(SOURCE, "src", 5, 1, null, List.of(0)));
+        assertThrows(InputException.class, () -> Families.windows(SOURCE, "src", 2, 0, null, List.of(0)));
+        assertThrows(InputException.class, () -> Families.windows(SOURCE, "src", 2, 1, new int[] {4, 0, 4, 0}, List.of(0)));
+        assertFalse(Families.windows(SOURCE, "src", 2, 1, new int[] {0, 0, 9, 9}, List.of(0)).isEmpty());
+    }
+}
