@@ -8,10 +8,11 @@ import java.util.Objects;
 import java.util.Set;
 import org.areaprotection.InputException;
 import org.areaprotection.grid.GridMap;
+import org.areaprotection.scenario.Houses;
 
 /**
- * Families of candidate maps: the square windows of a large map (each in up to 8 orientations), or a list
- * of map files.
+ * Families of candidate maps: the square windows of a large map (each in up to 8 orientations), a list
+ * of map files, or variants of the house of orthogonal rooms and ruins.
  */
 public final class Families {
     /** Most candidates one family may hold. */
@@ -142,6 +143,35 @@ public final class Families {
             }
             GridMap m = GridMap.load(f);
             out.add(new Candidate(label, m, "file " + f));
+        }
+        return out;
+    }
+
+    /**
+     * The house of {@code orthogonal-rooms} and {@code ruins} with doors of each width given, intact
+     * ({@code house-dW}) and, if {@code ruined}, damaged ({@code ruins-dW}) too; {@code damage} chooses which:
+     * {@code none}, {@code ruins} or {@code both}.
+     *
+     * @throws InputException for no width, a width outside 1..{@link Houses#MAX_DOOR_WIDTH}, or another damage
+     */
+    public static List<Candidate> houses(List<Integer> doorWidths, String damage) {
+        if (doorWidths.isEmpty()) {
+            throw new InputException("--house: the family is empty");
+        }
+        if (!List.of("none", "ruins", "both").contains(damage)) {
+            throw new InputException("--damage " + damage + ": expected none, ruins or both");
+        }
+        List<Candidate> out = new ArrayList<>();
+        for (String kind : damage.equals("both") ? List.of("none", "ruins") : List.of(damage)) {
+            for (int w : doorWidths) {
+                if (w < 1 || w > Houses.MAX_DOOR_WIDTH) {
+                    throw new InputException("--house " + w + ": door widths are 1.." + Houses.MAX_DOOR_WIDTH);
+                }
+                boolean ruined = kind.equals("ruins");
+                String label = (ruined ? "ruins" : "house") + "-d" + w;
+                out.add(new Candidate(label, Houses.map(label, w, ruined), (ruined ? "ruins" : "orthogonal rooms")
+                        + " (MapMaker's house) with " + w + "-cell doors"));
+            }
         }
         return out;
     }

@@ -35,7 +35,8 @@ final class CalibrateCommand implements Command {
     public String help() {
         return """
                 usage: calibrate SCENARIO --map NAME --out DIR (--windows FILE [--size N] [--stride N] [--region X0,Y0,X1,Y1]
-                                 [--orientations 1|8|r0,m1,...] | --files A.map,B.map,...) [--target CSV] [--fit RND,GRD]
+                                 [--orientations 1|8|r0,m1,...] | --files A.map,B.map,...
+                                 | --house W1,W2 [--damage none|ruins|both]) [--target CSV] [--fit RND,GRD]
                                  [--held-out SIM] [--seeds 1..5] [--coarse 2] [--test 6..10] [--keep 8] [--threads N]
                                  [--resume] [--semantics prototype]
 
@@ -54,6 +55,9 @@ final class CalibrateCommand implements Command {
                                      mirror) or those named, e.g. r2,m1; defaults: size
                                      of the scenario's map, stride 32, the whole map, 8 orientations
                   --files A,B        these map files (they must be the scenario map's size for its rectangles)
+                  --house W1,W2      MapMaker's house (orthogonal rooms, 71 x 61) with doors of these widths
+                                     (1-7; the committed maps have 3), intact (house-dW) and ruined (ruins-dW):
+                                     --damage none, ruins or both (default both)
 
                   --map NAME         the scenario's map to calibrate (required)
                   --out DIR          output folder (required); existing results need --resume
@@ -75,19 +79,22 @@ final class CalibrateCommand implements Command {
     @Override
     public int run(List<String> argList, PrintStream out, PrintStream err) throws Exception {
         Args args = new Args("calibrate").option("--map").option("--out").option("--windows").option("--size").option("--stride")
-                .option("--region").option("--orientations").option("--files").option("--target").option("--fit").option("--held-out")
+                .option("--region").option("--orientations").option("--files").option("--house").option("--damage").option("--target").option("--fit").option("--held-out")
                 .option("--seeds").option("--coarse").option("--test").option("--keep").option("--threads").flag("--resume")
                 .option(SemanticsFlag.FLAG).parse(argList);
         if (args.positional().size() != 1) {
             throw new InputException("calibrate needs exactly one scenario file (see: calibrate --help)");
         }
-        if (args.has("--windows") == args.has("--files")) {
-            throw new InputException("give exactly one family: --windows FILE or --files A,B (see: calibrate --help)");
+        if ((args.has("--windows") ? 1 : 0) + (args.has("--files") ? 1 : 0) + (args.has("--house") ? 1 : 0) != 1) {
+            throw new InputException("give exactly one family: --windows FILE, --files A,B or --house W1,W2 (see: calibrate --help)");
         }
-        if (args.has("--files")) {
+        if (args.has("--damage") && !args.has("--house")) {
+            throw new InputException("--damage belongs to --house");
+        }
+        if (!args.has("--windows")) {
             for (String f : List.of("--size", "--stride", "--region", "--orientations")) {
                 if (args.has(f)) {
-                    throw new InputException(f + " belongs to --windows, not --files");
+                    throw new InputException(f + " belongs to --windows");
                 }
             }
         }
@@ -143,6 +150,16 @@ final class CalibrateCommand implements Command {
             int size = args.getInt("--size", Math.max(current.width(), current.height()), 1);
             family = Families.windows(source, name, size, args.getInt("--stride", 32, 1), region(args.get("--region", null)),
                     Families.orientations(args.get("--orientations", "8")));
+        } else if (args.has("--house")) {
+            List<Integer> widths = new ArrayList<>();
+            for (String w : args.get("--house", "").split(",", -1)) {
+                try {
+                    widths.add(Integer.parseInt(w.trim()));
+                } catch (NumberFormatException e) {
+                    throw new InputException("--house " + args.get("--house", "") + ": expected door widths such as 2,3,4");
+                }
+            }
+            family = Families.houses(widths, args.get("--damage", "both"));
         } else {
             List<Path> files = new ArrayList<>();
             for (String f : args.get("--files", "").split(",", -1)) {

@@ -157,6 +157,12 @@ public final class PaperReproduction {
                         .append("`java -jar target/area-protection.jar crosscheck --out results/crosscheck.md`: see ")
                         .append("[crosscheck.md](crosscheck.md).\n\n").append(crossCheckSummary(out.resolve("crosscheck.md")));
             }
+            if (Files.isRegularFile(out.resolve("calibration.md"))) {
+                readme.append("\n## Calibrating the maps\n\n")
+                        .append("Which map each of the paper's would have to be for our random and greedy to match its RND and GRD, ")
+                        .append("and whether SIM then follows (`calibrate`, fitted under the prototype's semantics, tested on unseen ")
+                        .append("seeds under both): see [calibration.md](calibration.md).\n");
+            }
         }
         AtomicFile.writeText(out.resolve("README.md"), readme.toString());
         if (Double.isNaN(seconds)) {

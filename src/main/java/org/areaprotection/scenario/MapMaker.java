@@ -97,14 +97,42 @@ final class MapMaker {
 
     /** Orthogonal rooms (the paper's first non-empty map, as drawn here) as MovingAI text. */
     public static String orthogonalRooms() {
-        return format(house());
+        return house(DOOR_WIDTH, false);
     }
 
     /** Ruins (the same house, damaged) as MovingAI text. */
     public static String ruins() {
-        char[][] g = house();
-        paint(g, RUIN_CLEARED, '.');
-        paint(g, RUIN_PLACED, '@');
+        return house(DOOR_WIDTH, true);
+    }
+
+    /** The width of every door of the committed house and ruins. */
+    static final int DOOR_WIDTH = 3;
+    /** The widest door {@link #house(int, boolean)} draws (wider ones would reach the walls across). */
+    static final int MAX_DOOR_WIDTH = 7;
+
+    /**
+     * The house with every door {@code doorWidth} cells wide (centred where the 3-cell door is), damaged
+     * as ruins or not; {@code house(3, false)} is orthogonal rooms, {@code house(3, true)} ruins.
+     *
+     * @throws IllegalArgumentException for a width outside 1..{@link #MAX_DOOR_WIDTH}
+     */
+    static String house(int doorWidth, boolean ruined) {
+        if (doorWidth < 1 || doorWidth > MAX_DOOR_WIDTH) {
+            throw new IllegalArgumentException("door width must be 1.." + MAX_DOOR_WIDTH + ", got " + doorWidth);
+        }
+        char[][] g = grid(HOUSE_WIDTH, HOUSE_HEIGHT, '.');
+        paint(g, HOUSE_WALLS, '@');
+        for (int[] d : HOUSE_DOORS) {
+            boolean vertical = d[0] == d[2];
+            int centre = vertical ? (d[1] + d[3]) / 2 : (d[0] + d[2]) / 2;
+            int from = centre - (doorWidth - 1) / 2;
+            int to = centre + doorWidth / 2;
+            paint(g, new int[][] {vertical ? new int[] {d[0], from, d[0], to} : new int[] {from, d[1], to, d[1]}}, '.');
+        }
+        if (ruined) {
+            paint(g, RUIN_CLEARED, '.');
+            paint(g, RUIN_PLACED, '@');
+        }
         return format(g);
     }
 
@@ -158,13 +186,6 @@ final class MapMaker {
             AtomicFile.writeText(dir.resolve(m[0]), m[1]);
             System.out.println("wrote " + dir.resolve(m[0]));
         }
-    }
-
-    private static char[][] house() {
-        char[][] g = grid(HOUSE_WIDTH, HOUSE_HEIGHT, '.');
-        paint(g, HOUSE_WALLS, '@');
-        paint(g, HOUSE_DOORS, '.');
-        return g;
     }
 
     private static char[][] grid(int width, int height, char c) {

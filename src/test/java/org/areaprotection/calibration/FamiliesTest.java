@@ -56,4 +56,28 @@ class FamiliesTest {
         assertThrows(InputException.class, () -> Families.windows(SOURCE, "src", 2, 1, new int[] {4, 0, 4, 0}, List.of(0)));
         assertFalse(Families.windows(SOURCE, "src", 2, 1, new int[] {0, 0, 9, 9}, List.of(0)).isEmpty());
     }
+
+    @Test
+    void theHouseFamilyWidensEveryDoorAndHoldsTheCommittedMaps() throws Exception {
+        List<Candidate> h = Families.houses(List.of(3, 5), "both");
+        assertEquals(List.of("house-d3", "house-d5", "ruins-d3", "ruins-d5"), h.stream().map(Candidate::label).toList());
+        GridMap rooms = GridMap.load(java.nio.file.Path.of("maps/orthogonal-rooms.map"));
+        GridMap ruins = GridMap.load(java.nio.file.Path.of("maps/ruins.map"));
+        assertEquals(rows(rooms), rows(h.get(0).map()), "3-cell doors: the committed orthogonal rooms");
+        assertEquals(rows(ruins), rows(h.get(2).map()), "3-cell doors, ruined: the committed ruins");
+        // 13 doors, each two cells wider, nothing else changed
+        assertEquals(rooms.freeCells() + 26, h.get(1).map().freeCells());
+        List<String> a = rows(rooms);
+        List<String> b = rows(h.get(1).map());
+        for (int y = 0; y < a.size(); y++) {
+            for (int x = 0; x < a.get(y).length(); x++) {
+                if (a.get(y).charAt(x) != b.get(y).charAt(x)) {
+                    assertEquals('@', a.get(y).charAt(x), "only walls open, at " + x + "," + y);
+                }
+            }
+        }
+        assertThrows(InputException.class, () -> Families.houses(List.of(8), "none"));
+        assertThrows(InputException.class, () -> Families.houses(List.of(), "none"));
+        assertThrows(InputException.class, () -> Families.houses(List.of(3), "rubble"));
+    }
 }

@@ -161,6 +161,10 @@ class CalibrateCommandTest {
         cases.put(new String[] {"--windows", dir.resolve("open.map").toString(), "--orientations", "r9"}, "--orientations r9");
         cases.put(new String[] {"--windows", dir.resolve("open.map").toString(), "--size", "5"}, "no candidate of the family can hold");
         cases.put(new String[] {files, "--size", "5"}, "--size belongs to --windows");
+        cases.put(new String[] {"--house", "2,x"}, "--house 2,x: expected door widths");
+        cases.put(new String[] {"--house", "9"}, "--house 9: door widths are 1..7");
+        cases.put(new String[] {"--house", "3", "--damage", "odd"}, "--damage odd: expected none, ruins or both");
+        cases.put(new String[] {files, "--damage", "none"}, "--damage belongs to --house");
         cases.put(new String[] {files, "--seeds", "1..3", "--test", "3..4"}, "--seeds and --test share seed 3");
         cases.put(new String[] {files, "--coarse", "9"}, "--coarse 9: more than the 5 fitting seeds");
         cases.put(new String[] {files, "--fit", "RND,XYZ"}, "no column XYZ");
