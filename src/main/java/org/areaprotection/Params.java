@@ -102,14 +102,9 @@ public final class Params {
                 : " for " + key.substring(0, dot) + " (known: " + String.join(", ", sameOwner) + ")");
     }
 
-    /** A key or value echoed in a message: one line, at most 60 characters. */
+    /** A key or value echoed in a message: one printable line, cut when long ({@link Echo#shown}). */
     static String shown(String s) {
-        StringBuilder sb = new StringBuilder();
-        String t = s.length() > 60 ? s.substring(0, 60) + "..." : s;
-        for (char c : t.toCharArray()) {
-            sb.append(c < 0x20 || c == 0x7f ? '?' : c);
-        }
-        return sb.toString();
+        return Echo.shown(s);
     }
 
     @Override

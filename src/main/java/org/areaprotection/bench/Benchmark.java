@@ -36,7 +36,9 @@ import org.areaprotection.strategy.Strategy;
  *     split into allocation and simulation, and its ratio to the floor;
  * <li><b>mover</b>: simulation cost per agent-step on a large generated map at growing crowd sizes,
  *     distance fields cached by a warm-up run;
- * <li><b>memory</b>: peak heap of the largest mover run.
+ * <li><b>memory</b>: peak heap of the largest mover run;
+ * <li><b>alloc</b>: bytes one paper-size run allocates per strategy (the thread allocation counter),
+ *     after a warm-up run on the same map, so distance fields and pooled scratch arrays are already made.
  * </ul>
  */
 public final class Benchmark {
@@ -86,17 +88,9 @@ public final class Benchmark {
         this.out = Objects.requireNonNull(out, "out");
     }
 
-    public void runAll() {
-        run(true, true);
-    }
-
     /** Prints the floor and run figures when {@code runs}, the mover and memory figures when {@code mover}. */
     public void run(boolean runs, boolean mover) {
-        out.println("# area-protection bench");
-        out.println();
-        out.printf(Locale.ROOT, "machine: %d cores, %s %s, Java %s, max heap %d MB; %d warm-up and %d timed rounds%n%n",
-                Runtime.getRuntime().availableProcessors(), System.getProperty("os.name"), System.getProperty("os.arch"),
-                System.getProperty("java.version"), Runtime.getRuntime().maxMemory() >> 20, warmup, rounds);
+        header();
         if (!runs) {
             mover();
             return;
@@ -121,9 +115,22 @@ public final class Benchmark {
         }
     }
 
+    /** Prints the bytes one paper-size run allocates per placement and strategy; see {@link AllocationBench}. */
+    public void memory() {
+        new AllocationBench(map, overlap, separated, out).run();
+    }
+
+    /** The report's title and machine line. */
+    public void header() {
+        out.println("# area-protection bench");
+        out.println();
+        out.printf(Locale.ROOT, "machine: %d cores, %s %s, Java %s, max heap %d MB; %d warm-up and %d timed rounds%n%n",
+                Runtime.getRuntime().availableProcessors(), System.getProperty("os.name"), System.getProperty("os.arch"),
+                System.getProperty("java.version"), Runtime.getRuntime().maxMemory() >> 20, warmup, rounds);
+    }
+
     private Timing floorField() {
         int goal = overlap.targets().freeCells(map)[0];
-        int[] dist = new int[map.cells()];
         int[] queue = new int[map.cells()];
         double[] ms = new double[rounds];
         for (int r = -warmup; r < rounds; r++) {
@@ -134,7 +141,6 @@ public final class Benchmark {
                 ms[r] = (t1 - t0) / 1e6;
             }
         }
-        Arrays.fill(dist, 0);
         return Timing.of(ms);
     }
 
@@ -293,7 +299,7 @@ public final class Benchmark {
 
     private static String heuristicName(Instance inst, Params params) {
         // defenders' goals are attackers' targets in both layouts, so the distinct goals are the attackers'
-        return org.areaprotection.move.LraStarMover.usesFullFields(inst.map(), inst.attackers())
+        return org.areaprotection.move.MoverSettings.DEFAULTS.fieldPerGoal(inst.map(), inst.attackers())
                 ? "BFS field per goal" : MoverParameters.LAZY_EXACT.booleanValue(params) ? "exact, computed lazily" : "team field + Manhattan";
     }
 

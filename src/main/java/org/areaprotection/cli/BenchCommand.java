@@ -4,12 +4,16 @@ import java.io.PrintStream;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
+import org.areaprotection.Echo;
 import org.areaprotection.InputException;
 import org.areaprotection.bench.Benchmark;
 import org.areaprotection.bench.PrototypeBenchmark;
+import org.areaprotection.bench.ScaleBench;
+import org.areaprotection.bench.StrategyBenchmark;
 import org.areaprotection.grid.GridMap;
 import org.areaprotection.grid.Rect;
 import org.areaprotection.sim.Placement;
+import org.areaprotection.strategy.Strategies;
 
 /** {@code bench}: the speed figures (floor, run, mover, memory) as a Markdown report. */
 final class BenchCommand implements Command {
@@ -26,44 +30,87 @@ final class BenchCommand implements Command {
     @Override
     public String help() {
         return """
-                usage: bench [--quick] [--only run|mover|prototype] [--map FILE] [--crosscheck DIR]
+                usage: bench [--quick] [--only run|mover|memory] [--map FILE]
+                       bench --only allocation [--strategy NAME] [--param KEY=VALUE] [--seeds K] [--map FILE]
+                       bench --only two-rooms
+                       bench --only prototype [--quick] [--map FILE] [--crosscheck DIR]
+                       java -Xmx1g -jar ... bench --only scale [--strategy A,B]
 
                 Prints Markdown: the floor (one BFS distance field times the distinct goals of a run), one
                 paper-size run per placement and strategy on the whole 512 x 512 dark forest split into
                 allocation and simulation with its ratio to the floor, the mover's cost per agent-step at
                 200, 2,000 and 20,000 agents on a generated 1024 x 1024 map (10% random obstacles), and the
-                peak heap.
+                peak heap, and the bytes one paper-size run allocates per strategy (thread allocation counter).
                 Warm-up rounds first, then timed rounds; median and min-max.
 
                   --quick      fewer rounds; leaves out the lazy-exact tiles and the one crowd of 20,000
                                (under a minute)
-                  --only PART  only the floor and run figures (run), only the mover figures (mover), or
-                               only --semantics prototype (prototype): every run of the cross-check set
-                               beside the prototype's own seconds, and RND, GRD and SIM with 100 + 100
-                               agents for 150 steps on the map (not part of the default)
+                  --only PART  only the floor and run figures (run), only the mover figures (mover), only
+                               the bytes one paper-size run allocates per strategy (memory);
+                               or one of the parts that bench without --only leaves out:
+                               allocation: one strategy's allocation time, cold and warm, for 100
+                               attackers and 100, 50, 10 defenders in three placements on a 512 x 512 map
+                               two-rooms: arrivals of greedy, min-cut and multi-stage on two rooms with a
+                               two-cell door, 10 seeds (about 10 s)
+                               scale: one run per strategy (--strategy A,B: these) on an empty 2000 x 2000
+                               map with 2,000 attackers, 2,000 defenders and 50 steps: allocation time, CPU
+                               time and peak heap; run it under java -Xmx1g to check that each fits in 1 GB
+                               (minutes)
+                               prototype: --semantics prototype: every run of the cross-check set beside
+                               the prototype's own seconds, and RND, GRD and SIM with 100 + 100 agents for
+                               150 steps on the map
                   --crosscheck DIR  the cross-check folder for --only prototype (default scenarios/crosscheck)
                   --map FILE   the map (default maps/movingai/darkforest.map)
+                  --strategy NAME, --param KEY=VALUE, --seeds K
+                               for allocation: the strategy (default min-cut), its parameters
+                               (repeatable), seeds 1..K per row (default 5)
                 """;
     }
 
     @Override
     public int run(List<String> argList, PrintStream out, PrintStream err) {
-        Args args = new Args("bench").flag("--quick").option("--only").option("--map").option("--crosscheck").parse(argList);
+        Args args = new Args("bench").flag("--quick").option("--only").option("--map")
+                .option("--strategy").option("--param").option("--seeds").option("--crosscheck").parse(argList);
         String only = args.get("--only", "all");
-        if (!List.of("all", "run", "mover", "prototype").contains(only)) {
-            throw new InputException("--only: expected run, mover or prototype, got " + only);
+        if (!List.of("all", "run", "mover", "memory", "allocation", "two-rooms", "scale", "prototype").contains(only)) {
+            throw new InputException("--only: expected run, mover, memory, allocation, two-rooms, scale or prototype, got "
+                    + Echo.quote(only));
         }
         if (args.has("--crosscheck") && !only.equals("prototype")) {
             throw new InputException("--crosscheck goes with --only prototype");
         }
+        if (!only.equals("allocation")) {
+            for (String f : List.of("--strategy", "--param", "--seeds")) {
+                if (args.has(f) && !(only.equals("scale") && f.equals("--strategy"))) {
+                    throw new InputException(f + " goes with --only allocation" + (f.equals("--strategy") ? " or --only scale" : ""));
+                }
+            }
+        }
+        if (only.equals("scale")) {
+            List<String> names = args.has("--strategy") ? ExperimentCommand.strategyList(args.get("--strategy", "")) : Strategies.names();
+            for (String s : names) {
+                Strategies.create(s, org.areaprotection.Params.empty()); // an unknown name fails before any run
+            }
+            ScaleBench.run(names, out);
+            return 0;
+        }
         Path mapFile = Path.of(args.get("--map", "maps/movingai/darkforest.map"));
         if (!Files.exists(mapFile) && !args.has("--map")) {
-            Path shared = Path.of("../shared/maps/movingai/darkforest.map");
-            if (Files.exists(shared)) {
-                mapFile = shared;
-            } else {
-                throw new InputException(mapFile + ": no such file (give --map)");
+            throw new InputException(mapFile + ": no such file (run from the repository's root, or give --map)");
+        }
+        if (only.equals("two-rooms")) {
+            new StrategyBenchmark(out).twoRooms();
+            return 0;
+        }
+        if (only.equals("allocation")) {
+            GridMap probe = GridMap.load(mapFile);
+            if (probe.width() < 512 || probe.height() < 512) {
+                throw new InputException("--map " + mapFile + ": the allocation part needs a map of at least 512 x 512, got "
+                        + probe.width() + " x " + probe.height());
             }
+            new StrategyBenchmark(out).allocation(mapFile, args.get("--strategy", "min-cut"), RunCommand.params(args),
+                    args.getInt("--seeds", 5, 1));
+            return 0;
         }
         GridMap map = GridMap.load(mapFile);
         Placement overlap;
@@ -91,8 +138,17 @@ final class BenchCommand implements Command {
             b.largeRun(map, overlap, separated);
             return 0;
         }
-        new Benchmark(map, overlap, separated, quick ? 1 : 3, quick ? 3 : 7, new int[] {200, 2_000, 20_000}, 150, quick, out)
-                .run(!only.equals("mover"), !only.equals("run"));
+        Benchmark bench = new Benchmark(map, overlap, separated, quick ? 1 : 3, quick ? 3 : 7, new int[] {200, 2_000, 20_000}, 150,
+                quick, out);
+        if (only.equals("memory")) {
+            bench.header();
+            bench.memory();
+            return 0;
+        }
+        bench.run(!only.equals("mover"), only.equals("all") || only.equals("mover"));
+        if (only.equals("all")) {
+            bench.memory();
+        }
         return 0;
     }
 }

@@ -6,7 +6,7 @@ import org.areaprotection.Parameter;
 
 /**
  * The typed settings of the strategies that take parameters, each built from its declared
- * {@link Parameter}s ({@link #from}) or directly by a library user, and turned into a strategy by
+ * {@link Parameter}s (each record's {@code from(Params)}) or directly by a library user, and turned into a strategy by
  * {@link Strategies#create(StrategySettings)}:
  *
  * <pre>{@code
@@ -23,7 +23,7 @@ public sealed interface StrategySettings {
     Params toParams();
 
     /**
-     * {@code bottleneck} (SPEC §5, see {@link BottleneckStrategy}).
+     * {@code bottleneck} (docs/model.md §5, see {@link BottleneckStrategy}).
      *
      * @param radius          largest radius R of the vicinity square
      * @param borderBlocked   cells off the map count as blocked

@@ -7,6 +7,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
+import org.areaprotection.testing.Cli;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
@@ -42,24 +43,24 @@ class CrossCheckCommandTest {
     void reportsEqualRowsTheRoundWhereOneDiffersAndTheFailureOfAnother(@TempDir Path tmp) throws Exception {
         Path dir = userFolder(tmp);
         Path out = tmp.resolve("report.md");
-        RunCommandTest.Outcome o = RunCommandTest.cli("crosscheck", dir.toString(), "--out", out.toString());
+        Cli.Outcome o = Cli.run("crosscheck", dir.toString(), "--out", out.toString());
         assertEquals(0, o.code(), o.err());
         assertTrue(o.out().contains("| empty-32-32-overlap-10-s1 | RND | 15 (150) | 15, equal in every round |"), o.out());
         assertTrue(o.out().contains("| empty-32-32-overlap-10-s1 | GRD | 15 (150) | 14, differs from round 150 (15 vs 14) |"), o.out());
         assertTrue(o.out().contains("| empty-32-32-overlap-10-s1 | SIM | failed: prototype exited |"), o.out());
         assertEquals(o.out(), Files.readString(out));
-        assertEquals(o.out(), RunCommandTest.cli("crosscheck", dir.toString()).out(), "the report is the same text on every run");
+        assertEquals(o.out(), Cli.run("crosscheck", dir.toString()).out(), "the report is the same text on every run");
     }
 
     @Test
     void aBadFolderOrRowIsOneLineAndExitCodeTwo(@TempDir Path tmp) throws Exception {
-        RunCommandTest.Outcome missing = RunCommandTest.cli("crosscheck", tmp.resolve("nowhere").toString());
+        Cli.Outcome missing = Cli.run("crosscheck", tmp.resolve("nowhere").toString());
         assertEquals(2, missing.code());
         assertEquals(1, missing.err().strip().lines().count(), missing.err());
         Path dir = userFolder(tmp);
         Files.writeString(dir.resolve("prototype-runs.csv"), "instance,strategy,arrived,rounds,seconds,arrived_per_round\n"
                 + "empty-32-32-overlap-10-s1,XYZ,1,1,1,1\n");
-        RunCommandTest.Outcome bad = RunCommandTest.cli("crosscheck", dir.toString());
+        Cli.Outcome bad = Cli.run("crosscheck", dir.toString());
         assertEquals(2, bad.code());
         assertTrue(bad.err().contains("prototype-runs.csv:2: unknown strategy 'XYZ'"), bad.err());
         assertFalse(bad.err().contains("at org."), bad.err());
