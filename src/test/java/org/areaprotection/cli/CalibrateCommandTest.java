@@ -15,6 +15,7 @@ import java.util.regex.Matcher;
 import java.util.regex.Pattern;
 import org.areaprotection.experiment.Column;
 import org.areaprotection.experiment.ResultsCsv;
+import org.areaprotection.testing.Cli;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
@@ -80,11 +81,11 @@ class CalibrateCommandTest {
         return sb.toString();
     }
 
-    private static RunCommandTest.Outcome calibrate(Path scenario, Path out, String... more) {
+    private static Cli.Outcome calibrate(Path scenario, Path out, String... more) {
         List<String> args = new ArrayList<>(List.of("calibrate", scenario.toString(), "--map", "rooms", "--out", out.toString(),
                 "--threads", "2"));
         args.addAll(List.of(more));
-        return RunCommandTest.cli(args.toArray(String[]::new));
+        return Cli.run(args.toArray(String[]::new));
     }
 
     private static String chosen(String report) {
@@ -105,14 +106,14 @@ class CalibrateCommandTest {
         assertFalse(OPEN.equals(TWO_DOORS) || TWO_DOORS.equals(ONE_DOOR), "three different maps");
         for (String truth : List.of("two-doors", "one-door")) {
             Path made = dir.resolve("made-" + truth);
-            RunCommandTest.Outcome e = RunCommandTest.cli("experiment", scenario(dir, truth).toString(), "--out", made.toString(),
+            Cli.Outcome e = Cli.run("experiment", scenario(dir, truth).toString(), "--out", made.toString(),
                     "--semantics", "prototype", "--threads", "2");
             assertEquals(0, e.code(), e.err());
             Path target = dir.resolve(truth + ".csv");
             Files.writeString(target, targets(made.resolve("runs.csv")));
             Path out = dir.resolve("cal-" + truth);
             // the scenario's own map is the open one; the family lists the truth between the two others
-            RunCommandTest.Outcome c = calibrate(scenario(dir, "open"), out, "--target", target.toString(), "--files",
+            Cli.Outcome c = calibrate(scenario(dir, "open"), out, "--target", target.toString(), "--files",
                     dir.resolve("one-door.map") + "," + dir.resolve("two-doors.map") + "," + dir.resolve("open.map"),
                     "--seeds", "1..2", "--coarse", "1", "--test", "3", "--keep", "4");
             assertEquals(0, c.code(), c.err());
@@ -128,7 +129,7 @@ class CalibrateCommandTest {
             assertTrue(report.contains("| prototype | " + truth + " |") && report.contains("| standard | current |"), report);
 
             // resume plays nothing and writes the same report
-            RunCommandTest.Outcome again = calibrate(scenario(dir, "open"), out, "--target", target.toString(), "--files",
+            Cli.Outcome again = calibrate(scenario(dir, "open"), out, "--target", target.toString(), "--files",
                     dir.resolve("one-door.map") + "," + dir.resolve("two-doors.map") + "," + dir.resolve("open.map"),
                     "--seeds", "1..2", "--coarse", "1", "--test", "3", "--keep", "4", "--resume");
             assertEquals(0, again.code(), again.err());
@@ -176,18 +177,18 @@ class CalibrateCommandTest {
             Path out = dir.resolve("out" + i++);
             List<String> args = new ArrayList<>(List.of("--target", good.toString()));
             args.addAll(List.of(e.getKey()));
-            RunCommandTest.Outcome o = calibrate(s, out, args.toArray(String[]::new));
+            Cli.Outcome o = calibrate(s, out, args.toArray(String[]::new));
             String what = String.join(" ", e.getKey());
             assertEquals(2, o.code(), what + ": " + o.err());
             assertEquals(1, o.err().lines().count(), what + ": " + o.err());
             assertTrue(o.err().contains(e.getValue()), what + ": " + o.err());
             assertFalse(Files.exists(out), what + ": wrote " + out);
         }
-        RunCommandTest.Outcome wrongMap = RunCommandTest.cli("calibrate", s.toString(), "--map", "forest", "--out",
+        Cli.Outcome wrongMap = Cli.run("calibrate", s.toString(), "--map", "forest", "--out",
                 dir.resolve("w").toString(), files, "--target", good.toString());
         assertEquals(2, wrongMap.code());
         assertTrue(wrongMap.err().contains("--map forest: not a map of scenario toy"), wrongMap.err());
-        RunCommandTest.Outcome help = RunCommandTest.cli("calibrate", "--help");
+        Cli.Outcome help = Cli.run("calibrate", "--help");
         assertEquals(0, help.code());
         assertTrue(help.out().startsWith("usage: calibrate SCENARIO"), help.out());
     }
