@@ -114,7 +114,7 @@ public final class Calibration {
         }
         if (feasible.size() < 2) {
             throw new InputException("no candidate of the family can hold the agents of " + c.mapName() + "'s rectangles (e.g. "
-                    + dropped.values().stream().skip(1).findFirst().orElse("?") + ")");
+                    + dropped.entrySet().stream().filter(e -> !e.getKey().equals(CURRENT)).map(Map.Entry::getValue).findFirst().orElse("?") + ")");
         }
         List<String> fitStrategies = c.fit().stream().map(TargetTable::strategyOf).toList();
         Map<String, String> origin = origin(c, all);
