@@ -40,7 +40,7 @@ public final class GifWriter {
     private static final String FORMAT = "javax_imageio_gif_image_1.0";
     private static final String STREAM_FORMAT = "javax_imageio_gif_stream_1.0";
 
-    /** The palette with {@link RunPainter.Ink#TRANSPARENT} transparent, for the frames after the first. */
+    /** The palette with {@link Ink#TRANSPARENT} transparent, for the frames after the first. */
     private static final IndexColorModel DELTA_PALETTE = deltaPalette();
 
     private static IndexColorModel deltaPalette() {
@@ -52,7 +52,7 @@ public final class GifWriter {
         p.getReds(r);
         p.getGreens(g);
         p.getBlues(b);
-        return new IndexColorModel(4, n, r, g, b, RunPainter.Ink.TRANSPARENT.ordinal());
+        return new IndexColorModel(4, n, r, g, b, Ink.TRANSPARENT.ordinal());
     }
 
     private GifWriter() {
@@ -87,7 +87,7 @@ public final class GifWriter {
         ImageWriter writer = writers.next();
         int w = painter.width();
         int h = painter.height();
-        byte transparent = RunPainter.Ink.TRANSPARENT.index();
+        byte transparent = Ink.TRANSPARENT.index();
         byte[] cur = new byte[w * h];
         byte[] prev = new byte[w * h];
         // A memory cache (no temporary file); closing it flushes but leaves the caller's stream open.
@@ -213,7 +213,7 @@ public final class GifWriter {
         gce.setAttribute("disposalMethod", "doNotDispose");
         gce.setAttribute("userInputFlag", "FALSE");
         gce.setAttribute("transparentColorFlag", transparency ? "TRUE" : "FALSE");
-        gce.setAttribute("transparentColorIndex", Integer.toString(RunPainter.Ink.TRANSPARENT.ordinal()));
+        gce.setAttribute("transparentColorIndex", Integer.toString(Ink.TRANSPARENT.ordinal()));
         gce.setAttribute("delayTime", Integer.toString(delayCs));
         if (first) {
             IIOMetadataNode apps = child(root, "ApplicationExtensions");
@@ -239,11 +239,11 @@ public final class GifWriter {
         IIOMetadataNode old = child(root, "GlobalColorTable");
         root.removeChild(old);
         IIOMetadataNode table = new IIOMetadataNode("GlobalColorTable");
-        RunPainter.Ink[] inks = RunPainter.Ink.values();
+        Ink[] inks = Ink.values();
         table.setAttribute("sizeOfGlobalColorTable", Integer.toString(inks.length));
-        table.setAttribute("backgroundColorIndex", Integer.toString(RunPainter.Ink.FREE.ordinal()));
+        table.setAttribute("backgroundColorIndex", Integer.toString(Ink.FREE.ordinal()));
         table.setAttribute("sortFlag", "FALSE");
-        for (RunPainter.Ink ink : inks) {
+        for (Ink ink : inks) {
             IIOMetadataNode e = new IIOMetadataNode("ColorTableEntry");
             e.setAttribute("index", Integer.toString(ink.ordinal()));
             e.setAttribute("red", Integer.toString((ink.rgb() >> 16) & 0xFF));

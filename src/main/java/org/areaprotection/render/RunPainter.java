@@ -6,8 +6,6 @@ import java.awt.image.IndexColorModel;
 import java.io.IOException;
 import java.io.OutputStream;
 import java.nio.file.Path;
-import java.util.ArrayList;
-import java.util.List;
 import java.util.Objects;
 import javax.imageio.ImageIO;
 import org.areaprotection.AtomicFile;
@@ -24,45 +22,19 @@ import org.areaprotection.AtomicFile;
  * per cell still reads). {@link #autoCellSize} picks a size that makes the map about 640 pixels wide.
  *
  * <p>Pictures use the 16-colour palette {@link #palette()} ({@link Ink} lists the entries), contain no
- * system font (captions use a built-in bitmap font) and are a pure function of the scene, the step and
+ * system font ({@link Caption} writes with a built-in bitmap font) and are a pure function of the scene, the step and
  * the cell size: the same inputs give the same pixels on every machine. Below 3 pixels per cell, targets
  * and agents get a one-pixel halo over the free cells around them so that they stay visible on large maps.
  *
  * <p>A painter reuses scratch arrays between pictures: use one painter per thread.
  */
 public final class RunPainter {
-    /** The palette entries; the ordinal is the pixel value. */
-    public enum Ink {
-        FREE(0xFFFFFF), WALL(0x3A3A3A), GRID(0xE6E6E6), TARGET(0xFFB000), CAPTURED(0x6E0018),
-        ATTACKER(0xE3261C), DEFENDER(0x1F5BD6), GOAL(0x55A3FF), GOAL_TINT(0xBCD6FF), GROUP(0xC6EBBE),
-        GROUP_EDGE(0x17862B), TEXT(0x111111), PANEL(0xF2F2F2), SPARE1(0x808080), SPARE2(0xC0C0C0),
-        /** Never drawn: animation frames use it for "unchanged since the previous frame". */
-        TRANSPARENT(0xFF00FF);
-
-        private final int rgb;
-
-        Ink(int rgb) {
-            this.rgb = rgb;
-        }
-
-        /** The colour as 0xRRGGBB. */
-        public int rgb() {
-            return rgb;
-        }
-
-        byte index() {
-            return (byte) ordinal();
-        }
-    }
-
     /** Largest picture drawn, in pixels (width times height); beyond it the caller must choose smaller cells. */
     public static final long MAX_PIXELS = 25_000_000L;
     /** Largest cell size accepted. */
     public static final int MAX_CELL_SIZE = 64;
     /** Cell size from which shapes, rings and outlines are drawn instead of flat colours. */
     static final int DETAIL = 6;
-
-    private static final IndexColorModel PALETTE = buildPalette();
 
     private final RunScene scene;
     private final int cs;
@@ -71,9 +43,8 @@ public final class RunPainter {
     private final int width;
     private final int height;
     private final int hudH;
-    private final int textScale;
-    private final int pad;
-    private final boolean twoLines;
+    private final Caption caption;
+    private final Raster raster;
     private final boolean detail;
     private final boolean grid;
     private final int inner;     // pixels of a cell inside its grid line
@@ -110,30 +81,10 @@ public final class RunPainter {
         }
         occupied = new int[scene.map().cells()];
 
-        int steps = scene.steps();
-        int m = scene.attackers();
-        String widest = status(steps, steps, m, m);
-        int scale = mapW >= 360 ? 2 : 1;
-        boolean two = false;
-        if (HudFont.width(widest, scale) + 4 * scale > mapW && scale > 1) {
-            scale = 1;
-        }
-        if (HudFont.width(widest, scale) + 4 * scale > mapW) {
-            two = true;
-        }
-        textScale = scale;
-        pad = 2 * scale;
-        twoLines = two;
-        int statusW = two ? Math.max(HudFont.width(stepText(steps, steps), scale), HudFont.width(scoreText(m, m), scale))
-                : HudFont.width(widest, scale);
-        width = Math.max(mapW, statusW + 2 * pad);
-        int lineH = HudFont.height(scale) + pad;
-        List<int[]> legend = layoutLegend(width, lineH);
-        int legendRows = 0;
-        for (int[] item : legend) {
-            legendRows = Math.max(legendRows, item[2] + 1);
-        }
-        hudH = pad + (two ? 2 : 1) * lineH + legendRows * lineH;
+        caption = new Caption(scene, mapW);
+        width = caption.width();
+        hudH = caption.height();
+        raster = new Raster(width);
         height = hudH + mapH;
         base = new byte[width * height];
         java.util.Arrays.fill(base, 0, width * hudH, Ink.PANEL.index());
@@ -142,7 +93,7 @@ public final class RunPainter {
                 java.util.Arrays.fill(base, y * width + mapW, (y + 1) * width, Ink.PANEL.index());
             }
         }
-        drawLegend(legend, lineH);
+        caption.drawLegend(base, raster);
         drawStaticMap();
     }
 
@@ -170,20 +121,7 @@ public final class RunPainter {
 
     /** The 16-colour palette of every picture, without transparency (see {@link Ink}). */
     public static IndexColorModel palette() {
-        return PALETTE;
-    }
-
-    private static IndexColorModel buildPalette() {
-        Ink[] inks = Ink.values();
-        byte[] r = new byte[inks.length];
-        byte[] g = new byte[inks.length];
-        byte[] b = new byte[inks.length];
-        for (Ink ink : inks) {
-            r[ink.ordinal()] = (byte) (ink.rgb >> 16);
-            g[ink.ordinal()] = (byte) (ink.rgb >> 8);
-            b[ink.ordinal()] = (byte) ink.rgb;
-        }
-        return new IndexColorModel(4, inks.length, r, g, b);
+        return Ink.palette();
     }
 
     public RunScene scene() {
@@ -221,7 +159,7 @@ public final class RunPainter {
 
     /** The picture after {@code step} (0 = the start) as a TYPE_BYTE_INDEXED image. */
     public BufferedImage image(int step) {
-        BufferedImage img = new BufferedImage(width, height, BufferedImage.TYPE_BYTE_INDEXED, PALETTE);
+        BufferedImage img = new BufferedImage(width, height, BufferedImage.TYPE_BYTE_INDEXED, Ink.palette());
         byte[] data = ((DataBufferByte) img.getRaster().getDataBuffer()).getData();
         paint(step, data);
         return img;
@@ -263,12 +201,12 @@ public final class RunPainter {
             int c = scene.cell(step, i);
             occupied[c] = stamp;
             if (i >= m) {
-                drawDefender(pix, cellX(c), cellY(c), inner, agentInset);
+                raster.defender(pix, cellX(c), cellY(c), inner, agentInset);
             } else if (c == scene.target(i)) {
                 arrived++;
-                drawArrived(pix, cellX(c), cellY(c), inner);
+                raster.arrived(pix, cellX(c), cellY(c), inner);
             } else {
-                drawAttacker(pix, cellX(c), cellY(c), inner, agentInset);
+                raster.attacker(pix, cellX(c), cellY(c), inner, agentInset);
             }
         }
         if (halo) {
@@ -279,7 +217,7 @@ public final class RunPainter {
                 halo(pix, c, ink, true);
             }
         }
-        drawStatus(pix, step, arrived);
+        caption.drawStatus(pix, step, arrived);
     }
 
     /**
@@ -301,88 +239,6 @@ public final class RunPainter {
                 }
                 pix[py * width + px] = v;
             }
-        }
-    }
-
-    // --- caption -----------------------------------------------------------------------------------
-
-    private static String stepText(int step, int steps) {
-        return "STEP " + step + "/" + steps;
-    }
-
-    private static String scoreText(int arrived, int m) {
-        return "ARRIVED " + arrived + "/" + m;
-    }
-
-    private static String status(int step, int steps, int arrived, int m) {
-        return stepText(step, steps) + "  " + scoreText(arrived, m);
-    }
-
-    private void drawStatus(byte[] pix, int step, int arrived) {
-        int steps = scene.steps();
-        int m = scene.attackers();
-        byte ink = Ink.TEXT.index();
-        int lineH = HudFont.height(textScale) + pad;
-        if (twoLines) {
-            HudFont.draw(pix, width, hudH, pad, pad, stepText(step, steps), textScale, ink);
-            HudFont.draw(pix, width, hudH, pad, pad + lineH, scoreText(arrived, m), textScale, ink);
-        } else {
-            HudFont.draw(pix, width, hudH, pad, pad, status(step, steps, arrived, m), textScale, ink);
-        }
-    }
-
-    private enum Swatch {
-        ATTACKER, ARRIVED, DEFENDER, TARGET, GOAL, BOTTLENECK
-    }
-
-    /** Legend items as {swatch ordinal, x, row}; rows wrap at the picture width; empty if one item does not fit. */
-    private List<int[]> layoutLegend(int w, int lineH) {
-        List<int[]> items = new ArrayList<>();
-        int sw = HudFont.height(textScale);
-        int x = pad;
-        int row = 0;
-        for (Swatch s : Swatch.values()) {
-            if (s == Swatch.BOTTLENECK && scene.groupCount() == 0) {
-                continue;
-            }
-            int itemW = sw + textScale * 2 + HudFont.width(s.name(), textScale);
-            if (pad + itemW + pad > w) {
-                return List.of();
-            }
-            if (x + itemW + pad > w) {
-                row++;
-                x = pad;
-            }
-            items.add(new int[] {s.ordinal(), x, row});
-            x += itemW + 3 * HudFont.ADVANCE * textScale / 2;
-        }
-        return items;
-    }
-
-    private void drawLegend(List<int[]> items, int lineH) {
-        int sw = HudFont.height(textScale);
-        int top = pad + (twoLines ? 2 : 1) * lineH;
-        for (int[] item : items) {
-            Swatch s = Swatch.values()[item[0]];
-            int x = item[1];
-            int y = top + item[2] * lineH;
-            fill(base, x, y, sw, sw, Ink.FREE);
-            switch (s) {
-                case ATTACKER -> drawAttacker(base, x, y, sw, Math.max(1, sw / 7));
-                case ARRIVED -> {
-                    fill(base, x, y, sw, sw, Ink.TARGET);
-                    drawArrived(base, x, y, sw);
-                }
-                case DEFENDER -> drawDefender(base, x, y, sw, Math.max(1, sw / 7));
-                case TARGET -> fill(base, x, y, sw, sw, Ink.TARGET);
-                case GOAL -> ring(base, x, y, sw, Math.max(1, textScale), Ink.GOAL);
-                case BOTTLENECK -> {
-                    fill(base, x, y, sw, sw, Ink.GROUP);
-                    ring(base, x, y, sw, Math.max(1, textScale), Ink.GROUP_EDGE);
-                }
-                default -> throw new AssertionError(s);
-            }
-            HudFont.draw(base, width, hudH, x + sw + textScale * 2, y, s.name(), textScale, Ink.TEXT.index());
         }
     }
 
@@ -414,14 +270,14 @@ public final class RunPainter {
             int x = cellX(c);
             int y = cellY(c);
             if (!map.isPassable(c)) {
-                fill(base, x, y, cs, cs, Ink.WALL);
+                raster.fill(base, x, y, cs, cs, Ink.WALL);
                 continue;
             }
             if (grid) {
-                fill(base, x, y, cs, cs, Ink.GRID);
+                raster.fill(base, x, y, cs, cs, Ink.GRID);
             }
             Ink bg = target[c] ? Ink.TARGET : inGroup[c] ? Ink.GROUP : (goal[c] && !detail) ? Ink.GOAL_TINT : Ink.FREE;
-            fill(base, x, y, inner, inner, bg);
+            raster.fill(base, x, y, inner, inner, bg);
         }
         if (halo) {
             for (int t : scene.targets()) {
@@ -435,7 +291,7 @@ public final class RunPainter {
         for (int c = 0; c < cells; c++) {
             if (goal[c]) {
                 int in = inGroup[c] ? edge : 0;
-                ring(base, cellX(c) + in, cellY(c) + in, inner - 2 * in, ringW, Ink.GOAL);
+                raster.ring(base, cellX(c) + in, cellY(c) + in, inner - 2 * in, ringW, Ink.GOAL);
             }
         }
         int w = map.width();
@@ -448,85 +304,16 @@ public final class RunPainter {
             int cx = map.x(c);
             int cy = map.y(c);
             if (cy == 0 || !inGroup[c - w]) {
-                fill(base, x, y, inner, edge, Ink.GROUP_EDGE);
+                raster.fill(base, x, y, inner, edge, Ink.GROUP_EDGE);
             }
             if (cy == map.height() - 1 || !inGroup[c + w]) {
-                fill(base, x, y + inner - edge, inner, edge, Ink.GROUP_EDGE);
+                raster.fill(base, x, y + inner - edge, inner, edge, Ink.GROUP_EDGE);
             }
             if (cx == 0 || !inGroup[c - 1]) {
-                fill(base, x, y, edge, inner, Ink.GROUP_EDGE);
+                raster.fill(base, x, y, edge, inner, Ink.GROUP_EDGE);
             }
             if (cx == w - 1 || !inGroup[c + 1]) {
-                fill(base, x + inner - edge, y, edge, inner, Ink.GROUP_EDGE);
-            }
-        }
-    }
-
-    /** A moving attacker: a red disc (a red square below {@link #DETAIL} pixels). */
-    private void drawAttacker(byte[] pix, int x, int y, int size, int inset) {
-        if (size < DETAIL) {
-            fill(pix, x, y, size, size, Ink.ATTACKER);
-        } else {
-            disc(pix, x + inset, y + inset, size - 2 * inset, Ink.ATTACKER);
-        }
-    }
-
-    /**
-     * An arrived attacker on its captured target: a dark crimson square with an amber rim, distinct
-     * from both a moving attacker (red disc) and a free target (amber); a flat dark crimson cell below
-     * {@link #DETAIL} pixels.
-     */
-    private void drawArrived(byte[] pix, int x, int y, int size) {
-        if (size < DETAIL) {
-            fill(pix, x, y, size, size, Ink.CAPTURED);
-            return;
-        }
-        fill(pix, x, y, size, size, Ink.TARGET);
-        int in = Math.max(1, size / 8);
-        fill(pix, x + in, y + in, size - 2 * in, size - 2 * in, Ink.CAPTURED);
-    }
-
-    /** A defender: a blue square inset in its cell (a flat blue cell below {@link #DETAIL} pixels). */
-    private void drawDefender(byte[] pix, int x, int y, int size, int inset) {
-        if (size < DETAIL) {
-            fill(pix, x, y, size, size, Ink.DEFENDER);
-        } else {
-            fill(pix, x + inset, y + inset, size - 2 * inset, size - 2 * inset, Ink.DEFENDER);
-        }
-    }
-
-    // --- primitives on this picture's raster ----------------------------------------------------------
-
-    private void fill(byte[] pix, int x, int y, int w, int h, Ink ink) {
-        byte v = ink.index();
-        for (int j = 0; j < h; j++) {
-            int row = (y + j) * width + x;
-            java.util.Arrays.fill(pix, row, row + w, v);
-        }
-    }
-
-    private void ring(byte[] pix, int x, int y, int size, int w, Ink ink) {
-        if (size <= 2 * w) {
-            fill(pix, x, y, size, size, ink);
-            return;
-        }
-        fill(pix, x, y, size, w, ink);
-        fill(pix, x, y + size - w, size, w, ink);
-        fill(pix, x, y + w, w, size - 2 * w, ink);
-        fill(pix, x + size - w, y + w, w, size - 2 * w, ink);
-    }
-
-    /** A filled disc of diameter {@code q} in the q x q square at (x, y). */
-    private void disc(byte[] pix, int x, int y, int q, Ink ink) {
-        byte v = ink.index();
-        long r2 = (long) q * q;
-        for (int j = 0; j < q; j++) {
-            long dy = 2L * j + 1 - q;
-            for (int i = 0; i < q; i++) {
-                long dx = 2L * i + 1 - q;
-                if (dx * dx + dy * dy <= r2 + q / 2) {
-                    pix[(y + j) * width + x + i] = v;
-                }
+                raster.fill(base, x + inner - edge, y, edge, inner, Ink.GROUP_EDGE);
             }
         }
     }
