@@ -117,7 +117,7 @@ public final class Tuning {
      * The outcome of a tuning.
      *
      * @param training every candidate's training score, in candidate order
-     * @param chosen   the candidate with the lowest training mean
+     * @param chosen   the candidate with the lowest training mean (ties to the one listed first)
      * @param testDefault  the default setting on the test seeds
      * @param testChosen   the chosen setting on the test seeds (the same object as {@code testDefault} when
      *                     the default was chosen)
@@ -264,24 +264,6 @@ public final class Tuning {
         return jobs;
     }
 
-    /**
-     * The score with the lowest mean; among equal means the first in the list. Means are compared as
-     * exact fractions of the integer sums.
-     */
-    public static Score best(List<Score> scores) {
-        if (scores.isEmpty()) {
-            throw new IllegalArgumentException("no scores");
-        }
-        Score best = scores.get(0);
-        for (Score s : scores) {
-            // s.arrived / s.runs < best.arrived / best.runs, cross-multiplied (runs > 0)
-            if ((long) s.arrived() * best.runs() < (long) best.arrived() * s.runs()) {
-                best = s;
-            }
-        }
-        return best;
-    }
-
     /** Checks the seed lists: non-empty, distinct, disjoint. */
     static void checkSeeds(long[] train, long[] test) {
         if (train.length == 0) {
@@ -334,23 +316,24 @@ public final class Tuning {
         List<Job> trainJobs = jobs(config.scenario(), config.strategy(), settings, config.train());
         ExperimentRunner.Summary trainSummary = ExperimentRunner.runGrowing(trainJobs, outDir.resolve(TRAIN_DIR), options,
                 progress == null ? null : progress.apply("tune train", trainJobs.size()), origin(config));
-        List<ResultsCsv.Row> trainRows = rowsOf(trainJobs, trainSummary.file());
+        List<ResultsCsv.Row> trainRows = TuningScores.rowsOf(trainJobs, trainSummary.file());
         List<Score> training = new ArrayList<>();
         for (Setting s : settings) {
-            training.add(score(s, trainRows));
+            training.add(TuningScores.score(s, trainRows));
         }
-        Setting chosen = best(training).setting();
+        Setting chosen = TuningScores.best(training).setting();
         Setting byDefault = settings.get(0);
 
         List<Setting> testSettings = chosen.isDefault() ? List.of(byDefault) : List.of(byDefault, chosen);
         List<Job> testJobs = jobs(config.scenario(), config.strategy(), testSettings, config.test());
         ExperimentRunner.Summary testSummary = ExperimentRunner.runGrowing(testJobs, outDir.resolve(TEST_DIR), options,
                 progress == null ? null : progress.apply("tune test", testJobs.size()), origin(config));
-        List<ResultsCsv.Row> testRows = rowsOf(testJobs, testSummary.file());
-        Score testDefault = score(byDefault, testRows);
-        Score testChosen = chosen.isDefault() ? testDefault : score(chosen, testRows);
+        List<ResultsCsv.Row> testRows = TuningScores.rowsOf(testJobs, testSummary.file());
+        Score testDefault = TuningScores.score(byDefault, testRows);
+        Score testChosen = chosen.isDefault() ? testDefault : TuningScores.score(chosen, testRows);
         return new Result(config, settings, training, chosen, testDefault, testChosen, CellStats.byCell(testRows),
-                paired(trainRows, chosen, byDefault), paired(testRows, chosen, byDefault), trainSummary, testSummary);
+                TuningScores.paired(trainRows, chosen, byDefault), TuningScores.paired(testRows, chosen, byDefault),
+                trainSummary, testSummary);
     }
 
     /** What a tuning's batch comes from: the scenario and the parameters its settings start from. */
@@ -358,82 +341,6 @@ public final class Tuning {
         Map<String, String> o = new LinkedHashMap<>(ScenarioJobs.origin(config.scenario()));
         o.put("tuning", config.strategy() + " from " + config.scenario().params());
         return o;
-    }
-
-    /** Compares the rows of two settings that share everything but the strategy column. */
-    static Paired paired(List<ResultsCsv.Row> rows, Setting chosen, Setting byDefault) {
-        Map<String, Integer> baseline = new java.util.HashMap<>();
-        for (ResultsCsv.Row r : rows) {
-            if (r.strategy().equals(byDefault.label())) {
-                baseline.put(runKey(r), r.arrived());
-            }
-        }
-        int better = 0;
-        int worse = 0;
-        int equal = 0;
-        List<Integer> diffs = new ArrayList<>();
-        for (ResultsCsv.Row r : rows) {
-            if (r.strategy().equals(chosen.label())) {
-                Integer d = baseline.get(runKey(r));
-                if (d == null) {
-                    throw new IllegalStateException("no default run for " + r.key());
-                }
-                diffs.add(r.arrived() - d);
-                int c = Integer.compare(r.arrived(), d);
-                if (c < 0) {
-                    better++;
-                } else if (c > 0) {
-                    worse++;
-                } else {
-                    equal++;
-                }
-            }
-        }
-        return new Paired(better, worse, equal, CellStats.of(diffs));
-    }
-
-    /** The key of a row without its strategy column: the same run for another setting. */
-    private static String runKey(ResultsCsv.Row r) {
-        StringBuilder sb = new StringBuilder();
-        for (Column c : Column.key()) {
-            if (c != Column.STRATEGY) {
-                sb.append(r.get(c)).append(',');
-            }
-        }
-        return sb.toString();
-    }
-
-    /** The rows of the file that belong to the jobs, one per job. */
-    private static List<ResultsCsv.Row> rowsOf(List<Job> jobs, Path file) {
-        Set<String> keys = new HashSet<>();
-        for (Job j : jobs) {
-            keys.add(j.key());
-        }
-        List<ResultsCsv.Row> rows = new ArrayList<>();
-        for (ResultsCsv.Row r : ResultsCsv.readWithTimings(file)) {
-            if (keys.remove(r.key())) {
-                rows.add(r);
-            }
-        }
-        if (!keys.isEmpty()) {
-            throw new IllegalStateException(file + " lacks " + keys.size() + " of the runs just played, e.g. " + keys.iterator().next());
-        }
-        return rows;
-    }
-
-    private static Score score(Setting s, List<ResultsCsv.Row> rows) {
-        int n = 0;
-        long arrived = 0;
-        double allocationMs = 0;
-        for (ResultsCsv.Row r : rows) {
-            if (r.strategy().equals(s.label())) {
-                n++;
-                arrived += r.arrived();
-                String ms = r.get(Column.ALLOCATION_MS);
-                allocationMs += ms == null ? Double.NaN : Double.parseDouble(ms);
-            }
-        }
-        return new Score(s, n, arrived, n == 0 ? Double.NaN : allocationMs / n);
     }
 
     /** Seeds as a short text: {@code 1..5} for a run of consecutive seeds, else a comma list. */

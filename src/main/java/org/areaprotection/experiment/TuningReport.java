@@ -22,7 +22,7 @@ public final class TuningReport {
     /** The training scores, lowest mean first; equal means keep candidate order (default, then grid). */
     public static List<Tuning.Score> ranked(List<Tuning.Score> training) {
         List<Tuning.Score> sorted = new ArrayList<>(training);
-        // List.sort is stable, so equal means stay in candidate order: rank 1 is Tuning.best.
+        // List.sort is stable, so equal means stay in candidate order: rank 1 is TuningScores.best.
         sorted.sort(Comparator.comparingDouble(Tuning.Score::mean));
         return sorted;
     }

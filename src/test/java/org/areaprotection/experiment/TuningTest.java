@@ -32,14 +32,14 @@ class TuningTest {
         List<Tuning.Setting> s = Tuning.settings("bottleneck", Params.empty(), GRID);
         List<Tuning.Score> scores = List.of(score(s.get(0), 30), score(s.get(1), 29), score(s.get(2), 31), score(s.get(3), 29),
                 score(s.get(4), 40), score(s.get(5), 29), score(s.get(6), 35));
-        assertSame(scores.get(1), Tuning.best(scores));
+        assertSame(scores.get(1), TuningScores.best(scores));
         assertEquals(List.of(1, 3, 5, 0, 2, 6, 4), TuningReport.ranked(scores).stream().map(scores::indexOf).toList());
         List<Tuning.Score> tie = List.of(score(s.get(0), 29), score(s.get(1), 29), score(s.get(2), 30));
-        assertSame(tie.get(0), Tuning.best(tie), "the default wins a tie");
+        assertSame(tie.get(0), TuningScores.best(tie), "the default wins a tie");
         // A lower mean wins even with the same sum, over more runs.
         Tuning.Score third = new Tuning.Score(s.get(1), 3_000_000, 1_000_000, 0);
         Tuning.Score nearlyThird = new Tuning.Score(s.get(2), 3_000_001, 1_000_000, 0);
-        assertSame(nearlyThird, Tuning.best(List.of(third, nearlyThird)));
+        assertSame(nearlyThird, TuningScores.best(List.of(third, nearlyThird)));
     }
 
     @Test
