@@ -30,9 +30,6 @@ public final class AtomicFile {
 
     /** Writes what {@code body} produces. @throws InputException naming the file when it cannot be written */
     public static void write(Path file, Body body) {
-        try (OutputSet one = new OutputSet()) {
-            one.write(file, body);
-            one.commit();
-        }
+        OutputSet.commitAll(out -> out.write(file, body));
     }
 }

@@ -14,6 +14,7 @@ import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
 import java.util.Objects;
+import java.util.function.Consumer;
 
 /**
  * The outputs of one command, committed together: each file is written in full to a temporary sibling
@@ -32,6 +33,19 @@ public final class OutputSet implements AutoCloseable {
     private final Map<Path, Path> staged = new LinkedHashMap<>(); // target (absolute) -> temporary, or null to delete
     private final List<Path> createdDirs = new ArrayList<>();
     private boolean committed;
+
+    /**
+     * Stages what {@code stage} writes in a new set and commits it: the try-with-resources block of a
+     * command with its own outputs, for callers that write one file (or a few) on their own. When
+     * {@code stage} throws, nothing it staged appears.
+     */
+    public static void commitAll(Consumer<OutputSet> stage) {
+        Objects.requireNonNull(stage, "stage");
+        try (OutputSet set = new OutputSet()) {
+            stage.accept(set);
+            set.commit();
+        }
+    }
 
     /**
      * Writes what {@code body} produces to a temporary file for {@code file}; see {@link #commit}.

@@ -96,10 +96,7 @@ public final class InstanceFile {
      * @throws InputException when that path cannot be recorded ({@link RecordedName}) or the file not written
      */
     public static void save(Instance instance, Path mapFile, Path file) {
-        try (OutputSet one = new OutputSet()) {
-            save(instance, mapFile, file, one);
-            one.commit();
-        }
+        OutputSet.commitAll(out -> save(instance, mapFile, file, out));
     }
 
     /** As {@link #save(Instance, Path, Path)}, staged in {@code outputs} (in place at its commit). */
@@ -113,10 +110,7 @@ public final class InstanceFile {
 
     /** Writes the instance to {@code file}, recording the map by its name (a map file beside the instance file). */
     public static void save(Instance instance, Path file) {
-        try (OutputSet one = new OutputSet()) {
-            save(instance, file, one);
-            one.commit();
-        }
+        OutputSet.commitAll(out -> save(instance, file, out));
     }
 
     /** As {@link #save(Instance, Path)}, staged in {@code outputs}. */

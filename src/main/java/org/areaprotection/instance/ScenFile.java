@@ -253,10 +253,7 @@ public final class ScenFile {
      * MAPF benchmark convention; {@link #mapFile()} then finds a map kept beside the scenario).
      */
     public static void save(Instance instance, Path mapFile, Path file) {
-        try (OutputSet one = new OutputSet()) {
-            save(instance, mapFile, file, one);
-            one.commit();
-        }
+        OutputSet.commitAll(out -> save(instance, mapFile, file, out));
     }
 
     /**

@@ -86,10 +86,7 @@ public final class PlanFile {
 
     /** Writes the plan of a recorded run to {@code file} atomically (temporary file, then rename). */
     public static void write(RunResult result, Path file) {
-        try (OutputSet one = new OutputSet()) {
-            write(result, file, one);
-            one.commit();
-        }
+        OutputSet.commitAll(out -> write(result, file, out));
     }
 
     /**
@@ -114,10 +111,7 @@ public final class PlanFile {
 
     /** Writes the run's groups beside the plan, or removes a stale groups file when there are none. */
     public static void writeGroups(RunResult result, Path plan) {
-        try (OutputSet one = new OutputSet()) {
-            writeGroups(result, plan, one);
-            one.commit();
-        }
+        OutputSet.commitAll(out -> writeGroups(result, plan, out));
     }
 
     /** As {@link #writeGroups(RunResult, Path)}, staged in {@code outputs}: the write or the removal happens at its commit. */
