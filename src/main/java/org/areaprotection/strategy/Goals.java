@@ -11,6 +11,22 @@ final class Goals {
     private Goals() {
     }
 
+    /** {@code n} goals, none assigned yet (-1 each). */
+    static int[] unassigned(int n) {
+        int[] goals = new int[n];
+        Arrays.fill(goals, -1);
+        return goals;
+    }
+
+    /** A mask of the map's cells, true on the view's targets: the cells no defender beyond them may take. */
+    static boolean[] targetMask(DefenderView view) {
+        boolean[] mask = new boolean[view.map().cells()];
+        for (int t = 0; t < view.targetCount(); t++) {
+            mask[view.target(t)] = true;
+        }
+        return mask;
+    }
+
     /** {@code 0..n-1} in a uniformly random order drawn from {@code rng} (Fisher-Yates). */
     static int[] permutation(int n, SplittableRandom rng) {
         int[] p = new int[n];

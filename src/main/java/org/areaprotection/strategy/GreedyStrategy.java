@@ -70,12 +70,8 @@ final class GreedyStrategy implements Strategy {
             map.scratch().give(bfs); // idle between searches by construction
         }
         if (n > m) {
-            boolean[] used = new boolean[map.cells()];
-            for (int t = 0; t < m; t++) {
-                used[view.target(t)] = true;
-            }
             java.util.Arrays.fill(goals, m, n, -1);
-            Goals.placeBeyondTargets(view, goals, used, notes);
+            Goals.placeBeyondTargets(view, goals, Goals.targetMask(view), notes);
         }
         return new Allocation(goals, notes);
     }

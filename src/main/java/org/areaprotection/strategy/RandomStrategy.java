@@ -1,7 +1,6 @@
 package org.areaprotection.strategy;
 
 import java.util.ArrayList;
-import java.util.Arrays;
 import java.util.List;
 import java.util.SplittableRandom;
 import org.areaprotection.grid.GridMap;
@@ -26,14 +25,10 @@ final class RandomStrategy implements Strategy {
         GridMap map = view.map();
         int n = view.defenders();
         int m = view.targetCount();
-        int[] goals = new int[n];
-        Arrays.fill(goals, -1);
+        int[] goals = Goals.unassigned(n);
         List<String> notes = new ArrayList<>();
         int[] order = Goals.permutation(m, rng);
-        boolean[] used = new boolean[map.cells()];
-        for (int t = 0; t < m; t++) {
-            used[view.target(t)] = true;
-        }
+        boolean[] used = Goals.targetMask(view);
         for (int d = 0; d < Math.min(n, m); d++) {
             goals[d] = view.target(order[d]);
             notes.add("defender " + d + " at " + map.format(view.defenderStart(d)) + " -> random target " + map.format(goals[d]));

@@ -41,12 +41,8 @@ final class StrictGreedyStrategy implements Strategy {
         GridMap map = view.map();
         int n = view.defenders();
         int m = view.targetCount();
-        int[] goals = new int[n];
-        Arrays.fill(goals, -1);
-        boolean[] used = new boolean[map.cells()];
-        for (int t = 0; t < m; t++) {
-            used[view.target(t)] = true;
-        }
+        int[] goals = Goals.unassigned(n);
+        boolean[] used = Goals.targetMask(view);
         List<String> notes = new ArrayList<>();
         int want = Math.min(n, m);
         FreeTargets free = new FreeTargets(map, view.targets());
