@@ -117,14 +117,9 @@ final class Board {
         }
         long drawn = 0;
         long total = skipping && components != null && target >= 0 ? components.bfsDraws(source) : -1;
-        if (++stamp == 0) {
-            Arrays.fill(seen, 0);
-            stamp = 1;
-        }
+        startSearch(source);
         int head = 0;
-        int tail = 0;
-        queue[tail++] = source;
-        seen[source] = stamp;
+        int tail = 1;
         while (head < tail) {
             int c = queue[head++];
             int k = neighbours(c, false, nb);
@@ -157,6 +152,16 @@ final class Board {
         return len;
     }
 
+    /** Starts a breadth-first search: a new stamp (clearing the marks when it wraps), the queue holding {@code source} alone. */
+    private void startSearch(int source) {
+        if (++stamp == 0) {
+            Arrays.fill(seen, 0);
+            stamp = 1;
+        }
+        queue[0] = source;
+        seen[source] = stamp;
+    }
+
     /**
      * The length of the path {@link #bfsPath} would return (1 when source is target, 0 when the target
      * cannot be reached avoiding the forbidden cells), with its draws, without its order: the length
@@ -175,14 +180,9 @@ final class Board {
         if (!components.reaches(source, target)) {
             return 0;
         }
-        if (++stamp == 0) {
-            Arrays.fill(seen, 0);
-            stamp = 1;
-        }
+        startSearch(source);
         int head = 0;
-        int tail = 0;
-        queue[tail++] = source;
-        seen[source] = stamp;
+        int tail = 1;
         prev[source] = 0; // distance
         while (head < tail) {
             int c = queue[head++];
