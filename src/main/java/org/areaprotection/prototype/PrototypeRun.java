@@ -7,6 +7,7 @@ import java.util.Objects;
 import java.util.SplittableRandom;
 import org.areaprotection.InputException;
 import org.areaprotection.Params;
+import org.areaprotection.grid.DistanceFields;
 import org.areaprotection.sim.Instance;
 import org.areaprotection.sim.RunResult;
 import org.areaprotection.sim.Trajectory;
@@ -112,17 +113,12 @@ public final class PrototypeRun {
         }
         long simulationNanos = System.nanoTime() - t0 - allocationNanos;
         tieSizes.addAll(match.tieSizes);
-        long distanceSum = 0;
-        long captured = 0;
-        for (int a = 0; a < m; a++) {
-            if (arrivalStep[a] > 0) {
-                captured += steps - arrivalStep[a] + 1;
-            } else {
-                int target = instance.attackerTarget(a);
-                int d = grid.connected(match.cell[a], target) ? grid.field(target)[match.cell[a]] : StaticGrid.INFINITY;
-                distanceSum += d == StaticGrid.INFINITY ? instance.map().cells() : d;
-            }
-        }
+        int[] last = match.cell;
+        long distanceSum = RunResult.finalDistanceSum(arrivalStep, instance.map().cells(), a -> {
+            int target = instance.attackerTarget(a);
+            return grid.connected(last[a], target) ? grid.field(target)[last[a]] : DistanceFields.UNREACHABLE;
+        });
+        long captured = RunResult.capturedSteps(arrivalStep, steps);
         return new RunResult(instance, strategy.name(), seed, allocation, arrived, arrivalStep, match.cell.clone(),
                 distanceSum, captured, trajectory == null ? null : Trajectory.of(m, m + n, trajectory.toArray(new int[0][])), allocationNanos, simulationNanos, match.search.searches,
                 match.search.expansions);

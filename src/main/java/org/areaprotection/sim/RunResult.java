@@ -1,6 +1,8 @@
 package org.areaprotection.sim;
 
 import java.util.Optional;
+import java.util.function.IntUnaryOperator;
+import org.areaprotection.grid.DistanceFields;
 import org.areaprotection.strategy.Allocation;
 
 /**
@@ -30,6 +32,36 @@ public record RunResult(Instance instance, String strategy, long seed, Allocatio
     public RunResult {
         arrivalStep = arrivalStep.clone();
         finalCells = finalCells.clone();
+    }
+
+    /**
+     * Objective 4 of a run of {@code steps} steps, the one definition both simulations use: the sum over
+     * arrived attackers ({@code arrivalStep[a] > 0}) of {@code steps - arrivalStep[a] + 1}. O(attackers).
+     */
+    public static long capturedSteps(int[] arrivalStep, int steps) {
+        long captured = 0;
+        for (int s : arrivalStep) {
+            if (s > 0) {
+                captured += steps - s + 1;
+            }
+        }
+        return captured;
+    }
+
+    /**
+     * Objective 3, the one definition both simulations use: the sum over attackers not arrived of
+     * {@code distance.applyAsInt(a)}, the static-map distance from the final cell to the target, where
+     * {@link DistanceFields#UNREACHABLE} counts as {@code cells}. O(attackers) calls of {@code distance}.
+     */
+    public static long finalDistanceSum(int[] arrivalStep, int cells, IntUnaryOperator distance) {
+        long sum = 0;
+        for (int a = 0; a < arrivalStep.length; a++) {
+            if (arrivalStep[a] == 0) {
+                int d = distance.applyAsInt(a);
+                sum += d == DistanceFields.UNREACHABLE ? cells : d;
+            }
+        }
+        return sum;
     }
 
     /** Per attacker, the step it arrived at, or 0; a copy (see {@link #arrivalStep(int)} for one entry). */

@@ -157,16 +157,8 @@ public final class Simulation {
         }
         long simulationNanos = System.nanoTime() - t1;
 
-        long distanceSum = 0;
-        long captured = 0;
-        for (int a = 0; a < m; a++) {
-            if (arrivalStep[a] > 0) {
-                captured += steps - arrivalStep[a] + 1;
-            } else {
-                int d = mover.staticDistanceToGoal(a);
-                distanceSum += d == DistanceFields.UNREACHABLE ? map.cells() : d;
-            }
-        }
+        long distanceSum = RunResult.finalDistanceSum(arrivalStep, map.cells(), mover::staticDistanceToGoal);
+        long captured = RunResult.capturedSteps(arrivalStep, steps);
         // counted before release: the pooled search goes to the next run on this map, and counts on there
         long searches = mover.searches();
         long expansions = mover.expansions();
