@@ -12,10 +12,6 @@ import java.util.TreeMap;
  * the figures behind each and, where a finding does not hold, the likely reasons.
  */
 final class Findings {
-    private static final List<String> MAPS = List.of("orthogonal-rooms", "ruins", "waterfront", "dark-forest");
-    private static final List<String> PLACEMENTS = List.of("overlap", "separated");
-    private static final List<String> RATIOS = List.of("1:1", "1:2", "1:10");
-
     private Findings() {
     }
 
@@ -80,21 +76,17 @@ final class Findings {
         int simBest = 0;
         int houseCells = 0;
         double margin = 0;
-        for (String map : List.of("orthogonal-rooms", "ruins")) {
-            for (String p : PLACEMENTS) {
-                for (String r : RATIOS) {
-                    CellStats sim = stats.get(CellStats.cellKey(map, p, r, "bottleneck"));
-                    double bestSimple = bestOf(stats, map, p, r, List.of("random", "greedy"));
-                    if (sim == null || Double.isNaN(bestSimple)) {
-                        continue;
-                    }
-                    houseCells++;
-                    if (sim.mean() < bestSimple) {
-                        simBest++;
-                    }
-                    margin += bestSimple - sim.mean();
-                }
+        for (PaperGrid.Cell cell : PaperGrid.cells(List.of("orthogonal-rooms", "ruins"))) {
+            CellStats sim = stats.get(CellStats.cellKey(cell.map(), cell.placement(), cell.ratio(), "bottleneck"));
+            double bestSimple = bestOf(stats, cell.map(), cell.placement(), cell.ratio(), List.of("random", "greedy"));
+            if (sim == null || Double.isNaN(bestSimple)) {
+                continue;
             }
+            houseCells++;
+            if (sim.mean() < bestSimple) {
+                simBest++;
+            }
+            margin += bestSimple - sim.mean();
         }
         sb.append("3. *Bottleneck simulation is far ahead on orthogonal rooms and ruins*: ").append(verdict(simBest, houseCells, 0.9))
                 .append(String.format(Locale.ROOT, ". It beat the better of random and greedy in %d of %d cells, by %.1f attackers on average (the paper: 12 of 12).%n",
@@ -121,19 +113,15 @@ final class Findings {
         int agree = 0;
         int cells = 0;
         StringBuilder lines = new StringBuilder();
-        for (String map : MAPS) {
-            for (String p : PLACEMENTS) {
-                for (String r : RATIOS) {
-                    String ours = argBest(stats, map, p, r);
-                    String theirs = paperBest(paper, map, p, r);
-                    if (ours == null || theirs == null) {
-                        continue;
-                    }
-                    cells++;
-                    if (ours.equals(theirs)) {
-                        agree++;
-                    }
-                }
+        for (PaperGrid.Cell cell : PaperGrid.CELLS) {
+            String ours = argBest(stats, cell.map(), cell.placement(), cell.ratio());
+            String theirs = paperBest(paper, cell.map(), cell.placement(), cell.ratio());
+            if (ours == null || theirs == null) {
+                continue;
+            }
+            cells++;
+            if (ours.equals(theirs)) {
+                agree++;
             }
         }
         sb.append(String.format(Locale.ROOT, "5. *The best of random, greedy and bottleneck per cell*: ours matches the paper's in %d of %d cells.%n", agree, cells));
@@ -149,25 +137,24 @@ final class Findings {
             double sumOurs = 0;
             double sumBest = 0;
             StringBuilder losses = new StringBuilder();
-            for (String map : MAPS) {
-                for (String p : PLACEMENTS) {
-                    for (String r : RATIOS) {
-                        CellStats c = stats.get(CellStats.cellKey(map, p, r, extra));
-                        double best = bestOf(stats, map, p, r, List.of("random", "greedy", "bottleneck"));
-                        if (c == null || Double.isNaN(best)) {
-                            continue;
-                        }
-                        n++;
-                        if (c.mean() <= best) {
-                            atLeast++;
-                        } else {
-                            losses.append(String.format(Locale.ROOT, "   - %s, %s, %s: %.1f ± %.1f against %.1f (%s)%n", map, p, r, c.mean(), c.sd(),
-                                    best, argBestOf(stats, map, p, r, List.of("random", "greedy", "bottleneck"))));
-                        }
-                        sumOurs += c.mean();
-                        sumBest += best;
-                    }
+            for (PaperGrid.Cell cell : PaperGrid.CELLS) {
+                String map = cell.map();
+                String p = cell.placement();
+                String r = cell.ratio();
+                CellStats c = stats.get(CellStats.cellKey(map, p, r, extra));
+                double best = bestOf(stats, map, p, r, List.of("random", "greedy", "bottleneck"));
+                if (c == null || Double.isNaN(best)) {
+                    continue;
                 }
+                n++;
+                if (c.mean() <= best) {
+                    atLeast++;
+                } else {
+                    losses.append(String.format(Locale.ROOT, "   - %s, %s, %s: %.1f ± %.1f against %.1f (%s)%n", map, p, r, c.mean(), c.sd(),
+                            best, argBestOf(stats, map, p, r, List.of("random", "greedy", "bottleneck"))));
+                }
+                sumOurs += c.mean();
+                sumBest += best;
             }
             sb.append(String.format(Locale.ROOT,
                     "%n*Beyond the paper*: `%s` is at least as good as the best of random, greedy and bottleneck in %d of %d cells; mean arrivals %.1f against %.1f for the best paper strategy per cell.%n",

@@ -33,7 +33,6 @@ public final class PaperReproduction {
     public static final List<String> SCENARIOS = List.of(MATRIX, SIDE_BY_SIDE, OPPOSITE, SINGLE);
     /** The page with the wall time of the last run, beside README.md; ignored by git. */
     public static final String TIMINGS_PAGE = "timings.md";
-    private static final List<String> MAPS = List.of("orthogonal-rooms", "ruins", "waterfront", "dark-forest");
     private static final List<String> STRATEGY_ORDER = List.of("random", "greedy", "strict-greedy", "bottleneck", "min-cut", "multi-stage");
 
     private PaperReproduction() {
@@ -108,9 +107,9 @@ public final class PaperReproduction {
         StringBuilder tables = new StringBuilder("# The paper's Tables 1-4 beside ours\n\n");
         tables.append("Mean ± standard deviation of attackers (of 100) that reached their targets within 150 steps over 10 seeds; ")
                 .append("lower is better for the defenders; the best of each row in bold. `paper RND/GRD/SIM` are the paper's means.\n\n");
-        for (String map : MAPS) {
+        for (String map : PaperGrid.MAPS) {
             tables.append("## ").append(Tables.title(map)).append("\n\n");
-            tables.append(Tables.markdown(map, List.of("overlap", "separated"), List.of("1:1", "1:2", "1:10"), matrixStrategies, stats, paper));
+            tables.append(Tables.markdown(map, PaperGrid.PLACEMENTS, PaperGrid.RATIOS, matrixStrategies, stats, paper));
             tables.append('\n');
         }
         AtomicFile.writeText(out.resolve("tables.md"), tables.toString());

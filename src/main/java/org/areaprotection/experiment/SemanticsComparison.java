@@ -16,7 +16,6 @@ import java.util.Optional;
 final class SemanticsComparison {
     /** Where {@code paper --semantics prototype} writes, relative to the standard results. */
     static final String DIR = "prototype";
-    private static final List<String> MAPS = List.of("orthogonal-rooms", "ruins", "waterfront", "dark-forest");
     private static final List<String> STRATEGIES = List.of("random", "greedy", "bottleneck");
 
     private SemanticsComparison() {
@@ -39,7 +38,7 @@ final class SemanticsComparison {
                 .append("findings are in [prototype/README.md](prototype/README.md). Means over 10 seeds: `std` ours under ")
                 .append("the standard semantics, `proto` under the prototype's, `paper` the paper's; the best of `std` ")
                 .append("and of `proto` among the three strategies per row in bold.\n\n");
-        for (String map : MAPS) {
+        for (String map : PaperGrid.MAPS) {
             sb.append("### ").append(Tables.title(map)).append("\n\n");
             sb.append("| placement | \\|D\\|:\\|A\\| |");
             StringBuilder rule = new StringBuilder("|---|---|");
@@ -49,8 +48,8 @@ final class SemanticsComparison {
                 rule.append("---:|---:|---:|");
             }
             sb.append('\n').append(rule).append('\n');
-            for (String p : List.of("overlap", "separated")) {
-                for (String r : List.of("1:1", "1:2", "1:10")) {
+            for (String p : PaperGrid.PLACEMENTS) {
+                for (String r : PaperGrid.RATIOS) {
                     double bestStd = best(standard, map, p, r);
                     double bestProto = best(prototype, map, p, r);
                     sb.append("| ").append(p).append(" | ").append(r).append(" |");
