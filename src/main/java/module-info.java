@@ -9,6 +9,7 @@ module org.areaprotection {
     requires jdk.management; // the thread allocation counter of bench --only memory
 
     exports org.areaprotection;
+    exports org.areaprotection.attack;
     exports org.areaprotection.experiment;
     exports org.areaprotection.grid;
     exports org.areaprotection.instance;

@@ -8,6 +8,7 @@ import org.areaprotection.OutputSet;
 import org.areaprotection.Parameter;
 import org.areaprotection.RecordedName;
 import org.areaprotection.Params;
+import org.areaprotection.attack.AttackerStrategies;
 import org.areaprotection.grid.GridMap;
 import org.areaprotection.grid.Rect;
 import org.areaprotection.render.RunScene;
@@ -56,20 +57,26 @@ final class RunCommand implements Command {
                   --steps T              number of steps (default 150)
                   --seed S               seed of the instance, the strategy and the movers (default 1)
                   --strategy NAME        %s (default %s)
+                  --attacker-strategy NAME   the attackers' strategy: %s (default %s; fixed is the
+                                         attackers of the paper, the run is then the one-sided run)
                   --param KEY=VALUE      a parameter, repeatable (listed below); an unknown key or a bad
                                          value, even for a parameter the strategy does not read, is an error
                   --plan-out FILE        write the whole run as a plan file (docs/model.md §7), and the
                                          strategy's bottlenecks or cut cells as FILE.groups
                   --verbose              also print timings: allocation and the simulation itself
-                  --explain              print how the strategy chose the defenders' goals
+                  --explain              print how the strategy chose the defenders' goals (and, with
+                                         --attacker-strategy, how the attackers re-planned)
                 A run that takes more than 3 s reports its step on stderr every 5 s.
 
                 or one cell of a scenario file (README, "Maps and scenarios") instead of --map, the counts,
                 the areas and --steps; --seed defaults to the scenario's first seed, and its param lines
                 apply under any --param:
                   run --scenario FILE [--map-name NAME] [--placement P] [--ratio D:A] [--seed S] ...
-                """.formatted(String.join(", ", Strategies.names()), Strategies.defaultName())
-                + ScenarioFlags.help(false) + InstanceFlags.HELP + Watching.HELP + SemanticsFlag.HELP + paramHelp();
+                """.formatted(String.join(", ", Strategies.names()), Strategies.defaultName(),
+                        String.join(", ", AttackerStrategies.names()), AttackerStrategies.defaultName())
+                + ScenarioFlags.help(false) + InstanceFlags.HELP + Watching.HELP + SemanticsFlag.HELP
+                + "  under --semantics prototype the attackers are the paper's (fixed); another --attacker-strategy\n"
+                + "  is refused with one line, exit code 2\n" + paramHelp();
     }
 
     /** The parameters' lines of --help, from their declarations. */
@@ -87,7 +94,7 @@ final class RunCommand implements Command {
         Args args = SemanticsFlag.declare(ScenarioFlags.declare(InstanceFlags.declare(Watching.declare(new Args("run")
                 .option("--map").option("--attackers").option("--defenders")
                 .option("--attacker-area").option("--defender-area").option("--target-area")
-                .option("--steps").option("--seed").option("--strategy").option("--param")
+                .option("--steps").option("--seed").option("--strategy").option("--attacker-strategy").option("--param")
                 .option("--plan-out").flag("--verbose").flag("--explain")))))
                 .parse(argList);
         if (!args.positional().isEmpty()) {
@@ -98,6 +105,7 @@ final class RunCommand implements Command {
         Params params = params(args);
         String strategyName = args.get("--strategy", Strategies.defaultName());
         Strategies.create(strategyName, params); // an unknown strategy or parameter fails before any work
+        AttackerStrategies.create(args.get("--attacker-strategy", AttackerStrategies.defaultName()), params); // likewise
         // every file goes through one set: nothing appears unless the whole command succeeds
         try (OutputSet outputs = new OutputSet()) {
             return play(args, params, strategyName, outputs, out, err);
@@ -105,6 +113,7 @@ final class RunCommand implements Command {
     }
 
     private static int play(Args args, Params params, String strategyName, OutputSet outputs, PrintStream out, PrintStream err) {
+        String attackerName = args.get("--attacker-strategy", AttackerStrategies.defaultName());
         GridMap map;
         long seed;
         Instance instance;
@@ -154,17 +163,25 @@ final class RunCommand implements Command {
         }
         boolean record = planOut != null || watch;
         RunResult result = new Simulation(instance, strategy, seed).params(params).recording(record).semantics(semantics)
+                .attackers(AttackerStrategies.create(attackerName, params))
                 .afterEachStep(StepProgress.of(err, instance.steps())).run();
         if (planOut != null) {
             PlanFile.write(result, planOut, outputs);
             PlanFile.writeGroups(result, planOut, outputs); // bottlenecks and cuts, for replay's pictures
         }
         out.println("map " + map + ", strategy " + result.strategy() + ", seed " + seed
-                + (semantics == Semantics.STANDARD ? "" : ", semantics " + semantics.key()));
+                + (semantics == Semantics.STANDARD ? "" : ", semantics " + semantics.key())
+                + (attackerName.equals(AttackerStrategies.defaultName()) ? "" : ", attacker strategy " + attackerName));
         if (args.has("--explain")) {
             out.println("allocation:");
             for (String line : result.allocation().explanation()) {
                 out.println("  " + line);
+            }
+            if (args.has("--attacker-strategy")) {
+                out.println("attackers:");
+                for (String line : result.attackerExplanation()) {
+                    out.println("  " + line);
+                }
             }
         }
         if (args.has("--verbose")) {

@@ -6,7 +6,10 @@ import java.util.Objects;
 import java.util.SplittableRandom;
 import java.util.function.IntConsumer;
 import org.areaprotection.Params;
-import org.areaprotection.grid.DistanceFields;
+import org.areaprotection.attack.AttackerStrategies;
+import org.areaprotection.attack.AttackerStrategy;
+import org.areaprotection.attack.AttackerView;
+import org.areaprotection.attack.Orders;
 import org.areaprotection.grid.GridMap;
 import org.areaprotection.move.Mover;
 import org.areaprotection.move.MoverParameters;
@@ -38,6 +41,7 @@ public final class Simulation {
     private final long seed;
     private Params params = Params.empty();
     private boolean recording;
+    private AttackerStrategy attack;
     private Semantics semantics = Semantics.STANDARD;
     private IntConsumer afterStep;
 
@@ -56,6 +60,15 @@ public final class Simulation {
     public Simulation params(Params p) {
         Objects.requireNonNull(p, "params").check(Strategies.runParameters());
         this.params = p;
+        return this;
+    }
+
+    /**
+     * The attackers' strategy ({@link AttackerStrategies}); without one, or with {@code fixed}, every
+     * attacker keeps the instance's target and the run is the one-sided run of before, move for move.
+     */
+    public Simulation attackers(AttackerStrategy strategy) {
+        this.attack = Objects.requireNonNull(strategy, "strategy");
         return this;
     }
 
@@ -82,6 +95,11 @@ public final class Simulation {
 
     public RunResult run() {
         if (semantics == Semantics.PROTOTYPE) {
+            if (attack != null && attack.replans()) {
+                // the prototype's model has its own fixed attackers; re-planning ones have no place in it
+                throw new org.areaprotection.InputException("--semantics prototype plays the paper's fixed attackers only; attacker strategy "
+                        + attack.name() + " is refused");
+            }
             return org.areaprotection.prototype.PrototypeRun.play(instance, strategy, params, seed, recording);
         }
         GridMap map = instance.map();
@@ -122,16 +140,21 @@ public final class Simulation {
         int[] arrivalStep = new int[m];
         int arrived = 0;
         int[] currentGoals = allocation.goals();
+        Attack side = new Attack(attack == null ? AttackerStrategies.create(AttackerStrategies.defaultName(), params) : attack,
+                map, instance, arrivalStep, root.split());
+        validator.targets(side.targets);
         for (int t = 1; t <= steps; t++) {
+            side.beforePhase(t, prev, arrivalStep, mover);
             mover.movePhase(Team.ATTACKERS);
             for (int a = 0; a < m; a++) {
-                if (arrivalStep[a] == 0 && mover.cellOf(a) == instance.attackerTarget(a)) {
+                if (arrivalStep[a] == 0 && mover.cellOf(a) == side.targets[a]) {
                     arrivalStep[a] = t;
                     arrived++;
                     mover.freeze(a);
                 }
             }
             record(mover, validator, 2 * t - 1, prev, next, trajectory, problems);
+            side.afterPhase(prev, next, arrivalStep, mover);
             int[] swap = prev;
             prev = next;
             next = swap;
@@ -157,6 +180,7 @@ public final class Simulation {
         }
         long simulationNanos = System.nanoTime() - t1;
 
+        side.headForTargets(arrivalStep, mover); // objective 3 measures to the targets, not to waypoints
         long distanceSum = RunResult.finalDistanceSum(arrivalStep, map.cells(), mover::staticDistanceToGoal);
         long captured = RunResult.capturedSteps(arrivalStep, steps);
         // counted before release: the pooled search goes to the next run on this map, and counts on there
@@ -165,7 +189,8 @@ public final class Simulation {
         mover.release();
         validator.release();
         return new RunResult(instance, strategy.name(), seed, allocation, arrived, arrivalStep, prev, distanceSum,
-                captured, trajectory, allocationNanos, simulationNanos, searches, expansions);
+                captured, trajectory, allocationNanos, simulationNanos, searches, expansions,
+                side.strategy.name(), side.targets.clone(), side.strategy.explanation());
     }
 
     private static void record(Mover mover, RunValidator validator, int frame, int[] prev, int[] next,
