@@ -24,7 +24,7 @@ class ModuleTest {
         assertEquals(Set.of("org.areaprotection", "org.areaprotection.attack", "org.areaprotection.experiment", "org.areaprotection.grid",
                 "org.areaprotection.instance", "org.areaprotection.scenario", "org.areaprotection.sim",
                 "org.areaprotection.strategy"), exported);
-        for (String internal : new String[] {"cli", "render", "bench", "move"}) {
+        for (String internal : new String[] {"cli", "render", "report", "bench", "move"}) {
             assertTrue(d.packages().contains("org.areaprotection." + internal), internal);
         }
     }

@@ -11,7 +11,7 @@ import java.util.List;
 import java.util.Locale;
 import java.util.Map;
 import org.areaprotection.InputException;
-import org.areaprotection.experiment.PaperReproduction;
+import org.areaprotection.report.PaperReproduction;
 import org.areaprotection.experiment.Progress;
 import org.areaprotection.grid.GridMap;
 import org.areaprotection.scenario.Scenario;

@@ -4,7 +4,7 @@ import java.io.PrintStream;
 import java.nio.file.Path;
 import java.util.List;
 import org.areaprotection.InputException;
-import org.areaprotection.experiment.Report;
+import org.areaprotection.report.Report;
 
 /** {@code report DIR}: tables and figures for an experiment folder's runs.csv. */
 final class ReportCommand implements Command {

@@ -11,7 +11,7 @@ import org.areaprotection.InputException;
 import org.areaprotection.experiment.ExperimentRunner;
 import org.areaprotection.experiment.Progress;
 import org.areaprotection.experiment.Tuning;
-import org.areaprotection.experiment.TuningReport;
+import org.areaprotection.report.TuningReport;
 import org.areaprotection.scenario.Scenario;
 import org.areaprotection.sim.Semantics;
 

@@ -2,7 +2,6 @@ package org.areaprotection.experiment;
 
 import java.nio.file.Path;
 import java.util.ArrayList;
-import java.util.Arrays;
 import java.util.HashSet;
 import java.util.LinkedHashMap;
 import java.util.List;
@@ -341,17 +340,5 @@ public final class Tuning {
         Map<String, String> o = new LinkedHashMap<>(ScenarioJobs.origin(config.scenario()));
         o.put("tuning", config.strategy() + " from " + config.scenario().params());
         return o;
-    }
-
-    /** Seeds as a short text: {@code 1..5} for a run of consecutive seeds, else a comma list. */
-    static String seedText(long[] seeds) {
-        boolean consecutive = seeds.length > 2;
-        for (int i = 1; i < seeds.length && consecutive; i++) {
-            consecutive = seeds[i] == seeds[i - 1] + 1;
-        }
-        if (consecutive) {
-            return seeds[0] + ".." + seeds[seeds.length - 1];
-        }
-        return String.join(",", Arrays.stream(seeds).mapToObj(String::valueOf).toList());
     }
 }

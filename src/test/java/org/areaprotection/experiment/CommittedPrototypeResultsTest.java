@@ -11,6 +11,8 @@ import java.util.HashMap;
 import java.util.List;
 import java.util.Map;
 import org.areaprotection.Params;
+import org.areaprotection.report.PaperReproduction;
+import org.areaprotection.report.SemanticsComparison;
 import org.areaprotection.scenario.Scenario;
 import org.areaprotection.sim.Semantics;
 import org.junit.jupiter.api.Test;

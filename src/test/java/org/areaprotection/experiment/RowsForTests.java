@@ -4,11 +4,11 @@ import java.util.EnumMap;
 import java.util.Map;
 
 /** Hand-made result rows, by column name. */
-final class RowsForTests {
+public final class RowsForTests {
     private RowsForTests() {
     }
 
-    static ResultsCsv.Row row(String map, String placement, String ratio, int attackers, int defenders, String strategy, long seed,
+    public static ResultsCsv.Row row(String map, String placement, String ratio, int attackers, int defenders, String strategy, long seed,
             int steps, int arrived, String arrivals) {
         Map<Column, String> f = new EnumMap<>(Column.class);
         f.put(Column.MAP, map);

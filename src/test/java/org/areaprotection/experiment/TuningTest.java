@@ -8,6 +8,7 @@ import java.util.List;
 import java.util.Map;
 import org.areaprotection.InputException;
 import org.areaprotection.Params;
+import org.areaprotection.report.TuningReport;
 import org.junit.jupiter.api.Test;
 
 class TuningTest {

@@ -1,4 +1,4 @@
-package org.areaprotection.experiment;
+package org.areaprotection.report;
 
 import java.io.IOException;
 import java.io.PrintStream;
@@ -12,9 +12,15 @@ import java.util.Map;
 import java.util.Objects;
 import java.util.Set;
 import org.areaprotection.AtomicFile;
-import org.areaprotection.Version;
 import org.areaprotection.InputException;
 import org.areaprotection.Params;
+import org.areaprotection.Version;
+import org.areaprotection.experiment.CellStats;
+import org.areaprotection.experiment.ExperimentRunner;
+import org.areaprotection.experiment.Job;
+import org.areaprotection.experiment.Progress;
+import org.areaprotection.experiment.ResultsCsv;
+import org.areaprotection.experiment.ScenarioJobs;
 import org.areaprotection.scenario.Scenario;
 import org.areaprotection.sim.Semantics;
 

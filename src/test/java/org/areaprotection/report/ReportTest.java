@@ -1,4 +1,4 @@
-package org.areaprotection.experiment;
+package org.areaprotection.report;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
@@ -6,6 +6,9 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Map;
+import org.areaprotection.experiment.CellStats;
+import org.areaprotection.experiment.ResultsCsv;
+import org.areaprotection.experiment.RowsForTests;
 import org.junit.jupiter.api.Test;
 
 /** Tables, figures and findings from hand-made rows with known statistics. */

@@ -1,4 +1,4 @@
-package org.areaprotection.experiment;
+package org.areaprotection.report;
 
 import java.util.ArrayList;
 import java.util.List;
@@ -6,6 +6,9 @@ import java.util.Locale;
 import java.util.Map;
 import java.util.Optional;
 import java.util.TreeMap;
+import org.areaprotection.experiment.CellStats;
+import org.areaprotection.experiment.Column;
+import org.areaprotection.experiment.ResultsCsv;
 
 /**
  * Checks the paper's qualitative findings against our numbers and writes the verdicts, with

@@ -1,4 +1,4 @@
-package org.areaprotection.experiment;
+package org.areaprotection.report;
 
 import java.nio.file.Files;
 import java.nio.file.Path;
@@ -6,6 +6,9 @@ import java.util.List;
 import java.util.Locale;
 import java.util.Map;
 import java.util.Optional;
+import org.areaprotection.experiment.CellStats;
+import org.areaprotection.experiment.ExperimentRunner;
+import org.areaprotection.experiment.ResultsCsv;
 
 /**
  * The section of the results index that puts the paper's tables under both semantics side by side:
@@ -13,9 +16,9 @@ import java.util.Optional;
  * {@code --semantics prototype} (from {@code results/prototype/}) and the paper's, per cell; then the
  * paper's findings checked again on the prototype-semantics numbers.
  */
-final class SemanticsComparison {
+public final class SemanticsComparison {
     /** Where {@code paper --semantics prototype} writes, relative to the standard results. */
-    static final String DIR = "prototype";
+    public static final String DIR = "prototype";
     private static final List<String> STRATEGIES = List.of("random", "greedy", "bottleneck");
 
     private SemanticsComparison() {

@@ -1,10 +1,13 @@
-package org.areaprotection.experiment;
+package org.areaprotection.report;
 
 import java.util.ArrayList;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
 import java.util.TreeMap;
+import org.areaprotection.experiment.CellStats;
+import org.areaprotection.experiment.Column;
+import org.areaprotection.experiment.ResultsCsv;
 import org.areaprotection.render.LineChart;
 
 /** The paper's figures from result rows: the empty-map sweeps and the single-instance curve. */

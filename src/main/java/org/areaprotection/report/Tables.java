@@ -1,9 +1,10 @@
-package org.areaprotection.experiment;
+package org.areaprotection.report;
 
 import java.util.List;
 import java.util.Locale;
 import java.util.Map;
 import java.util.Optional;
+import org.areaprotection.experiment.CellStats;
 
 /**
  * Markdown tables in the paper's layout: one table per map, rows placement x ratio, one column per

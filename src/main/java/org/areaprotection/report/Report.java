@@ -1,4 +1,4 @@
-package org.areaprotection.experiment;
+package org.areaprotection.report;
 
 import java.nio.file.Files;
 import java.nio.file.Path;
@@ -12,6 +12,10 @@ import java.util.Set;
 import org.areaprotection.AtomicFile;
 import org.areaprotection.InputException;
 import org.areaprotection.attack.AttackerStrategies;
+import org.areaprotection.experiment.CellStats;
+import org.areaprotection.experiment.Column;
+import org.areaprotection.experiment.ExperimentRunner;
+import org.areaprotection.experiment.ResultsCsv;
 import org.areaprotection.strategy.Strategies;
 
 /**

@@ -1,10 +1,13 @@
-package org.areaprotection.experiment;
+package org.areaprotection.report;
 
 import java.util.ArrayList;
+import java.util.Arrays;
 import java.util.Comparator;
 import java.util.List;
 import java.util.Locale;
 import java.util.Map;
+import org.areaprotection.experiment.CellStats;
+import org.areaprotection.experiment.Tuning;
 import org.areaprotection.scenario.Cell;
 
 /**
@@ -37,8 +40,8 @@ public final class TuningReport {
                 .append(String.join(", ", c.scenario().mapNames())).append(" x ")
                 .append(String.join(", ", c.scenario().placementLabels())).append(" x ")
                 .append(String.join(", ", c.scenario().ratios().stream().map(Object::toString).toList()))
-                .append("). Training seeds ").append(Tuning.seedText(c.train())).append(", test seeds ")
-                .append(Tuning.seedText(c.test())).append(". Score: attackers arrived after step T, mean over runs, lower is better.\n\n");
+                .append("). Training seeds ").append(seedText(c.train())).append(", test seeds ")
+                .append(seedText(c.test())).append(". Score: attackers arrived after step T, mean over runs, lower is better.\n\n");
         sb.append("The default setting `").append(strategy).append("` is the scenario's parameters as they are (")
                 .append(c.scenario().params().isEmpty() ? "none: the registry defaults" : paramsText(c.scenario().params()))
                 .append("); ties go to it, then to the earlier grid point.\n\n");
@@ -116,14 +119,14 @@ public final class TuningReport {
         Tuning.Score defaultTrain = r.training().get(0);
         StringBuilder sb = new StringBuilder();
         sb.append(String.format(Locale.ROOT, "training (seeds %s): %d settings, %d runs (%d new); best %s mean %s, default %s%n",
-                Tuning.seedText(r.config().train()), r.settings().size(), r.trainRuns().jobs(), r.trainRuns().ran(),
+                seedText(r.config().train()), r.settings().size(), r.trainRuns().jobs(), r.trainRuns().ran(),
                 r.chosen().label(), num(chosenTrain.mean()), num(defaultTrain.mean())));
         if (r.chosen().isDefault()) {
             sb.append(String.format(Locale.ROOT, "test (seeds %s): default kept, mean %s over %d runs%n",
-                    Tuning.seedText(r.config().test()), num(r.testDefault().mean()), r.testDefault().runs()));
+                    seedText(r.config().test()), num(r.testDefault().mean()), r.testDefault().runs()));
         } else {
             sb.append(String.format(Locale.ROOT, "test (seeds %s): chosen %s, default %s (%s) over %d runs each%n",
-                    Tuning.seedText(r.config().test()), num(r.testChosen().mean()), num(r.testDefault().mean()),
+                    seedText(r.config().test()), num(r.testChosen().mean()), num(r.testDefault().mean()),
                     signed(r.testChosen().mean() - r.testDefault().mean()), r.testDefault().runs()));
         }
         return sb.toString();
@@ -167,5 +170,17 @@ public final class TuningReport {
 
     static String signed(double v) {
         return String.format(Locale.ROOT, "%+.2f", v);
+    }
+
+    /** Seeds as a short text: {@code 1..5} for a run of consecutive seeds, else a comma list. */
+    static String seedText(long[] seeds) {
+        boolean consecutive = seeds.length > 2;
+        for (int i = 1; i < seeds.length && consecutive; i++) {
+            consecutive = seeds[i] == seeds[i - 1] + 1;
+        }
+        if (consecutive) {
+            return seeds[0] + ".." + seeds[seeds.length - 1];
+        }
+        return String.join(",", Arrays.stream(seeds).mapToObj(String::valueOf).toList());
     }
 }

@@ -1,4 +1,4 @@
-package org.areaprotection.experiment;
+package org.areaprotection.report;
 
 import java.util.ArrayList;
 import java.util.List;
