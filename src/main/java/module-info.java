@@ -2,7 +2,8 @@
  * The area-protection simulator (Ivanova and Surynek) as a library: maps, instances, strategies, the
  * simulation and experiments. The command line ({@code cli}), pictures ({@code render}), the reports
  * written from results ({@code report}: the paper's reproduction, tuning and experiment reports),
- * benchmarks ({@code bench}) and the mover's internals ({@code move}) are not exported.
+ * benchmarks ({@code bench}), the Hungarian method ({@code assignment}) and the mover's internals
+ * ({@code move}) are not exported.
  */
 module org.areaprotection {
     requires java.desktop;

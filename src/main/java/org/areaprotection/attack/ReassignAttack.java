@@ -5,6 +5,7 @@ import java.util.List;
 import java.util.SplittableRandom;
 import org.areaprotection.Parameter;
 import org.areaprotection.Params;
+import org.areaprotection.assignment.MinCostAssignment;
 
 /**
  * {@code reassign}: at step 1, every {@code reassign.every} steps, and when an attacker not yet arrived

@@ -1,6 +1,7 @@
 package org.areaprotection.strategy;
 
 import java.util.Arrays;
+import org.areaprotection.assignment.MinCostAssignment;
 
 /**
  * Bottleneck assignment: match rows (cells to man) to columns (defenders) so that as many rows as
@@ -115,60 +116,15 @@ final class BottleneckMatching {
      */
     private int[] minimumSum(int limit) {
         long forbidden = 1L << 50;
-        long[] u = new long[rows + 1];
-        long[] v = new long[cols + 1];
-        int[] p = new int[cols + 1]; // p[j]: row (1-based) matched to column j (1-based), 0 none
-        int[] way = new int[cols + 1];
-        long[] minv = new long[cols + 1];
-        boolean[] used = new boolean[cols + 1];
-        for (int i = 1; i <= rows; i++) {
-            p[0] = i;
-            int j0 = 0;
-            Arrays.fill(minv, Long.MAX_VALUE);
-            Arrays.fill(used, false);
-            do {
-                used[j0] = true;
-                int i0 = p[j0];
-                long delta = Long.MAX_VALUE;
-                int j1 = -1;
-                int[] row = cost[i0 - 1];
-                for (int j = 1; j <= cols; j++) {
-                    if (!used[j]) {
-                        long c = row[j - 1] <= limit ? row[j - 1] : forbidden;
-                        long cur = c - u[i0] - v[j];
-                        if (cur < minv[j]) {
-                            minv[j] = cur;
-                            way[j] = j0;
-                        }
-                        if (minv[j] < delta) {
-                            delta = minv[j];
-                            j1 = j;
-                        }
-                    }
-                }
-                for (int j = 0; j <= cols; j++) {
-                    if (used[j]) {
-                        u[p[j]] += delta;
-                        v[j] -= delta;
-                    } else {
-                        minv[j] -= delta;
-                    }
-                }
-                j0 = j1;
-            } while (p[j0] != 0);
-            do {
-                int j1 = way[j0];
-                p[j0] = p[j1];
-                j0 = j1;
-            } while (j0 != 0);
+        long[] flat = new long[rows * cols];
+        for (int r = 0; r < rows; r++) {
+            for (int c = 0; c < cols; c++) {
+                flat[r * cols + c] = cost[r][c] <= limit ? cost[r][c] : forbidden;
+            }
         }
         int[] result = new int[rows];
         Arrays.fill(result, -1);
-        for (int j = 1; j <= cols; j++) {
-            if (p[j] != 0) {
-                result[p[j] - 1] = j - 1;
-            }
-        }
+        new MinCostAssignment().solve(flat, rows, cols, result);
         for (int r = 0; r < rows; r++) {
             if (result[r] < 0 || cost[r][result[r]] > limit) {
                 throw new IllegalStateException("Hungarian matching left row " + r + " without an allowed pair");

@@ -1,4 +1,4 @@
-package org.areaprotection.attack;
+package org.areaprotection.assignment;
 
 import java.util.Arrays;
 
@@ -6,9 +6,11 @@ import java.util.Arrays;
  * An exact minimum-cost assignment of {@code rows} to distinct columns ({@code rows <= columns}): the
  * Hungarian method with potentials (Kuhn-Munkres, shortest augmenting paths), O(rows^2 x columns) time.
  * Costs are a row-major {@code long} matrix; buffers grow once and are reused, so repeated solves
- * allocate nothing. Not thread-safe.
+ * allocate nothing. Not thread-safe. The one Hungarian method of the project: the attackers' re-matching
+ * ({@code attack.ReassignAttack}) and the bottleneck strategy's least-sum matching use it. Public for
+ * those packages only: {@code assignment} is not exported.
  */
-final class MinCostAssignment {
+public final class MinCostAssignment {
     private long[] u = new long[0];
     private long[] v = new long[0];
     private long[] minv = new long[0];
@@ -23,7 +25,7 @@ final class MinCostAssignment {
      * @param out     receives the column of each row (length at least rows)
      * @throws IllegalArgumentException when rows exceed columns or the matrix is too short
      */
-    void solve(long[] cost, int rows, int columns, int[] out) {
+    public void solve(long[] cost, int rows, int columns, int[] out) {
         if (rows > columns || rows < 0 || cost.length < (long) rows * columns || out.length < rows) {
             throw new IllegalArgumentException("assignment of " + rows + " rows to " + columns + " columns");
         }
