@@ -64,9 +64,8 @@ public final class Report {
         List<String> maps = distinct(rows, Column.MAP);
         List<String> placements = distinct(rows, Column.PLACEMENT);
         List<String> ratios = distinct(rows, Column.RATIO);
-        List<String> defences = registryOrder(distinct(rows, Column.STRATEGY), Strategies.names());
-        List<String> attacks = registryOrder(new ArrayList<>(new LinkedHashSet<>(rows.stream().map(ResultsCsv.Row::attackerStrategy).toList())),
-                AttackerStrategies.names());
+        List<String> defences = defences(rows);
+        List<String> attacks = attacks(rows);
         boolean twoSided = rows.stream().anyMatch(ResultsCsv.Row::twoSided);
         PaperTables paper = PaperTables.load();
         StringBuilder sb = new StringBuilder("# Report: ").append(name).append("\n\n");
@@ -136,9 +135,8 @@ public final class Report {
         List<String> maps = distinct(rows, Column.MAP);
         List<String> placements = distinct(rows, Column.PLACEMENT);
         List<String> ratios = distinct(rows, Column.RATIO);
-        List<String> defences = registryOrder(distinct(rows, Column.STRATEGY), Strategies.names());
-        List<String> attacks = registryOrder(new ArrayList<>(new LinkedHashSet<>(rows.stream().map(ResultsCsv.Row::attackerStrategy).toList())),
-                AttackerStrategies.names());
+        List<String> defences = defences(rows);
+        List<String> attacks = attacks(rows);
         Set<Long> seeds = new java.util.TreeSet<>();
         rows.forEach(r -> seeds.add(r.number(Column.SEED)));
         StringBuilder sb = new StringBuilder("## Attackers that fight back\n\n");
@@ -266,6 +264,17 @@ public final class Report {
     }
 
     /** Registered names in registration order (fixed first, the paper's strategies first), then the rest as found. */
+    /** The defences the rows hold, in registry order. */
+    private static List<String> defences(List<ResultsCsv.Row> rows) {
+        return registryOrder(distinct(rows, Column.STRATEGY), Strategies.names());
+    }
+
+    /** The attackers' strategies the rows hold, in registry order ({@code fixed} for one-sided rows). */
+    private static List<String> attacks(List<ResultsCsv.Row> rows) {
+        return registryOrder(new ArrayList<>(new LinkedHashSet<>(rows.stream().map(ResultsCsv.Row::attackerStrategy).toList())),
+                AttackerStrategies.names());
+    }
+
     private static List<String> registryOrder(List<String> names, List<String> registry) {
         List<String> out = new ArrayList<>();
         for (String r : registry) {
