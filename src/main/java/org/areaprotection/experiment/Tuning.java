@@ -295,7 +295,7 @@ public final class Tuning {
 
     /**
      * Plays the tuning into {@code outDir}: training runs into {@code outDir/train}, test runs into
-     * {@code outDir/test}. Writes no report; see {@link TuningReport}.
+     * {@code outDir/test}. Writes no report (the {@code tune} command writes one).
      *
      * @param options  threads and resume (shards are not supported: must be 1/1)
      * @param progress makes the progress display of a phase from its label and number of jobs; may be null
