@@ -1,4 +1,4 @@
-package org.areaprotection.experiment;
+package org.areaprotection.report;
 
 import java.nio.file.Files;
 import java.nio.file.Path;
@@ -6,6 +6,9 @@ import java.util.List;
 import java.util.Locale;
 import java.util.Map;
 import java.util.Optional;
+import org.areaprotection.experiment.CellStats;
+import org.areaprotection.experiment.ExperimentRunner;
+import org.areaprotection.experiment.ResultsCsv;
 
 /**
  * The section of the results index that puts the paper's tables under both semantics side by side:
@@ -13,10 +16,9 @@ import java.util.Optional;
  * {@code --semantics prototype} (from {@code results/prototype/}) and the paper's, per cell; then the
  * paper's findings checked again on the prototype-semantics numbers.
  */
-final class SemanticsComparison {
+public final class SemanticsComparison {
     /** Where {@code paper --semantics prototype} writes, relative to the standard results. */
-    static final String DIR = "prototype";
-    private static final List<String> MAPS = List.of("orthogonal-rooms", "ruins", "waterfront", "dark-forest");
+    public static final String DIR = "prototype";
     private static final List<String> STRATEGIES = List.of("random", "greedy", "bottleneck");
 
     private SemanticsComparison() {
@@ -39,7 +41,7 @@ final class SemanticsComparison {
                 .append("findings are in [prototype/README.md](prototype/README.md). Means over 10 seeds: `std` ours under ")
                 .append("the standard semantics, `proto` under the prototype's, `paper` the paper's; the best of `std` ")
                 .append("and of `proto` among the three strategies per row in bold.\n\n");
-        for (String map : MAPS) {
+        for (String map : PaperGrid.MAPS) {
             sb.append("### ").append(Tables.title(map)).append("\n\n");
             sb.append("| placement | \\|D\\|:\\|A\\| |");
             StringBuilder rule = new StringBuilder("|---|---|");
@@ -49,8 +51,8 @@ final class SemanticsComparison {
                 rule.append("---:|---:|---:|");
             }
             sb.append('\n').append(rule).append('\n');
-            for (String p : List.of("overlap", "separated")) {
-                for (String r : List.of("1:1", "1:2", "1:10")) {
+            for (String p : PaperGrid.PLACEMENTS) {
+                for (String r : PaperGrid.RATIOS) {
                     double bestStd = best(standard, map, p, r);
                     double bestProto = best(prototype, map, p, r);
                     sb.append("| ").append(p).append(" | ").append(r).append(" |");
