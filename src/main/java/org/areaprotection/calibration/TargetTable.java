@@ -26,8 +26,8 @@ import org.areaprotection.scenario.Scenario;
  * every row names a cell (map, placement, ratio) of the scenario.
  */
 public final class TargetTable {
-    /** The paper's Tables 1-4 in the jar (the experiment package's copy of paper/tables.csv). */
-    static final String PAPER_RESOURCE = "/org/areaprotection/experiment/paper-tables.csv";
+    /** The paper's Tables 1-4 in the jar (the report package's copy of paper/tables.csv). */
+    static final String PAPER_RESOURCE = "/org/areaprotection/report/paper-tables.csv";
     private static final Map<String, String> STRATEGY_OF = Map.of("RND", "random", "GRD", "greedy", "SIM", "bottleneck");
 
     /** One row: the cell, the line it came from, its numbers by column name as written. */
