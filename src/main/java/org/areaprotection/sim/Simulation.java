@@ -10,7 +10,6 @@ import org.areaprotection.attack.AttackerStrategies;
 import org.areaprotection.attack.AttackerStrategy;
 import org.areaprotection.attack.AttackerView;
 import org.areaprotection.attack.Orders;
-import org.areaprotection.grid.DistanceFields;
 import org.areaprotection.grid.GridMap;
 import org.areaprotection.move.Mover;
 import org.areaprotection.move.MoverParameters;
@@ -190,17 +189,9 @@ public final class Simulation {
         long cpu2 = threadCpu();
         long simulationCpuNanos = cpu1 < 0 || cpu2 < 0 ? -1 : cpu2 - cpu1;
 
-        long distanceSum = 0;
-        long captured = 0;
         side.headForTargets(arrivalStep, mover); // objective 3 measures to the targets, not to waypoints
-        for (int a = 0; a < m; a++) {
-            if (arrivalStep[a] > 0) {
-                captured += steps - arrivalStep[a] + 1;
-            } else {
-                int d = mover.staticDistanceToGoal(a);
-                distanceSum += d == DistanceFields.UNREACHABLE ? map.cells() : d;
-            }
-        }
+        long distanceSum = RunResult.finalDistanceSum(arrivalStep, map.cells(), mover::staticDistanceToGoal);
+        long captured = RunResult.capturedSteps(arrivalStep, steps);
         // counted before release: the pooled search goes to the next run on this map, and counts on there
         long searches = mover.searches();
         long expansions = mover.expansions();

@@ -1,4 +1,4 @@
-package org.areaprotection.experiment;
+package org.areaprotection.report;
 
 import java.io.IOException;
 import java.io.PrintStream;
@@ -12,9 +12,15 @@ import java.util.Map;
 import java.util.Objects;
 import java.util.Set;
 import org.areaprotection.AtomicFile;
-import org.areaprotection.Version;
 import org.areaprotection.InputException;
 import org.areaprotection.Params;
+import org.areaprotection.Version;
+import org.areaprotection.experiment.CellStats;
+import org.areaprotection.experiment.ExperimentRunner;
+import org.areaprotection.experiment.Job;
+import org.areaprotection.experiment.Progress;
+import org.areaprotection.experiment.ResultsCsv;
+import org.areaprotection.experiment.ScenarioJobs;
 import org.areaprotection.scenario.Scenario;
 import org.areaprotection.sim.Semantics;
 
@@ -35,7 +41,6 @@ public final class PaperReproduction {
     static final String ADVERSARIAL = "adversarial";
     /** The page with the wall time of the last run, beside README.md; ignored by git. */
     public static final String TIMINGS_PAGE = "timings.md";
-    private static final List<String> MAPS = List.of("orthogonal-rooms", "ruins", "waterfront", "dark-forest");
     private static final List<String> STRATEGY_ORDER = List.of("random", "greedy", "strict-greedy", "bottleneck", "min-cut", "multi-stage");
 
     private PaperReproduction() {
@@ -110,9 +115,9 @@ public final class PaperReproduction {
         StringBuilder tables = new StringBuilder("# The paper's Tables 1-4 beside ours\n\n");
         tables.append("Mean ± standard deviation of attackers (of 100) that reached their targets within 150 steps over 10 seeds; ")
                 .append("lower is better for the defenders; the best of each row in bold. `paper RND/GRD/SIM` are the paper's means.\n\n");
-        for (String map : MAPS) {
+        for (String map : PaperGrid.MAPS) {
             tables.append("## ").append(Tables.title(map)).append("\n\n");
-            tables.append(Tables.markdown(map, List.of("overlap", "separated"), List.of("1:1", "1:2", "1:10"), matrixStrategies, stats, paper));
+            tables.append(Tables.markdown(map, PaperGrid.PLACEMENTS, PaperGrid.RATIOS, matrixStrategies, stats, paper));
             tables.append('\n');
         }
         AtomicFile.writeText(out.resolve("tables.md"), tables.toString());
@@ -164,6 +169,12 @@ public final class PaperReproduction {
             Path adversarial = out.resolve(ADVERSARIAL).resolve(ExperimentRunner.RUNS_FILE);
             if (Files.isRegularFile(adversarial)) { // made by experiment scenarios/adversarial.scenario, then report
                 readme.append('\n').append(Report.summary(ResultsCsv.read(adversarial), ADVERSARIAL));
+            }
+            if (Files.isRegularFile(out.resolve("calibration.md"))) {
+                readme.append("\n## Calibrating the maps\n\n")
+                        .append("Which map each of the paper's would have to be for our random and greedy to match its RND and GRD, ")
+                        .append("and whether SIM then follows (`calibrate`, fitted under the prototype's semantics, tested on unseen ")
+                        .append("seeds under both): see [calibration.md](calibration.md).\n");
             }
         }
         AtomicFile.writeText(out.resolve("README.md"), readme.toString());
