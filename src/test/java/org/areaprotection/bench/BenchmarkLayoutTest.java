@@ -14,12 +14,12 @@ import org.areaprotection.testing.Cli;
 
 /** The mover bench's tiled layout (no timing here: speed is measured by the {@code bench} command). */
 class BenchmarkLayoutTest {
-    private static final GridMap BIG = Benchmark.largeRandomMap(1024, 0.10, 42);
+    private static final GridMap BIG = BenchLayouts.largeRandomMap(1024, 0.10, 42);
 
     @Test
     void tilesKeepEachCrowdAndItsGoalsInsideItsOwnTile() {
         int[][] goals = new int[1][];
-        Instance inst = Benchmark.tiledInstance(BIG, 12, 150, 7, goals);
+        Instance inst = BenchLayouts.tiledInstance(BIG, 12, 150, 7, goals);
         assertEquals(1200, inst.attackers());
         assertEquals(1200, inst.defenders());
         Set<Integer> defenderGoals = new HashSet<>();
@@ -37,15 +37,15 @@ class BenchmarkLayoutTest {
             }
         }
         int[][] again = new int[1][];
-        Instance same = Benchmark.tiledInstance(BIG, 12, 150, 7, again);
+        Instance same = BenchLayouts.tiledInstance(BIG, 12, 150, 7, again);
         assertArrayEquals(inst.starts(), same.starts());
         assertArrayEquals(goals[0], again[0]);
     }
 
     @Test
     void aHundredTilesFitTheMapAndMoreDoNot() {
-        assertEquals(20_000, Benchmark.tiledInstance(BIG, 100, 10, 7, new int[1][]).agents());
-        assertThrows(IllegalArgumentException.class, () -> Benchmark.tiledInstance(BIG, 101, 10, 7, new int[1][]));
+        assertEquals(20_000, BenchLayouts.tiledInstance(BIG, 100, 10, 7, new int[1][]).agents());
+        assertThrows(IllegalArgumentException.class, () -> BenchLayouts.tiledInstance(BIG, 101, 10, 7, new int[1][]));
     }
 
     @Test
