@@ -1,6 +1,7 @@
 package org.areaprotection.attack;
 
 import org.areaprotection.grid.GridMap;
+import org.areaprotection.grid.LongIntHeap;
 
 /**
  * The per-cell work of the attacker strategies over one map, with buffers allocated once per run: a BFS
@@ -30,9 +31,7 @@ final class AttackGrid {
     private final int[] viaGuard;     // cell -> length of the shortest way to the target that passes a guarded cell
     private final int[] pairQueue;    // (cell, passed) states of that search
     private final int[] nb = new int[4];
-    // binary heap of (key << 24 | cell) would limit maps; keep keys and cells side by side
-    private long[] heapKey;
-    private int[] heapCell;
+    private final LongIntHeap heap = new LongIntHeap(64); // (cost, cell), the weighted search's open list
 
     AttackGrid(GridMap map) {
         this.map = map;
@@ -51,8 +50,6 @@ final class AttackGrid {
         cost = new long[n];
         viaGuard = new int[n];
         pairQueue = new int[2 * n];
-        heapKey = new long[64];
-        heapCell = new int[64];
     }
 
     GridMap map() {
@@ -227,15 +224,14 @@ final class AttackGrid {
     /** As {@link #waysTo(int)}, to the nearest of {@code targets[0..count)} (a multi-source search). */
     long[] waysTo(int[] targets, int count) {
         java.util.Arrays.fill(cost, Long.MAX_VALUE);
-        int size = 0;
+        heap.clear();
         for (int i = 0; i < count; i++) {
             cost[targets[i]] = 0;
-            size = push(size, 0, targets[i]);
+            heap.push(0, targets[i]);
         }
-        while (size > 0) {
-            long key = heapKey[0];
-            int c = heapCell[0];
-            size = pop(size);
+        while (heap.size() > 0) {
+            long key = heap.minKey();
+            int c = heap.pop();
             if (key != cost[c]) {
                 continue; // a stale entry
             }
@@ -245,7 +241,7 @@ final class AttackGrid {
                 int n = nb[i];
                 if (through < cost[n]) {
                     cost[n] = through;
-                    size = push(size, through, n);
+                    heap.push(through, n);
                 }
             }
         }
@@ -303,52 +299,5 @@ final class AttackGrid {
             }
         }
         return best;
-    }
-
-    private int push(int size, long key, int cell) {
-        if (size == heapKey.length) {
-            heapKey = java.util.Arrays.copyOf(heapKey, size * 2);
-            heapCell = java.util.Arrays.copyOf(heapCell, size * 2);
-        }
-        int i = size++;
-        while (i > 0) {
-            int parent = (i - 1) >>> 1;
-            if (heapKey[parent] <= key) {
-                break;
-            }
-            heapKey[i] = heapKey[parent];
-            heapCell[i] = heapCell[parent];
-            i = parent;
-        }
-        heapKey[i] = key;
-        heapCell[i] = cell;
-        return size;
-    }
-
-    private int pop(int size) {
-        size--;
-        long key = heapKey[size];
-        int cell = heapCell[size];
-        int i = 0;
-        while (true) {
-            int child = 2 * i + 1;
-            if (child >= size) {
-                break;
-            }
-            if (child + 1 < size && heapKey[child + 1] < heapKey[child]) {
-                child++;
-            }
-            if (heapKey[child] >= key) {
-                break;
-            }
-            heapKey[i] = heapKey[child];
-            heapCell[i] = heapCell[child];
-            i = child;
-        }
-        if (size > 0) {
-            heapKey[i] = key;
-            heapCell[i] = cell;
-        }
-        return size;
     }
 }

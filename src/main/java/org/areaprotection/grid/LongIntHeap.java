@@ -33,6 +33,18 @@ public final class LongIntHeap {
         return keys.length;
     }
 
+    /**
+     * The smallest key, without removing its entry. O(1).
+     *
+     * @throws IllegalStateException if the heap is empty
+     */
+    public long minKey() {
+        if (size == 0) {
+            throw new IllegalStateException("minKey of an empty heap");
+        }
+        return keys[0];
+    }
+
     /** Empties the heap, keeping its arrays. O(1). */
     public void clear() {
         size = 0;
