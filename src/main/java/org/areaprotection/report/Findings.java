@@ -115,7 +115,6 @@ final class Findings {
         // 5: which strategy is best per cell, ours against the paper's
         int agree = 0;
         int cells = 0;
-        StringBuilder lines = new StringBuilder();
         for (PaperGrid.Cell cell : PaperGrid.CELLS) {
             String ours = argBest(stats, cell.map(), cell.placement(), cell.ratio());
             String theirs = paperBest(paper, cell.map(), cell.placement(), cell.ratio());
@@ -128,7 +127,6 @@ final class Findings {
             }
         }
         sb.append(String.format(Locale.ROOT, "5. *The best of random, greedy and bottleneck per cell*: ours matches the paper's in %d of %d cells.%n", agree, cells));
-        sb.append(lines);
 
         // Beyond the paper
         for (String extra : List.of("min-cut", "multi-stage")) {
