@@ -43,7 +43,9 @@ import org.areaprotection.grid.GridMap;
  * every bottleneck accepted and rejected, the vertices skipped, why the loop ended and where the leftover
  * defenders went. A pure function of (view, parameters, generator).
  *
- * <p>Cost: one bidirectional BFS per attacker at the start, then one per path through each tested B;
+ * <p>Cost: one bidirectional BFS per attacker at the start; per tested B, with the false-bottleneck test, the
+ * lengths of the paths through it by A* (until one is longer or cut: a false bottleneck ends there), then
+ * one BFS per path through each B kept;
  * O(R^2) per vicinity search; no distance field of the map's cache is read or filled.
  */
 final class BottleneckStrategy implements Strategy {
@@ -202,32 +204,30 @@ final class BottleneckStrategy implements Strategy {
                 String what = cellList(cells) + " [" + cells.length + (cells.length == 1 ? " cell" : " cells")
                         + "] grown from vertex " + map.format(w) + " on " + f[w] + " of " + m + " estimated paths (radius "
                         + b.radius() + ", " + b.components() + " obstacle components)";
-                // re-estimate the paths through B with B forbidden
+                // re-estimate the paths through B with B forbidden. With the false-bottleneck test, their
+                // lengths come first (A*, exact and cheap): a false bottleneck, the most common outcome, then
+                // costs no new paths, and the paths themselves (the estimator's own search, the same paths as
+                // ever) are found only for a B that is kept. Guided estimators find paths by A* anyway.
                 int[] through = pathsThrough(cells);
                 estimator.setForbidden(cells, true);
-                int[][] replanned = new int[through.length][];
-                int longer = 0;
-                int cut = 0;
-                for (int i = 0; i < through.length; i++) {
-                    int a = through[i];
-                    replanned[i] = estimator.path(attackerStarts[a], guess[a]);
-                    if (replanned[i] == null) {
-                        cut++;
-                    } else if (replanned[i].length > paths[a].length) {
-                        longer++;
+                int[][] replanned = null;
+                boolean rejected;
+                if (rejectFalse && !estimator.guided()) {
+                    rejected = !anyLongerOrCut(through);
+                } else {
+                    if (rejectFalse) {
+                        replanned = replan(through);
                     }
+                    rejected = rejectFalse && longer(through, replanned) + cut(replanned) == 0;
                 }
-                String effect = through.length == 0 ? "no estimated path goes through it"
-                        : "blocking it lengthens " + longer + " and cuts " + cut + " of the " + through.length
-                                + " estimated paths through it";
-                if (rejectFalse && longer + cut == 0) {
+                if (rejected) {
                     estimator.setForbidden(cells, false);
                     tried[w] = true;
                     for (int c : cells) {
                         tried[c] = true;
                         vicinityBlocked[c] = true;
                     }
-                    notes.add("rejected " + what + ": " + effect + " (false bottleneck)");
+                    notes.add("rejected " + what + ": " + effect(0, 0, through.length) + " (false bottleneck)");
                     continue;
                 }
                 if (cells.length > free) {
@@ -235,9 +235,12 @@ final class BottleneckStrategy implements Strategy {
                     notes.add("stop: " + what + " needs " + cells.length + " defenders but only " + free + " are free");
                     return;
                 }
+                if (replanned == null) {
+                    replanned = replan(through);
+                }
                 // w stays a candidate: with B now wall, its vicinity may show the next gap
                 found++;
-                notes.add("bottleneck " + found + ": " + what + "; " + effect);
+                notes.add("bottleneck " + found + ": " + what + "; " + effect(longer(through, replanned), cut(replanned), through.length));
                 free -= BottleneckManning.assign(view, bfs, cells, goals, free, notes);
                 for (int c : cells) {
                     vicinityBlocked[c] = true;
@@ -253,6 +256,53 @@ final class BottleneckStrategy implements Strategy {
                 }
                 rebuildCandidates();
             }
+        }
+
+        /** The estimated paths of these attackers with the current F (null where cut). */
+        private int[][] replan(int[] through) {
+            int[][] replanned = new int[through.length][];
+            for (int i = 0; i < through.length; i++) {
+                replanned[i] = estimator.path(attackerStarts[through[i]], guess[through[i]]);
+            }
+            return replanned;
+        }
+
+        /** Whether, with the current F, the shortest path of one of these attackers is longer than its estimate or cut. */
+        private boolean anyLongerOrCut(int[] through) {
+            for (int a : through) {
+                int d = estimator.distance(attackerStarts[a], guess[a]);
+                if (d < 0 || d + 1 > paths[a].length) {
+                    return true;
+                }
+            }
+            return false;
+        }
+
+        /** How many replanned paths are longer than the attackers' estimates. */
+        private int longer(int[] through, int[][] replanned) {
+            int k = 0;
+            for (int i = 0; i < through.length; i++) {
+                if (replanned[i] != null && replanned[i].length > paths[through[i]].length) {
+                    k++;
+                }
+            }
+            return k;
+        }
+
+        /** How many replanned paths are cut. */
+        private int cut(int[][] replanned) {
+            int k = 0;
+            for (int[] p : replanned) {
+                if (p == null) {
+                    k++;
+                }
+            }
+            return k;
+        }
+
+        private String effect(int longer, int cut, int through) {
+            return through == 0 ? "no estimated path goes through it"
+                    : "blocking it lengthens " + longer + " and cuts " + cut + " of the " + through + " estimated paths through it";
         }
 
         private void flushMisses() {

@@ -50,7 +50,7 @@ final class PathEstimator {
     private int meetV;
     private int searchId;
     private final boolean guided;
-    private final int[] g; // guided only: cost from the start, valid where state[2c] holds the search id
+    private int[] g; // A* only (guided, or distance): cost from the start, valid where state[2c] holds the search id
 
     /** An estimator by bidirectional BFS, or with {@code guided} by A*; O(cells) memory, allocated once. */
     PathEstimator(GridMap map, boolean guided) {
@@ -157,6 +157,35 @@ final class PathEstimator {
             }
         }
         return out;
+    }
+
+    /**
+     * The length of a shortest path from {@code start} to {@code goal} avoiding F, in moves, or -1 when F
+     * or the map cut them apart: exactly {@code path(start, goal).length - 1} (or -1 for null), found by
+     * A* with the Manhattan heuristic, which on a map whose shortest path is not much longer than the
+     * Manhattan distance explores about as many cells as the path has, where the bidirectional BFS
+     * explores the disc around it. For a caller that needs the length first and the path only sometimes.
+     */
+    int distance(int start, int goal) {
+        if (start == goal) {
+            return 0;
+        }
+        if (forbidden[goal] || !map.isPassable(goal) || !map.isPassable(start)) {
+            return -1;
+        }
+        if (labelledVersion == version && !forbidden[start] && component[start] != component[goal]) {
+            return -1;
+        }
+        if (g == null) {
+            g = new int[map.cells()];
+        }
+        if (!searchGuided(start, goal)) {
+            if (labelledVersion != version) {
+                label();
+            }
+            return -1;
+        }
+        return g[goal];
     }
 
     /** The cell that reached {@code c} in the current search, on side 0 (start) or 1 (goal). */

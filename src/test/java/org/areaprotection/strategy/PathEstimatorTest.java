@@ -10,7 +10,7 @@ import org.areaprotection.grid.DistanceFields;
 import org.areaprotection.grid.GridMap;
 import org.junit.jupiter.api.Test;
 
-/** Estimated paths are shortest paths avoiding F, checked against a plain BFS on the map minus F. */
+/** Estimated paths and lengths are shortest avoiding F, checked against a plain BFS on the map minus F. */
 class PathEstimatorTest {
     @Test
     void pathsAreShortestAndAvoidTheForbiddenCells() {
@@ -50,6 +50,9 @@ class PathEstimatorTest {
                         continue;
                     }
                     int expected = reference(map, passable, forbidden, s, g);
+                    // the length alone (A*, sharing the search stamps and the labels), then the path
+                    assertEquals(expected == DistanceFields.UNREACHABLE ? -1 : expected, est.distance(s, g),
+                            "distance from " + map.format(s) + " to " + map.format(g));
                     int[] p = est.path(s, g);
                     checked++;
                     if (expected == DistanceFields.UNREACHABLE) {
