@@ -129,6 +129,42 @@ public final class ExperimentRunner {
 
     private static Summary run(List<Job> allJobs, Path outDir, Options options, Progress progress, Map<String, String> origin,
             boolean eachJob) throws InterruptedException {
+        return runParts(List.of(prepare(allJobs, outDir, options, origin, eachJob)), options, progress).get(0);
+    }
+
+    /** One batch of {@link #runAll}: its jobs, its output folder and what they come from. */
+    public record Part(List<Job> jobs, Path outDir, Map<String, String> origin) {
+        public Part {
+            Objects.requireNonNull(jobs, "jobs");
+            Objects.requireNonNull(outDir, "outDir");
+            Objects.requireNonNull(origin, "origin");
+        }
+    }
+
+    /**
+     * Runs several batches on one thread pool, each into its own folder exactly as
+     * {@link #run(List, Path, Options, Progress, Map)} would (same checks, same files, byte for byte), but
+     * without waiting for one batch's last runs before the next batch's first: the pool takes the runs of
+     * all batches, the longest expected first ({@link JobCost}), so that no worker idles at the end of a
+     * batch while another finishes a long run. Every batch is checked before any runs.
+     *
+     * @return one summary per part, in order
+     */
+    public static List<Summary> runAll(List<Part> parts, Options options, Progress progress) throws InterruptedException {
+        Objects.requireNonNull(parts, "parts");
+        List<Prepared> prepared = new ArrayList<>();
+        for (Part part : parts) {
+            prepared.add(prepare(part.jobs(), part.outDir(), options, part.origin(), true));
+        }
+        return runParts(prepared, options, progress);
+    }
+
+    /** A batch checked and started (record and headers written): the jobs it still has to run. */
+    private record Prepared(Path dir, Path file, Path timings, int jobs, List<Job> todo) {
+    }
+
+    /** The checks and the first writes of a batch: everything before its runs. */
+    private static Prepared prepare(List<Job> allJobs, Path outDir, Options options, Map<String, String> origin, boolean eachJob) {
         Objects.requireNonNull(allJobs, "jobs");
         Objects.requireNonNull(outDir, "outDir");
         List<Job> jobs = shard(allJobs, options.shardIndex(), options.shardCount());
@@ -186,11 +222,26 @@ public final class ExperimentRunner {
                     todo.add(j);
                 }
             }
-            runAll(todo, file, timings, options.threads(), options.semantics(), progress);
-            rewriteSorted(outDir);
-            return new Summary(file, jobs.size(), todo.size(), jobs.size() - todo.size());
+            return new Prepared(outDir, file, timings, jobs.size(), todo);
         } catch (IOException e) {
             throw new InputException(file + ": " + e.getMessage());
+        }
+    }
+
+    /** Plays the prepared batches' runs on one pool, then rewrites each batch's files in canonical order. */
+    private static List<Summary> runParts(List<Prepared> parts, Options options, Progress progress) throws InterruptedException {
+        Path current = parts.isEmpty() ? null : parts.get(0).file();
+        try {
+            playAll(parts, options.threads(), options.semantics(), progress);
+            List<Summary> out = new ArrayList<>();
+            for (Prepared p : parts) {
+                current = p.file();
+                rewriteSorted(p.dir());
+                out.add(new Summary(p.file(), p.jobs(), p.todo().size(), p.jobs() - p.todo().size()));
+            }
+            return out;
+        } catch (IOException e) {
+            throw new InputException(current + ": " + e.getMessage());
         }
     }
 
@@ -246,25 +297,41 @@ public final class ExperimentRunner {
                 .run();
     }
 
-    private static void runAll(List<Job> todo, Path file, Path timings, int threads, Semantics semantics, Progress progress)
+    private static void playAll(List<Prepared> parts, int threads, Semantics semantics, Progress progress)
             throws IOException, InterruptedException {
-        if (todo.isEmpty()) {
+        // every run with the index of its batch, longest expected first (a stable sort: ties keep the
+        // batches' order); when a run starts changes nothing in its row, which is rewritten in order at the end
+        List<int[]> order = new ArrayList<>();
+        for (int b = 0; b < parts.size(); b++) {
+            for (int i = 0; i < parts.get(b).todo().size(); i++) {
+                order.add(new int[] {b, i});
+            }
+        }
+        if (order.isEmpty()) {
             return;
         }
-        ExecutorService pool = Executors.newFixedThreadPool(Math.min(threads, todo.size()), r -> {
+        order.sort(java.util.Comparator.comparingDouble((int[] bi) -> -JobCost.of(parts.get(bi[0]).todo().get(bi[1]))));
+        ExecutorService pool = Executors.newFixedThreadPool(Math.min(threads, order.size()), r -> {
             Thread t = new Thread(r, "experiment-worker");
             t.setDaemon(true);
             return t;
         });
-        try (FileChannel out = FileChannel.open(file, StandardOpenOption.WRITE, StandardOpenOption.APPEND);
-                FileChannel times = FileChannel.open(timings, StandardOpenOption.WRITE, StandardOpenOption.APPEND)) {
-            ExecutorCompletionService<ResultsCsv.Row> done = new ExecutorCompletionService<>(pool);
-            for (Job j : todo) {
-                done.submit(() -> ResultsCsv.Row.of(j, play(j, semantics)));
+        List<FileChannel> outs = new ArrayList<>();
+        List<FileChannel> times = new ArrayList<>();
+        try {
+            for (Prepared p : parts) {
+                outs.add(FileChannel.open(p.file(), StandardOpenOption.WRITE, StandardOpenOption.APPEND));
+                times.add(FileChannel.open(p.timings(), StandardOpenOption.WRITE, StandardOpenOption.APPEND));
             }
-            for (int i = 0; i < todo.size(); i++) {
-                Future<ResultsCsv.Row> f = done.take();
-                ResultsCsv.Row row;
+            ExecutorCompletionService<Finished> done = new ExecutorCompletionService<>(pool);
+            for (int[] bi : order) {
+                Job j = parts.get(bi[0]).todo().get(bi[1]);
+                int batch = bi[0];
+                done.submit(() -> new Finished(batch, ResultsCsv.Row.of(j, play(j, semantics))));
+            }
+            for (int i = 0; i < order.size(); i++) {
+                Future<Finished> f = done.take();
+                Finished row;
                 try {
                     row = f.get();
                 } catch (ExecutionException e) {
@@ -274,19 +341,30 @@ public final class ExperimentRunner {
                     }
                     throw new IllegalStateException(cause);
                 }
-                append(out, row.text());
+                FileChannel out = outs.get(row.batch());
+                append(out, row.row().text());
                 out.force(false);
-                append(times, row.timingsText()); // wall times are not worth a sync of their own
+                append(times.get(row.batch()), row.row().timingsText()); // wall times are not worth a sync of their own
                 if (progress != null) {
                     progress.advance();
                 }
             }
         } finally {
             pool.shutdownNow();
+            for (FileChannel ch : outs) {
+                ch.close();
+            }
+            for (FileChannel ch : times) {
+                ch.close();
+            }
             if (progress != null) {
                 progress.finish();
             }
         }
+    }
+
+    /** A finished run's row and the batch it belongs to. */
+    private record Finished(int batch, ResultsCsv.Row row) {
     }
 
     /** One line in a single write, so a kill leaves at most a torn last line. */

@@ -73,6 +73,7 @@ public final class PaperReproduction {
             all.addAll(ScenarioJobs.of(scenarios.get(name), List.of(), Params.empty()));
         }
         Progress progress = new Progress("paper", all.size(), log, terminal);
+        List<ExperimentRunner.Part> parts = new ArrayList<>();
         for (String name : SCENARIOS) {
             Path dir = out.resolve(name);
             if (!resume) {
@@ -85,9 +86,11 @@ public final class PaperReproduction {
                     }
                 }
             }
-            ExperimentRunner.run(ScenarioJobs.of(scenarios.get(name), List.of(), Params.empty()), dir,
-                    new ExperimentRunner.Options(threads, true, 1, 1, semantics), progress, ScenarioJobs.origin(scenarios.get(name)));
+            parts.add(new ExperimentRunner.Part(ScenarioJobs.of(scenarios.get(name), List.of(), Params.empty()), dir,
+                    ScenarioJobs.origin(scenarios.get(name))));
         }
+        // one pool for the four experiments: no worker waits at the end of one for another's last run
+        ExperimentRunner.runAll(parts, new ExperimentRunner.Options(threads, true, 1, 1, semantics), progress);
         progress.finish();
         double seconds = (System.nanoTime() - t0) / 1e9;
         writeReport(scenarios, out, seconds, threads, semantics);

@@ -61,6 +61,37 @@ class ExperimentRunnerTest {
         assertEquals(ResultsCsv.HEADER, header);
     }
 
+    /** The same jobs with another strategy mixed in, so that the longest-first order differs from the canonical one. */
+    private static List<Job> mixedJobs() {
+        List<Job> jobs = new ArrayList<>();
+        for (Job j : jobs()) {
+            jobs.add(j);
+            jobs.add(new Job(j.map(), j.placement(), j.ratio(), j.attackers(), j.defenders(), "bottleneck", j.seed(), j.steps(),
+                    j.params(), j.instance()));
+        }
+        return jobs;
+    }
+
+    @Test
+    void batchesSharingOnePoolWriteWhatEachWritesAlone(@TempDir Path dir) throws Exception {
+        List<Job> first = mixedJobs();
+        List<Job> second = jobs().subList(0, 5);
+        ExperimentRunner.run(first, dir.resolve("alone-a"), new ExperimentRunner.Options(1, false, 1, 1), null);
+        ExperimentRunner.run(second, dir.resolve("alone-b"), new ExperimentRunner.Options(1, false, 1, 1), null);
+        List<ExperimentRunner.Summary> sums = ExperimentRunner.runAll(List.of(
+                new ExperimentRunner.Part(first, dir.resolve("pooled-a"), java.util.Map.of()),
+                new ExperimentRunner.Part(second, dir.resolve("pooled-b"), java.util.Map.of())),
+                new ExperimentRunner.Options(3, false, 1, 1), null);
+        assertEquals(List.of(24, 5), List.of(sums.get(0).ran(), sums.get(1).ran()));
+        for (String side : List.of("a", "b")) {
+            for (String file : List.of(ExperimentRunner.RUNS_FILE, ExperimentRunner.BATCH_FILE)) {
+                assertEquals(Files.readString(dir.resolve("alone-" + side).resolve(file)),
+                        Files.readString(dir.resolve("pooled-" + side).resolve(file)), side + " " + file);
+            }
+        }
+        assertTrue(JobCost.of(first.get(1)) > JobCost.of(first.get(0)), "bottleneck runs are expected to take longer than greedy's");
+    }
+
     @Test
     void resumeAfterAKillCompletesToTheSameRows(@TempDir Path dir) throws Exception {
         ExperimentRunner.run(jobs(), dir.resolve("full"), new ExperimentRunner.Options(2, false, 1, 1), null);
