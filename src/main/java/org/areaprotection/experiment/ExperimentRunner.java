@@ -145,8 +145,8 @@ public final class ExperimentRunner {
      * Runs several batches on one thread pool, each into its own folder exactly as
      * {@link #run(List, Path, Options, Progress, Map)} would (same checks, same files, byte for byte), but
      * without waiting for one batch's last runs before the next batch's first: the pool takes the runs of
-     * all batches, the longest expected first ({@link JobCost}), so that no worker idles at the end of a
-     * batch while another finishes a long run. Every batch is checked before any runs.
+     * all batches in order, so that no worker idles at the end of a batch while another finishes its last
+     * run. Every batch is checked before any runs.
      *
      * @return one summary per part, in order
      */
@@ -299,8 +299,11 @@ public final class ExperimentRunner {
 
     private static void playAll(List<Prepared> parts, int threads, Semantics semantics, Progress progress)
             throws IOException, InterruptedException {
-        // every run with the index of its batch, longest expected first (a stable sort: ties keep the
-        // batches' order); when a run starts changes nothing in its row, which is rewritten in order at the end
+        // every run with the index of its batch, in the batches' order. Longest first (by a guess per
+        // strategy) was tried: in paired runs it cost about 5% more process CPU on `paper` (likely the long
+        // multi-stage runs, then side by side, competing for the caches) for no wall time; each of the
+        // matrix's cells mixes long and short runs anyway. When a run starts changes nothing in its row; rows are rewritten in
+        // canonical order at the end.
         List<int[]> order = new ArrayList<>();
         for (int b = 0; b < parts.size(); b++) {
             for (int i = 0; i < parts.get(b).todo().size(); i++) {
@@ -310,7 +313,6 @@ public final class ExperimentRunner {
         if (order.isEmpty()) {
             return;
         }
-        order.sort(java.util.Comparator.comparingDouble((int[] bi) -> -JobCost.of(parts.get(bi[0]).todo().get(bi[1]))));
         ExecutorService pool = Executors.newFixedThreadPool(Math.min(threads, order.size()), r -> {
             Thread t = new Thread(r, "experiment-worker");
             t.setDaemon(true);

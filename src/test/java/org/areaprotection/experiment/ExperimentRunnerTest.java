@@ -61,7 +61,7 @@ class ExperimentRunnerTest {
         assertEquals(ResultsCsv.HEADER, header);
     }
 
-    /** The same jobs with another strategy mixed in, so that the longest-first order differs from the canonical one. */
+    /** The same jobs with another strategy mixed in: runs of uneven length. */
     private static List<Job> mixedJobs() {
         List<Job> jobs = new ArrayList<>();
         for (Job j : jobs()) {
@@ -89,7 +89,6 @@ class ExperimentRunnerTest {
                         Files.readString(dir.resolve("pooled-" + side).resolve(file)), side + " " + file);
             }
         }
-        assertTrue(JobCost.of(first.get(1)) > JobCost.of(first.get(0)), "bottleneck runs are expected to take longer than greedy's");
     }
 
     @Test
