@@ -16,10 +16,19 @@ public final class MinCostAssignment {
     private long[] minv = new long[0];
     private int[] p = new int[0];
     private int[] way = new int[0];
-    private boolean[] used = new boolean[0];
+    private int[] unreached = new int[0];     // the columns a row's search has not reached, any order
+    private int[] reachedColumn = new int[0]; // the reached ones, and the offset when each was reached
+    private long[] reachedAt = new long[0];
 
     /**
      * Solves the assignment.
+     *
+     * <p>The textbook loop updates every column's potential or slack after each step of a row's search;
+     * here the slacks of the columns not yet reached are kept offset by the sum of the steps so far, and
+     * the potentials of the reached ones are settled once at the end of the row, and only the columns
+     * not yet reached are scanned. The values compared are the textbook's, exactly (integers), and ties
+     * go to the lowest column as in its increasing scan, so the assignment is the same, tie for tie
+     * (MinCostAssignmentTest compares the two on random matrices full of ties).
      *
      * @param cost    {@code cost[r * columns + c]}, each below 2^61 so sums cannot overflow
      * @param out     receives the column of each row (length at least rows)
@@ -37,37 +46,52 @@ public final class MinCostAssignment {
         for (int i = 1; i <= rows; i++) {
             p[0] = i;
             int j0 = 0;
+            // minv[j] holds the textbook's slack plus the steps so far (offset), for unreached columns
             Arrays.fill(minv, 0, columns + 1, inf);
-            Arrays.fill(used, 0, columns + 1, false);
+            int open = columns;
+            for (int j = 1; j <= columns; j++) {
+                unreached[j - 1] = j;
+            }
+            int reached = 0;
+            reachedColumn[reached] = 0;
+            reachedAt[reached++] = 0;
+            long offset = 0;
             do {
-                used[j0] = true;
                 int i0 = p[j0];
-                long delta = inf;
+                long ui0 = u[i0];
+                long best = Long.MAX_VALUE;
                 int j1 = 0;
-                int base = (i0 - 1) * columns;
-                for (int j = 1; j <= columns; j++) {
-                    if (!used[j]) {
-                        long cur = cost[base + j - 1] - u[i0] - v[j];
-                        if (cur < minv[j]) {
-                            minv[j] = cur;
-                            way[j] = j0;
-                        }
-                        if (minv[j] < delta) {
-                            delta = minv[j];
-                            j1 = j;
-                        }
+                int at = -1;
+                int base = (i0 - 1) * columns - 1;
+                for (int x = 0; x < open; x++) {
+                    int j = unreached[x];
+                    long cur = cost[base + j] - ui0 - v[j] + offset;
+                    long m = minv[j];
+                    if (cur < m) {
+                        minv[j] = cur;
+                        way[j] = j0;
+                        m = cur;
+                    }
+                    if (m < best || (m == best && j < j1)) {
+                        best = m;
+                        j1 = j;
+                        at = x;
                     }
                 }
-                for (int j = 0; j <= columns; j++) {
-                    if (used[j]) {
-                        u[p[j]] += delta;
-                        v[j] -= delta;
-                    } else {
-                        minv[j] -= delta;
-                    }
-                }
+                offset = best; // the step is best - offset: every reached column's potential moves by it
+                unreached[at] = unreached[--open];
                 j0 = j1;
+                if (p[j0] != 0) {
+                    reachedColumn[reached] = j0;
+                    reachedAt[reached++] = offset;
+                }
             } while (p[j0] != 0);
+            for (int r = 0; r < reached; r++) {
+                int j = reachedColumn[r];
+                long moved = offset - reachedAt[r];
+                u[p[j]] += moved;
+                v[j] -= moved;
+            }
             do {
                 int j1 = way[j0];
                 p[j0] = p[j1];
@@ -90,7 +114,9 @@ public final class MinCostAssignment {
             minv = new long[columns + 1];
             p = new int[columns + 1];
             way = new int[columns + 1];
-            used = new boolean[columns + 1];
+            unreached = new int[columns];
+            reachedColumn = new int[columns + 1];
+            reachedAt = new long[columns + 1];
         }
     }
 }
