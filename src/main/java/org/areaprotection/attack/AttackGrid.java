@@ -5,51 +5,54 @@ import org.areaprotection.grid.LongIntHeap;
 
 /**
  * The per-cell work of the attacker strategies over one map, with buffers allocated once per run: a BFS
- * that treats marked cells as walls (the defenders' current cells, arrived attackers), and a search for
+ * on a bordered copy of the map that treats marked cells as walls (the defenders' current cells, arrived
+ * attackers) and stops at the last cell it looks for, the components around those walls, a search for
  * the least-guarded way to a cell (Dijkstra on {@code 1 + cells x guarded}, so the number of guarded cells
- * on the way comes first and its length second). Marks are stamps, so clearing is O(1). Not thread-safe.
+ * on the way comes first and its length second), and whether a shortest way to a cell is guarded. Marks
+ * are stamps, so clearing is O(1). Not thread-safe.
  */
 final class AttackGrid {
     static final int UNREACHABLE = Integer.MAX_VALUE;
+    /** A field's value on walls, obstacles and the border ({@link #fieldFrom}). */
+    static final int WALL = -1;
+    /** A sought cell's value in a {@link #fieldFrom} field until the search reaches it. */
+    static final int SOUGHT = Integer.MAX_VALUE - 1;
     private final GridMap map;
-    private final int[] dist;
-    private final int[] queue;
     private final int[] blocked;
     private int blockStamp = 1;
     private final int[] guarded;
-    private int seekStamp = 1;
-    // the bordered copy for the bounded BFS: (width + 2) x (height + 2), row stride width + 2
+    private final int[] component;   // cell -> its component around the walls, -1 on walls (labelComponents)
+    private final int[] labelQueue;
+    private final org.areaprotection.grid.Components.Closed walled = this::isWall;
+    // the bordered copy for the re-matching's BFS: (width + 2) x (height + 2), row stride width + 2
     private final int stride;
     private final byte[] open;
-    private final int[] seen;
-    private final int[] padDist;
     private final int[] padQueue;
-    private final int[] padSought;
-    private int bfsStamp;
+    private final int[] blank;       // a field before its BFS: UNREACHABLE on open cells, WALL elsewhere
     private int guardStamp = 1;
     private final long[] cost;
-    private final int[] viaGuard;     // cell -> length of the shortest way to the target that passes a guarded cell
-    private final int[] pairQueue;    // (cell, passed) states of that search
+    private final int[] taint;        // cell -> taintStamp + 1: a shortest way from it is guarded; taintStamp: none is
+    private int taintStamp = 2;
+    private final int[] taintStack;
     private final int[] nb = new int[4];
     private final LongIntHeap heap = new LongIntHeap(64); // (cost, cell), the weighted search's open list
 
     AttackGrid(GridMap map) {
         this.map = map;
         int n = map.cells();
-        dist = new int[n];
-        queue = new int[n];
         blocked = new int[n];
         guarded = new int[n];
+        component = new int[n];
+        labelQueue = new int[n];
         stride = map.width() + 2;
         int padded = stride * (map.height() + 2);
         open = new byte[padded];
-        seen = new int[padded];
-        padDist = new int[padded];
         padQueue = new int[padded];
-        padSought = new int[padded];
+        blank = new int[padded];
+        java.util.Arrays.fill(blank, WALL);
         cost = new long[n];
-        viaGuard = new int[n];
-        pairQueue = new int[2 * n];
+        taint = new int[n];
+        taintStack = new int[n];
     }
 
     GridMap map() {
@@ -69,77 +72,89 @@ final class AttackGrid {
         return blocked[cell] == blockStamp;
     }
 
-    /** Forgets the cells a bounded BFS looks for. */
-    void clearSought() {
-        seekStamp++;
+    /** Labels the components of the open cells around the walls; read them with {@link #component}. O(cells). */
+    void labelComponents() {
+        org.areaprotection.grid.Components.label(map, walled, component, null, labelQueue);
     }
 
-    /** A cell {@link #boundedDistancesFrom} looks for (each cell counted once). */
-    void seek(int cell) {
-        padSought[pad(cell)] = seekStamp;
+    /** The component of {@code cell} at the last {@link #labelComponents}, or -1 for a wall or an obstacle. */
+    int component(int cell) {
+        return component[cell];
     }
 
     /**
-     * Distances from {@code source} around the walls, stopping once the {@code count} sought cells
-     * ({@link #seek}) are reached; read them with {@link #reached}, valid until the next call. Runs on a
-     * copy of the map with a border of walls ({@link #prepareWalls}), so the inner loop is four offsets
-     * and one array read per neighbour: the re-matching of 100 attackers runs 100 of these.
+     * Marks {@code cell} (open) as one a {@link #fieldFrom} with a count looks for; after
+     * {@link #prepareWalls}, which forgets the marks.
      */
-    void boundedDistancesFrom(int source, int count) {
-        bfsStamp++;
+    void seek(int cell) {
+        blank[pad(cell)] = SOUGHT;
+    }
+
+    /**
+     * Distances from {@code source} around the walls into {@code field} (length {@link #paddedCells}), by
+     * a BFS that stops once it has found {@code count} sought cells ({@link #seek}; Integer.MAX_VALUE: the
+     * whole component). A cell it reached holds its exact distance ({@link #known}); an open cell it did
+     * not reach holds {@link #UNREACHABLE} ({@link #SOUGHT} if sought), which means cut off only when
+     * the search ran to its end; walls, obstacles and the border hold {@link #WALL}. Call after
+     * {@link #prepareWalls}. O(cells): a copy of the blank field and one BFS that uses the field itself as
+     * its visited marks, without a branch per neighbour (each is queued and kept by moving the tail when
+     * it was new), since which neighbours are new is what a branch predictor cannot guess.
+     */
+    void fieldFrom(int source, int[] field, int count) {
+        System.arraycopy(blank, 0, field, 0, blank.length);
         int s = pad(source);
         if (open[s] == 0) {
             return;
         }
-        int[] step = {1, -1, stride, -stride};
+        int[] q = padQueue;
         int head = 0;
         int tail = 0;
-        seen[s] = bfsStamp;
-        padDist[s] = 0;
-        padQueue[tail++] = s;
-        int found = padSought[s] == seekStamp ? 1 : 0;
+        int found = field[s] == SOUGHT ? 1 : 0;
+        field[s] = 0;
+        q[tail++] = s;
+        final int down = stride;
         while (head < tail && found < count) {
-            int c = padQueue[head++];
-            int d = padDist[c] + 1;
-            for (int i = 0; i < 4; i++) {
-                int n = c + step[i];
-                if (open[n] != 0 && seen[n] != bfsStamp) {
-                    seen[n] = bfsStamp;
-                    padDist[n] = d;
-                    padQueue[tail++] = n;
-                    if (padSought[n] == seekStamp) {
-                        found++;
-                    }
-                }
-            }
+            int c = q[head++];
+            int d = field[c] + 1;
+            int n = c + 1;
+            int was = field[n];
+            boolean fresh = was >= SOUGHT;
+            field[n] = fresh ? d : was;
+            q[tail] = n;
+            tail += fresh ? 1 : 0;
+            found += was == SOUGHT ? 1 : 0;
+            n = c - 1;
+            was = field[n];
+            fresh = was >= SOUGHT;
+            field[n] = fresh ? d : was;
+            q[tail] = n;
+            tail += fresh ? 1 : 0;
+            found += was == SOUGHT ? 1 : 0;
+            n = c + down;
+            was = field[n];
+            fresh = was >= SOUGHT;
+            field[n] = fresh ? d : was;
+            q[tail] = n;
+            tail += fresh ? 1 : 0;
+            found += was == SOUGHT ? 1 : 0;
+            n = c - down;
+            was = field[n];
+            fresh = was >= SOUGHT;
+            field[n] = fresh ? d : was;
+            q[tail] = n;
+            tail += fresh ? 1 : 0;
+            found += was == SOUGHT ? 1 : 0;
         }
     }
 
-    /** The distance the last {@link #boundedDistancesFrom} found to {@code cell}, or {@link #UNREACHABLE}. */
-    int reached(int cell) {
-        int p = pad(cell);
-        return seen[p] == bfsStamp ? padDist[p] : UNREACHABLE;
-    }
-
-    /**
-     * Copies the whole last search (it must have been run with a count it could not reach, so it covered
-     * the source's component) into {@code field}, {@link #UNREACHABLE} elsewhere; read it with
-     * {@link #at}. For callers that keep a field per source while the walls stay.
-     */
-    void keepLast(int[] field) {
-        for (int p = 0; p < field.length; p++) {
-            field[p] = seen[p] == bfsStamp ? padDist[p] : UNREACHABLE;
-        }
+    /** Whether a value of a {@link #fieldFrom} field is a distance (the cell was reached). */
+    static boolean known(int value) {
+        return value >= 0 && value < SOUGHT;
     }
 
     /** Cells of the bordered grid: the length of a field for {@link #keepLast}. */
     int paddedCells() {
         return open.length;
-    }
-
-    /** A kept field's distance to {@code cell}. */
-    int at(int[] field, int cell) {
-        return field[pad(cell)];
     }
 
     /** Copies passability minus the walls into the bordered grid; call after the walls are set. O(cells). */
@@ -148,41 +163,18 @@ final class AttackGrid {
         for (int y = 0; y < map.height(); y++) {
             for (int x = 0; x < w; x++) {
                 int c = y * w + x;
-                open[pad(c)] = (byte) (map.isPassable(c) && !isWall(c) ? 1 : 0);
+                int p = pad(c);
+                boolean on = map.isPassable(c) && !isWall(c);
+                open[p] = (byte) (on ? 1 : 0);
+                blank[p] = on ? UNREACHABLE : WALL;
             }
         }
     }
 
-    private int pad(int cell) {
+    /** A cell's index on the bordered grid. */
+    int pad(int cell) {
         int w = map.width();
         return (cell / w + 1) * stride + cell % w + 1;
-    }
-
-    /**
-     * Distances from {@code source} to every cell around the walls, into the returned buffer (valid until
-     * the next call; {@link #UNREACHABLE} where cut off, everywhere when the source is a wall). O(cells).
-     */
-    int[] distancesFrom(int source) {
-        java.util.Arrays.fill(dist, UNREACHABLE);
-        if (isWall(source) || !map.isPassable(source)) {
-            return dist;
-        }
-        int head = 0;
-        int tail = 0;
-        dist[source] = 0;
-        queue[tail++] = source;
-        while (head < tail) {
-            int c = queue[head++];
-            int k = map.neighbours(c, nb);
-            for (int i = 0; i < k; i++) {
-                int n = nb[i];
-                if (dist[n] == UNREACHABLE && !isWall(n)) {
-                    dist[n] = dist[c] + 1;
-                    queue[tail++] = n;
-                }
-            }
-        }
-        return dist;
     }
 
     /** Marks the cells within one step of each given cell (the cells themselves included) as guarded. */
@@ -248,44 +240,65 @@ final class AttackGrid {
         return cost;
     }
 
+    /** Forgets the answers of {@link #shortestWayGuarded}: call when its target or the guards change. */
+    void forgetShortestWays() {
+        taintStamp += 2;
+    }
+
     /**
-     * For every cell, the length of the shortest way to {@code target} (static map) that passes at least
-     * one guarded cell, the cell itself or the target included, into the returned buffer (valid until
-     * the next call; {@link #UNREACHABLE} where none). A BFS over (cell, passed a guarded cell) pairs
-     * from the target backwards, O(cells); uses the distance buffer as its second layer.
+     * Whether some shortest way on the static map from {@code cell} to the goal of {@code field} (its
+     * distances) passes a guarded cell ({@link #guardAround}), the cell itself or the goal included. False
+     * where the goal is out of reach. A depth-first walk down the shortest-way graph (neighbours one step
+     * nearer the goal) that stops at the first guarded cell, remembering each cell's answer until
+     * {@link #forgetShortestWays}: a cell no shortest way from which is guarded costs its whole cone of
+     * shortest ways, once. O(cells) at worst, no allocation.
      */
-    int[] guardedWaysTo(int target) {
-        java.util.Arrays.fill(viaGuard, UNREACHABLE);
-        java.util.Arrays.fill(dist, UNREACHABLE); // the layer of ways not yet past a guarded cell
-        int head = 0;
-        int tail = 0;
-        if (isGuarded(target)) {
-            viaGuard[target] = 0;
-            pairQueue[tail++] = target << 1 | 1;
-        } else {
-            dist[target] = 0;
-            pairQueue[tail++] = target << 1;
+    boolean shortestWayGuarded(int cell, org.areaprotection.grid.DistanceField field) {
+        if (field.at(cell) == UNREACHABLE) {
+            return false;
         }
-        while (head < tail) {
-            int state = pairQueue[head++];
-            int c = state >>> 1;
-            boolean passed = (state & 1) == 1;
-            int d = passed ? viaGuard[c] : dist[c];
+        int yes = taintStamp + 1;
+        int no = taintStamp;
+        int top = 0;
+        taintStack[top++] = cell;
+        while (top > 0) {
+            int c = taintStack[top - 1];
+            if (taint[c] == yes || taint[c] == no) {
+                top--;
+                continue;
+            }
+            if (isGuarded(c)) {
+                taint[c] = yes;
+                top--;
+                continue;
+            }
+            int nearer = field.at(c) - 1;
             int k = map.neighbours(c, nb);
+            boolean guardedBelow = false;
+            int unknown = -1;
             for (int i = 0; i < k; i++) {
                 int n = nb[i];
-                if (passed || isGuarded(n)) {
-                    if (viaGuard[n] == UNREACHABLE) {
-                        viaGuard[n] = d + 1;
-                        pairQueue[tail++] = n << 1 | 1;
+                if (field.at(n) == nearer) {
+                    if (taint[n] == yes) {
+                        guardedBelow = true;
+                        break;
                     }
-                } else if (dist[n] == UNREACHABLE) {
-                    dist[n] = d + 1;
-                    pairQueue[tail++] = n << 1;
+                    if (taint[n] != no && unknown < 0) {
+                        unknown = n;
+                    }
                 }
             }
+            if (guardedBelow) {
+                taint[c] = yes;
+                top--;
+            } else if (unknown >= 0) {
+                taintStack[top++] = unknown; // c is looked at again once that one is known
+            } else {
+                taint[c] = no;
+                top--;
+            }
         }
-        return viaGuard;
+        return taint[cell] == yes;
     }
 
     /** The next cell from {@code c} on a least-cost way to the target of the last {@link #waysTo}. */

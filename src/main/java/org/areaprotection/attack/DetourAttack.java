@@ -17,7 +17,10 @@ import org.areaprotection.Params;
  * An attacker that found no better way looks again only once the defenders have moved. An attacker blocked with a waypoint for {@code detour.every} phases drops it.
  *
  * <p>Cost per look: one multi-source Dijkstra over the map (O(cells log cells)) when some attacker's way
- * is guarded, and one BFS (O(cells)) per attacker for which the least-guarded way is better.
+ * is guarded, and per attacker for which the least-guarded way is better a walk along it that asks, cell
+ * by cell, whether a shortest way on to its target is guarded ({@link AttackGrid#shortestWayGuarded}:
+ * a depth-first walk that stops at the first guard, O(cells) at worst). The static distances are read
+ * from the map's cached fields, never copied.
  */
 final class DetourAttack implements AttackerStrategy {
     static final String NAME = "detour";
@@ -108,8 +111,8 @@ final class DetourAttack implements AttackerStrategy {
     private boolean consider(AttackerView view, Orders orders, int a) {
         int target = view.targetOf(a);
         int from = view.attackerCell(a);
-        int[] field = view.map().distances().to(target);
-        int length = field[from];
+        org.areaprotection.grid.DistanceField field = view.map().distances().field(target); // read-only, no copy
+        int length = field.at(from);
         if (length == Integer.MAX_VALUE || length == 0) {
             return false;
         }
@@ -119,7 +122,7 @@ final class DetourAttack implements AttackerStrategy {
             int k = view.map().neighbours(c, nb);
             int next = -1;
             for (int i = 0; i < k; i++) {
-                if (field[nb[i]] == field[c] - 1 && (next < 0 || nb[i] < next)) {
+                if (field.at(nb[i]) == field.at(c) - 1 && (next < 0 || nb[i] < next)) {
                     next = nb[i];
                 }
             }
@@ -138,21 +141,21 @@ final class DetourAttack implements AttackerStrategy {
         // the waypoint: the first cell of the least-guarded way in from which the rest of that way is
         // unguarded and no shortest way to the attacker's own target passes a guarded cell (so the mover,
         // whatever its tie-breaks, goes on unguarded)
-        int[] guardedWay = grid.guardedWaysTo(target);
+        grid.forgetShortestWays(); // another target than the last attacker's
         int walked = 1;
         int w = grid.nextOnWay(from);
-        while (w >= 0 && !(grid.guardsOf(in[w]) == 0 && guardedWay[w] > field[w])) {
+        while (w >= 0 && !(grid.guardsOf(in[w]) == 0 && field.at(w) != Integer.MAX_VALUE && !grid.shortestWayGuarded(w, field))) {
             if (in[w] == 0) {
                 return false; // reached a target of the area without finding one
             }
             w = grid.nextOnWay(w);
             walked++;
         }
-        if (w < 0 || w == target || field[w] == Integer.MAX_VALUE) {
+        if (w < 0 || w == target || field.at(w) == Integer.MAX_VALUE) {
             return false;
         }
         long detourGuards = grid.guardsOf(in[from]);
-        long detourLength = walked + (long) field[w];
+        long detourLength = walked + (long) field.at(w);
         if (detourLength - length > maxExtra) {
             return false;
         }

@@ -16,10 +16,11 @@ import org.areaprotection.assignment.MinCostAssignment;
  * the static map, so they are matched last; on equal cost an attacker keeps its target, so re-matching
  * does not shuffle attackers for nothing.
  *
- * <p>Cost of one re-matching with k attackers not yet arrived: k BFS over the map and the assignment's
- * O(k^3); a target's BFS is kept and reused while the walls are unchanged (when the fields fit 32 MB;
- * otherwise each BFS stops once it has reached every free attacker). Buffers are allocated once per run. An
- * attacker that stays blocked does not trigger re-matching again (only one that has just become blocked).
+ * <p>Cost of one re-matching with k attackers not yet arrived: a labelling of the map's components
+ * around the walls, O(cells); one BFS per free target that some free attacker can reach, stopping at
+ * its farthest such attacker ({@link TargetFields}, which keeps it while the walls stay: when the fields
+ * fit 32 MB); and the assignment, O(k^2 x targets). Buffers are allocated once per run. An attacker that
+ * stays blocked does not trigger re-matching again (only one that has just become blocked).
  */
 final class ReassignAttack implements AttackerStrategy {
     static final String NAME = "reassign";
@@ -39,15 +40,18 @@ final class ReassignAttack implements AttackerStrategy {
     private int[] match = new int[0];
     private long[] cost = new long[0];
     private boolean[] captured = new boolean[0];
-    private int lastMatch = Integer.MIN_VALUE / 2;
-    /**
-     * Per target, its distances around the walls of the matching that computed them, reused while the
-     * walls (defenders' cells, arrived attackers) are the same: defenders that hold their cells make
-     * later re-matchings cost the assignment only. Null when the fields would not fit {@link #CACHE_INTS}.
-     */
-    private int[][] fields;
-    private long[] fieldWalls;
+    private int[] fromPad = new int[0];      // per free attacker, its cell on the bordered grid
+    private int[] fromComponent = new int[0];
+    private int[] attackersIn = new int[0]; // component -> free attackers in it
+    private org.areaprotection.grid.DistanceField[] staticField = new org.areaprotection.grid.DistanceField[0];
+    private TargetFields fields;
     private static final long CACHE_INTS = 1L << 23; // 32 MB per run
+    private long[] lastCost = new long[0]; // the last matrix solved, its rows and columns: match[] is its answer
+    private int[] lastRowIds = new int[0];
+    private int[] lastColumnIds = new int[0];
+    private int lastRows = -1;
+    private int lastColumns = -1;
+    private int solvesSaved;
     private int matchings;
     private int changedTotal;
     private final List<String> explanation = new ArrayList<>();
@@ -74,11 +78,15 @@ final class ReassignAttack implements AttackerStrategy {
         columns = new int[m];
         match = new int[m];
         cost = new long[(long) m * m > Integer.MAX_VALUE ? 0 : m * m];
+        lastCost = new long[cost.length];
+        lastRowIds = new int[m];
+        lastColumnIds = new int[m];
         captured = new boolean[m];
-        if ((long) m * grid.paddedCells() <= CACHE_INTS) {
-            fields = new int[m][];
-            fieldWalls = new long[m];
-        }
+        fromPad = new int[m];
+        fromComponent = new int[m];
+        attackersIn = new int[view.map().cells()];
+        staticField = new org.areaprotection.grid.DistanceField[m];
+        fields = new TargetFields(grid, m, CACHE_INTS);
     }
 
     @Override
@@ -96,23 +104,21 @@ final class ReassignAttack implements AttackerStrategy {
 
     /** Matches the free attackers to the free targets; package-private for the benchmark and tests. */
     void rematch(AttackerView view, Orders orders) {
-        lastMatch = view.step();
         int m = view.attackers();
         int cells = view.map().cells();
         java.util.Arrays.fill(captured, 0, m, false);
         grid.clearWalls();
+        fields.beginWalls();
         for (int d = 0; d < view.defenders(); d++) {
-            grid.wall(view.defenderCell(d));
+            wall(view.defenderCell(d));
         }
         int k = 0;
-        grid.clearSought();
         for (int a = 0; a < m; a++) {
             if (view.arrived(a)) {
-                grid.wall(view.attackerCell(a));
+                wall(view.attackerCell(a));
                 captured[targetIndex(view, view.targetOf(a))] = true;
             } else {
                 rows[k++] = a;
-                grid.seek(view.attackerCell(a));
             }
         }
         int free = 0;
@@ -124,50 +130,57 @@ final class ReassignAttack implements AttackerStrategy {
         if (k == 0) {
             return;
         }
+        fields.walled();
         grid.prepareWalls();
-        long walls = 1;
-        for (int d = 0; d < view.defenders(); d++) {
-            walls = walls * 1_000_003L + view.defenderCell(d);
+        // a target no free attacker can reach needs no BFS: every pair with it is cut off
+        grid.labelComponents();
+        for (int i = 0; i < k; i++) {
+            int from = view.attackerCell(rows[i]);
+            grid.seek(from);
+            fromPad[i] = grid.pad(from);
+            fromComponent[i] = grid.component(from);
+            attackersIn[fromComponent[i]]++;
         }
-        for (int a = 0; a < m; a++) {
-            walls = walls * 31 + (view.arrived(a) ? view.attackerCell(a) : -1);
-        }
-        walls |= 1; // never 0, the value of "no field yet"
         // reachable: 2d (+1 unless it is the attacker's target now); cut off: above all of those
         long cutOff = 2L * cells + 2;
         for (int j = 0; j < free; j++) {
             int target = view.target(columns[j]);
-            int[] field = null;
-            if (fields != null) {
-                field = fields[columns[j]];
-                if (field == null || fieldWalls[columns[j]] != walls) {
-                    if (field == null) {
-                        field = new int[grid.paddedCells()];
-                        fields[columns[j]] = field;
-                    }
-                    grid.boundedDistancesFrom(target, Integer.MAX_VALUE); // the whole component: attackers move
-                    grid.keepLast(field);
-                    fieldWalls[columns[j]] = walls;
-                }
-            } else {
-                grid.boundedDistancesFrom(target, k);
+            int in = grid.component(target);
+            int count = in >= 0 ? attackersIn[in] : 0;
+            int[] field = count == 0 ? null : fields.distances(columns[j], target, in, fromPad, fromComponent, k, count);
+            if (staticField[columns[j]] == null) {
+                staticField[columns[j]] = view.map().distances().field(target);
             }
+            org.areaprotection.grid.DistanceField around = staticField[columns[j]];
             for (int i = 0; i < k; i++) {
                 int a = rows[i];
-                int from = view.attackerCell(a);
                 long keep = view.targetOf(a) == target ? 0 : 1;
                 long c;
-                int d = field != null ? grid.at(field, from) : grid.reached(from);
-                if (d != AttackGrid.UNREACHABLE) {
-                    c = 2L * d + keep;
+                if (field != null && fromComponent[i] == in) {
+                    c = 2L * field[fromPad[i]] + keep;
                 } else {
-                    int s = view.map().distances().between(from, target);
+                    int s = around.at(view.attackerCell(a));
                     c = cutOff + 2L * (s == Integer.MAX_VALUE ? cells : s) + keep;
                 }
                 cost[i * free + j] = c;
             }
         }
-        solver.solve(cost, k, free, match);
+        for (int i = 0; i < k; i++) {
+            attackersIn[fromComponent[i]] = 0;
+        }
+        // the assignment is a function of the matrix: the same matrix as last time (attackers and defenders
+        // standing where they stood, no target changed since) gives the same assignment, not solved again
+        if (k != lastRows || free != lastColumns || !java.util.Arrays.equals(cost, 0, k * free, lastCost, 0, k * free)
+                || !java.util.Arrays.equals(rows, 0, k, lastRowIds, 0, k) || !java.util.Arrays.equals(columns, 0, free, lastColumnIds, 0, free)) {
+            solver.solve(cost, k, free, match);
+            System.arraycopy(cost, 0, lastCost, 0, k * free);
+            System.arraycopy(rows, 0, lastRowIds, 0, k);
+            System.arraycopy(columns, 0, lastColumnIds, 0, free);
+            lastRows = k;
+            lastColumns = free;
+        } else {
+            solvesSaved++;
+        }
         int changed = 0;
         long total = 0;
         int cut = 0;
@@ -193,6 +206,11 @@ final class ReassignAttack implements AttackerStrategy {
         }
     }
 
+    private void wall(int cell) {
+        grid.wall(cell);
+        fields.wall(cell);
+    }
+
     private static int targetIndex(AttackerView view, int cell) {
         int lo = 0;
         int hi = view.targetCount() - 1;
@@ -215,7 +233,9 @@ final class ReassignAttack implements AttackerStrategy {
         List<String> out = new ArrayList<>();
         out.add("reassign: every " + every + " steps and after " + blockedAfter + " blocked phases, min-total-distance matching of "
                 + "free attackers to free targets around the defenders' cells; " + matchings + " matchings, " + changedTotal
-                + " target changes in all");
+                + " target changes in all; distances of " + fields.searched() + " targets by BFS, " + fields.kept()
+                + " kept from the last matching; "
+                + solvesSaved + " matchings found the last matrix again and kept its assignment");
         out.addAll(explanation);
         return out;
     }
