@@ -18,6 +18,7 @@ import java.util.Optional;
 import java.util.Set;
 import org.areaprotection.Params;
 import org.areaprotection.scenario.Scenario;
+import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.ValueSource;
@@ -100,11 +101,63 @@ class CommittedResultsTest {
         assertEquals(byCombination.size(), sample.size(),
                 csv + ": sample size");
 
+        rerunAndCompare(sample, jobByKey, tmp.resolve(name), csv);
+    }
+
+    /**
+     * The two-sided matrix (results/adversarial, scenarios/adversarial.scenario): the file is the whole
+     * experiment and its batch record paper's, and a sample of one run per (map, defence, attacker
+     * strategy), 60 runs, reruns to the committed lines. The sample walks through the group's rows with a
+     * stride prime to their number, so over the groups every cell and every seed is met; pinning one run
+     * per (cell, defence, attacker strategy) would be 360 runs, too slow for the suite.
+     */
+    @Test
+    void adversarialSampleRerunsToTheCommittedRows(@TempDir Path tmp) throws Exception {
+        Path root = RepoFiles.root();
+        Path csv = root.resolve("results").resolve("adversarial").resolve(ExperimentRunner.RUNS_FILE);
+        Scenario scenario = Scenario.load(root.resolve("scenarios").resolve("adversarial.scenario"));
+        List<Job> jobs = ScenarioJobs.of(scenario, List.of(), Params.empty());
+        List<ResultsCsv.Row> committed = ResultsCsv.read(csv);
+        Map<String, Job> jobByKey = new HashMap<>();
+        for (Job j : jobs) {
+            jobByKey.put(j.key(), j);
+        }
+        Set<String> committedKeys = new LinkedHashSet<>();
+        committed.forEach(r -> committedKeys.add(r.key()));
+        assertEquals(jobs.size(), committed.size(), csv + ": rows vs jobs");
+        assertEquals(jobByKey.keySet(), committedKeys, csv + ": its keys are not the scenario's jobs");
+        assertEquals(ResultsCsv.TWO_SIDED_HEADER, Files.readAllLines(csv).get(0), csv + ": not the two-sided layout");
+        Path record = csv.resolveSibling(ExperimentRunner.BATCH_FILE);
+        assertEquals(Batch.of(jobs, ScenarioJobs.origin(scenario), 1, 1, true), Batch.read(record),
+                record + " is not the record of the scenario at version " + Batch.version());
+
+        Map<String, List<ResultsCsv.Row>> groups = new LinkedHashMap<>();
+        for (ResultsCsv.Row r : committed) {
+            groups.computeIfAbsent(r.get(Column.MAP) + "," + r.strategy() + "," + r.get(Column.ATTACKER_STRATEGY), k -> new ArrayList<>()).add(r);
+        }
+        assertEquals(scenario.mapNames().size() * scenario.strategies().size() * scenario.attackerStrategies().size(), groups.size(),
+                csv + ": groups of map, defence and attacker strategy");
+        List<ResultsCsv.Row> sample = new ArrayList<>();
+        Set<Long> seeds = new java.util.TreeSet<>();
+        Set<String> cells = new java.util.TreeSet<>();
+        int g = 0;
+        for (List<ResultsCsv.Row> rows : groups.values()) {
+            int stride = rows.size() % 7 == 0 ? 11 : 7;
+            ResultsCsv.Row r = rows.get((g++ * stride) % rows.size());
+            sample.add(r);
+            seeds.add(r.number(Column.SEED));
+            cells.add(r.get(Column.PLACEMENT) + "," + r.get(Column.RATIO));
+        }
+        assertEquals(scenario.seeds().length, seeds.size(), "the sample misses seeds");
+        assertEquals(scenario.cells().size() / scenario.mapNames().size(), cells.size(), "the sample misses cells");
+        rerunAndCompare(sample, jobByKey, tmp.resolve("adversarial"), csv);
+    }
+
+    private static void rerunAndCompare(List<ResultsCsv.Row> sample, Map<String, Job> jobByKey, Path out, Path csv) throws Exception {
         List<Job> sampleJobs = new ArrayList<>();
         for (ResultsCsv.Row r : sample) {
             sampleJobs.add(jobByKey.get(r.key()));
         }
-        Path out = tmp.resolve(name);
         int threads = Math.max(2, Runtime.getRuntime().availableProcessors());
         ExperimentRunner.run(sampleJobs, out, new ExperimentRunner.Options(threads, true, 1, 1), null);
         Map<String, ResultsCsv.Row> rerun = new HashMap<>();
