@@ -1,7 +1,6 @@
 package org.areaprotection.attack;
 
 import org.areaprotection.grid.GridMap;
-import org.areaprotection.grid.LongIntHeap;
 
 /**
  * The per-cell work of the attacker strategies over one map, with buffers allocated once per run: a BFS
@@ -35,7 +34,10 @@ final class AttackGrid {
     private int taintStamp = 2;
     private final int[] taintStack;
     private final int[] nb = new int[4];
-    private final LongIntHeap heap = new LongIntHeap(64); // (cost, cell), the weighted search's open list
+    // (length << 32 | cell) entries of the least-guarded search: this level's arrivals, its queue, the next level's
+    private long[] level = new long[64];
+    private long[] queue = new long[64];
+    private long[] nextLevel = new long[64];
 
     AttackGrid(GridMap map) {
         this.map = map;
@@ -213,31 +215,61 @@ final class AttackGrid {
         return waysTo(new int[] {target}, 1);
     }
 
-    /** As {@link #waysTo(int)}, to the nearest of {@code targets[0..count)} (a multi-source search). */
+    /**
+     * As {@link #waysTo(int)}, to the nearest of {@code targets[0..count)} (a multi-source search). A cost
+     * is {@code guarded x cells + length} with {@code length < cells}, so the search runs level by level
+     * of guarded cells passed, each level a BFS in order of length that merges the ways arriving from the
+     * level below (already in order of length) with its own queue: Dijkstra's order and costs without a
+     * heap, O(cells).
+     */
     long[] waysTo(int[] targets, int count) {
         java.util.Arrays.fill(cost, Long.MAX_VALUE);
-        heap.clear();
+        long cells = map.cells();
+        int seeds = 0;
         for (int i = 0; i < count; i++) {
             cost[targets[i]] = 0;
-            heap.push(0, targets[i]);
+            level = put(level, seeds++, targets[i]); // length 0
         }
-        while (heap.size() > 0) {
-            long key = heap.minKey();
-            int c = heap.pop();
-            if (key != cost[c]) {
-                continue; // a stale entry
-            }
-            long through = key + weight(c);
-            int k = map.neighbours(c, nb);
-            for (int i = 0; i < k; i++) {
-                int n = nb[i];
-                if (through < cost[n]) {
-                    cost[n] = through;
-                    heap.push(through, n);
+        for (long base = 0; seeds > 0; base += cells) {
+            int from = 0;
+            int head = 0;
+            int tail = 0;
+            int above = 0;
+            while (from < seeds || head < tail) {
+                long entry = head == tail || (from < seeds && level[from] >>> 32 <= queue[head] >>> 32) ? level[from++] : queue[head++];
+                int c = (int) entry;
+                long key = base + (entry >>> 32);
+                if (key != cost[c]) {
+                    continue; // a stale entry
+                }
+                boolean guard = isGuarded(c);
+                long through = key + 1 + (guard ? cells : 0);
+                long next = ((entry >>> 32) + 1) << 32;
+                int k = map.neighbours(c, nb);
+                for (int i = 0; i < k; i++) {
+                    int n = nb[i];
+                    if (through < cost[n]) {
+                        cost[n] = through;
+                        if (guard) {
+                            nextLevel = put(nextLevel, above++, next | n);
+                        } else {
+                            queue = put(queue, tail++, next | n);
+                        }
+                    }
                 }
             }
+            long[] swap = level;
+            level = nextLevel;
+            nextLevel = swap;
+            seeds = above;
         }
         return cost;
+    }
+
+    private static long[] put(long[] a, int at, long v) {
+        long[] out = at == a.length ? java.util.Arrays.copyOf(a, Math.max(64, 2 * a.length)) : a;
+        out[at] = v;
+        return out;
     }
 
     /** Forgets the answers of {@link #shortestWayGuarded}: call when its target or the guards change. */

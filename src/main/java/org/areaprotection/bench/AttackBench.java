@@ -23,8 +23,10 @@ import org.areaprotection.strategy.Strategies;
  * {@code bench --only attack}: the attackers' strategies' cost. (1) One {@code reassign} re-matching of
  * 100 attackers to 100 targets on a 100 x 100 map with 10% random obstacles and 50 defenders as walls
  * (100 BFS and the exact assignment), through the public API. (2) Whole paper-size runs (100 attackers,
- * 50 defenders, 150 steps) on a given map per defence, the simulation's time with each attacker strategy
- * against the one-sided run ({@code fixed}).
+ * 50 defenders, 150 steps) on a given map per defence, the simulation's thread CPU time with each
+ * attacker strategy against the one-sided run ({@code fixed}), and how much of it the attackers' own
+ * planning takes (their strategy's {@code replan}, timed through a wrapper), so the rest, the mover's
+ * and the defenders' share, can be set beside the one-sided run's.
  */
 public final class AttackBench {
     private final int warmup;
@@ -44,21 +46,26 @@ public final class AttackBench {
         out.println("one reassign re-matching, 100 attackers to 100 targets, 100 x 100 map (10% obstacles), 50 defenders as walls: "
                 + rematch());
         out.println();
-        out.println("whole runs on " + map + " (100 attackers, 50 defenders, 150 steps), simulation time (allocation aside):");
+        out.println("whole runs on " + map + " (100 attackers, 50 defenders, 150 steps), simulation thread CPU time (allocation aside); "
+                + "in brackets the attackers' planning (their strategy's replan) within it:");
         out.println();
-        out.println("| defence | fixed | reassign | detour | reassign / fixed | detour / fixed |");
-        out.println("|---|---:|---:|---:|---:|---:|");
+        out.println("| defence | fixed | reassign | detour | reassign / fixed | detour / fixed | without planning: reassign / fixed | detour / fixed |");
+        out.println("|---|---:|---:|---:|---:|---:|---:|---:|");
         for (String defence : List.of("greedy", "bottleneck", "min-cut", "multi-stage")) {
             double[] med = new double[3];
+            double[] rest = new double[3];
             String[] cells = new String[3];
             int i = 0;
             for (String attack : AttackerStrategies.names()) {
-                Benchmark.Timing t = runs(map, placement, defence, attack);
-                med[i] = t.median();
-                cells[i++] = t.toString();
+                double[][] t = runs(map, placement, defence, attack);
+                Benchmark.Timing all = Benchmark.Timing.of(t[0]);
+                Benchmark.Timing planning = Benchmark.Timing.of(t[1]);
+                med[i] = all.median();
+                rest[i] = Benchmark.Timing.of(t[2]).median();
+                cells[i++] = all + (attack.equals(AttackerStrategies.defaultName()) ? "" : String.format(Locale.ROOT, " [%.2f]", planning.median()));
             }
-            out.printf(Locale.ROOT, "| %s | %s | %s | %s | %.2f | %.2f |%n", defence, cells[0], cells[1], cells[2], med[1] / med[0],
-                    med[2] / med[0]);
+            out.printf(Locale.ROOT, "| %s | %s | %s | %s | %.2f | %.2f | %.2f | %.2f |%n", defence, cells[0], cells[1], cells[2], med[1] / med[0],
+                    med[2] / med[0], rest[1] / rest[0], rest[2] / rest[0]);
         }
         out.println();
     }
@@ -108,21 +115,64 @@ public final class AttackBench {
                 again[r] = (c3 - c2) / 1e6;
             }
         }
-        return "first " + Benchmark.Timing.of(cpu) + " CPU (wall " + Benchmark.Timing.of(ms) + "); again with the defenders where they "
-                + "were (fields reused) " + Benchmark.Timing.of(again) + " CPU";
+        return "first " + Benchmark.Timing.of(cpu) + " CPU (wall " + Benchmark.Timing.of(ms) + "); again with nothing moved (every "
+                + "target's distances kept, the same matrix, so its assignment kept) " + Benchmark.Timing.of(again) + " CPU";
     }
 
-    private Benchmark.Timing runs(GridMap map, Placement placement, String defence, String attack) {
-        double[] ms = new double[rounds];
+    /** Per round: the simulation's CPU ms, the attackers' planning CPU ms within it, and the difference. */
+    private double[][] runs(GridMap map, Placement placement, String defence, String attack) {
+        double[][] ms = new double[3][rounds];
         for (int r = -warmup; r < rounds; r++) {
             Instance inst = InstanceGenerator.generate(map, placement, 100, 50, 150, 1 + Math.max(r, 0));
-            RunResult res = new Simulation(inst, Strategies.create(defence, Params.empty()), 1)
-                    .attackers(AttackerStrategies.create(attack, Params.empty())).run();
+            TimedAttack timed = new TimedAttack(AttackerStrategies.create(attack, Params.empty()));
+            RunResult res = new Simulation(inst, Strategies.create(defence, Params.empty()), 1).attackers(timed).run();
             if (r >= 0) {
-                ms[r] = res.simulationNanos() / 1e6;
+                ms[0][r] = res.simulationCpuNanos() / 1e6;
+                ms[1][r] = timed.cpuNanos / 1e6;
+                ms[2][r] = ms[0][r] - ms[1][r];
             }
         }
-        return Benchmark.Timing.of(ms);
+        return ms;
+    }
+
+    /** An attacker strategy that sums the thread CPU time of its {@code replan} calls. */
+    private static final class TimedAttack implements AttackerStrategy {
+        private static final java.lang.management.ThreadMXBean THREADS = java.lang.management.ManagementFactory.getThreadMXBean();
+        private final AttackerStrategy inner;
+        long cpuNanos;
+
+        TimedAttack(AttackerStrategy inner) {
+            this.inner = inner;
+        }
+
+        @Override
+        public String name() {
+            return inner.name();
+        }
+
+        @Override
+        public void start(AttackerView view, SplittableRandom rng) {
+            long t0 = THREADS.getCurrentThreadCpuTime();
+            inner.start(view, rng);
+            cpuNanos += THREADS.getCurrentThreadCpuTime() - t0;
+        }
+
+        @Override
+        public void replan(AttackerView view, Orders orders) {
+            long t0 = THREADS.getCurrentThreadCpuTime();
+            inner.replan(view, orders);
+            cpuNanos += THREADS.getCurrentThreadCpuTime() - t0;
+        }
+
+        @Override
+        public boolean replans() {
+            return inner.replans();
+        }
+
+        @Override
+        public List<String> explanation() {
+            return inner.explanation();
+        }
     }
 
     private static int[] fill(int n, int v) {

@@ -1,0 +1,77 @@
+package org.areaprotection.attack;
+
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
+
+import java.util.Arrays;
+import java.util.PriorityQueue;
+import java.util.SplittableRandom;
+import org.areaprotection.grid.GridMap;
+import org.junit.jupiter.api.Test;
+
+/** AttackGrid.waysTo (level by level, no heap) gives Dijkstra's costs exactly, on random maps and guards. */
+class LeastGuardedWaysTest {
+    @Test
+    void costsAreDijkstras() {
+        for (long seed = 1; seed <= 20; seed++) {
+            SplittableRandom rng = new SplittableRandom(seed);
+            int w = 10 + rng.nextInt(30);
+            int h = 10 + rng.nextInt(30);
+            boolean[] passable = new boolean[w * h];
+            for (int c = 0; c < passable.length; c++) {
+                passable[c] = rng.nextDouble() >= 0.25;
+            }
+            GridMap map = new GridMap("random", w, h, passable);
+            AttackGrid grid = new AttackGrid(map);
+            int[] defenders = new int[1 + rng.nextInt(12)];
+            for (int d = 0; d < defenders.length; d++) {
+                defenders[d] = free(map, rng);
+            }
+            grid.guardAround(new AttackerView(map, 0, new int[0], defenders, new int[0], new int[0], new int[0], new int[0], new int[] {1}));
+            for (int round = 0; round < 4; round++) {
+                int[] targets = new int[1 + rng.nextInt(6)];
+                for (int i = 0; i < targets.length; i++) {
+                    targets[i] = rng.nextInt(4) == 0 ? defenders[rng.nextInt(defenders.length)] : free(map, rng);
+                }
+                long[] want = dijkstra(map, grid, targets);
+                assertArrayEquals(want, grid.waysTo(targets, targets.length).clone(), "seed " + seed + " round " + round);
+            }
+        }
+    }
+
+    /** The oracle: Dijkstra with a priority queue, entering a cell costing its weight. */
+    private static long[] dijkstra(GridMap map, AttackGrid grid, int[] targets) {
+        long[] cost = new long[map.cells()];
+        Arrays.fill(cost, Long.MAX_VALUE);
+        PriorityQueue<long[]> open = new PriorityQueue<>((a, b) -> Long.compare(a[0], b[0]));
+        for (int t : targets) {
+            cost[t] = 0;
+            open.add(new long[] {0, t});
+        }
+        int[] nb = new int[4];
+        while (!open.isEmpty()) {
+            long[] e = open.poll();
+            int c = (int) e[1];
+            if (e[0] != cost[c]) {
+                continue;
+            }
+            long through = e[0] + grid.weight(c);
+            int k = map.neighbours(c, nb);
+            for (int i = 0; i < k; i++) {
+                if (through < cost[nb[i]]) {
+                    cost[nb[i]] = through;
+                    open.add(new long[] {through, nb[i]});
+                }
+            }
+        }
+        return cost;
+    }
+
+    private static int free(GridMap map, SplittableRandom rng) {
+        while (true) {
+            int c = rng.nextInt(map.cells());
+            if (map.isPassable(c)) {
+                return c;
+            }
+        }
+    }
+}
