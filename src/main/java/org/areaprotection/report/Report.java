@@ -221,9 +221,14 @@ public final class Report {
             rule.append("---:|---:|");
         }
         sb.append('\n').append(rule).append('\n');
+        List<String> unbeaten = new ArrayList<>(); // defences no adaptive attacker beats in most cells
+        List<String> beaten = new ArrayList<>();
         for (String d : defences) {
             sb.append("| ").append(d).append(" |");
             double base = CellStats.of(arrivals(rows, null, null, null, d, "fixed")).mean();
+            int mostWins = -1;
+            String byWhom = "";
+            int ofCells = 0;
             for (String a : adaptive) {
                 int wins = 0;
                 int cells = 0;
@@ -243,10 +248,32 @@ public final class Report {
                 }
                 double mean = CellStats.of(arrivals(rows, null, null, null, d, a)).mean();
                 sb.append(String.format(Locale.ROOT, " %d/%d | %+.1f |", wins, cells, mean - base));
+                if (wins > mostWins) {
+                    mostWins = wins;
+                    byWhom = a;
+                    ofCells = cells;
+                }
             }
             sb.append('\n');
+            if (2 * mostWins > ofCells) {
+                beaten.add(d + " (" + byWhom + ", " + mostWins + "/" + ofCells + ")");
+            } else {
+                unbeaten.add(d);
+            }
         }
         sb.append('\n');
+        if (adaptive.isEmpty()) {
+            return;
+        }
+        if (unbeaten.isEmpty()) {
+            sb.append("Every defence is beaten by an adaptive attacker in most cells: ").append(String.join(", ", beaten))
+                    .append(". The matrix shows no defence that these attackers fail to exploit, so it calls for no further "
+                            + "attacker strategy.\n\n");
+        } else {
+            sb.append("No adaptive attacker beats `fixed` in most cells against ").append(String.join(", ", unbeaten))
+                    .append(": a defence these attackers do not exploit").append(beaten.isEmpty() ? "" : "; beaten in most cells: "
+                            + String.join(", ", beaten)).append(".\n\n");
+        }
     }
 
     /** Arrivals of the rows matching every non-null filter. */

@@ -86,4 +86,26 @@ class ReportTest {
         assertTrue(md.contains("*Bottleneck simulation is far ahead on orthogonal rooms and ruins*: **reproduced**. It beat the better of random and greedy in 12 of 12 cells, by 30.0 attackers on average"), md);
         assertTrue(md.contains("*Random is worst on the empty map*: not measured"), md);
     }
+
+    @Test
+    void summarySaysWhichDefencesNoAdaptiveAttackerExploits() {
+        List<ResultsCsv.Row> rows = new ArrayList<>();
+        for (String ratio : List.of("1:1", "1:2", "1:10")) {
+            for (long seed = 1; seed <= 2; seed++) {
+                // exposed: reassign gets more than fixed in every cell; firm: reassign gets fewer in two of three
+                rows.add(RowsForTests.row("m", "p", ratio, "exposed", "fixed", seed, 10));
+                rows.add(RowsForTests.row("m", "p", ratio, "exposed", "reassign", seed, 20));
+                rows.add(RowsForTests.row("m", "p", ratio, "firm", "fixed", seed, 10));
+                rows.add(RowsForTests.row("m", "p", ratio, "firm", "reassign", seed, ratio.equals("1:1") ? 30 : 5));
+            }
+        }
+        String text = Report.summary(rows, "adversarial");
+        assertTrue(text.contains("| exposed | 3/3 | +10.0 |"), text);
+        assertTrue(text.contains("| firm | 1/3 | +3.3 |"), text);
+        assertTrue(text.contains("No adaptive attacker beats `fixed` in most cells against firm: a defence these attackers do not "
+                + "exploit; beaten in most cells: exposed (reassign, 3/3)."), text);
+        List<ResultsCsv.Row> exposedOnly = rows.stream().filter(r -> r.strategy().equals("exposed")).toList();
+        assertTrue(Report.summary(exposedOnly, "adversarial").contains("Every defence is beaten by an adaptive attacker in most cells: "
+                + "exposed (reassign, 3/3)."), text);
+    }
 }
