@@ -94,7 +94,7 @@ final class AttackGrid {
 
     /**
      * Distances from {@code source} around the walls into {@code field} (length {@link #paddedCells}), by
-     * a BFS that stops once it has found {@code count} sought cells ({@link #seek}; Integer.MAX_VALUE: the
+     * a BFS that stops once it has taken {@code count} sought cells from its queue ({@link #seek}; Integer.MAX_VALUE: the
      * whole component). A cell it reached holds its exact distance ({@link #known}); an open cell it did
      * not reach holds {@link #UNREACHABLE} ({@link #SOUGHT} if sought), which means cut off only when
      * the search ran to its end; walls, obstacles and the border hold {@link #WALL}. Call after
@@ -111,42 +111,29 @@ final class AttackGrid {
         int[] q = padQueue;
         int head = 0;
         int tail = 0;
-        int found = field[s] == SOUGHT ? 1 : 0;
+        int found = 0;
         field[s] = 0;
         q[tail++] = s;
-        final int down = stride;
-        while (head < tail && found < count) {
+        while (head < tail) {
             int c = q[head++];
+            if (blank[c] == SOUGHT && ++found >= count) {
+                break; // every sought cell has its distance
+            }
             int d = field[c] + 1;
-            int n = c + 1;
-            int was = field[n];
-            boolean fresh = was >= SOUGHT;
-            field[n] = fresh ? d : was;
-            q[tail] = n;
-            tail += fresh ? 1 : 0;
-            found += was == SOUGHT ? 1 : 0;
-            n = c - 1;
-            was = field[n];
-            fresh = was >= SOUGHT;
-            field[n] = fresh ? d : was;
-            q[tail] = n;
-            tail += fresh ? 1 : 0;
-            found += was == SOUGHT ? 1 : 0;
-            n = c + down;
-            was = field[n];
-            fresh = was >= SOUGHT;
-            field[n] = fresh ? d : was;
-            q[tail] = n;
-            tail += fresh ? 1 : 0;
-            found += was == SOUGHT ? 1 : 0;
-            n = c - down;
-            was = field[n];
-            fresh = was >= SOUGHT;
-            field[n] = fresh ? d : was;
-            q[tail] = n;
-            tail += fresh ? 1 : 0;
-            found += was == SOUGHT ? 1 : 0;
+            tail = visit(field, q, tail, c + 1, d);
+            tail = visit(field, q, tail, c - 1, d);
+            tail = visit(field, q, tail, c + stride, d);
+            tail = visit(field, q, tail, c - stride, d);
         }
+    }
+
+    /** One neighbour of the BFS: its distance and a place in the queue if new, without a branch; the new tail. */
+    private static int visit(int[] field, int[] q, int tail, int n, int d) {
+        int was = field[n];
+        boolean fresh = was >= SOUGHT;
+        field[n] = fresh ? d : was;
+        q[tail] = n;
+        return tail + (fresh ? 1 : 0);
     }
 
     /** Whether a value of a {@link #fieldFrom} field is a distance (the cell was reached). */

@@ -16,21 +16,17 @@ class LeastGuardedWaysTest {
             SplittableRandom rng = new SplittableRandom(seed);
             int w = 10 + rng.nextInt(30);
             int h = 10 + rng.nextInt(30);
-            boolean[] passable = new boolean[w * h];
-            for (int c = 0; c < passable.length; c++) {
-                passable[c] = rng.nextDouble() >= 0.25;
-            }
-            GridMap map = new GridMap("random", w, h, passable);
+            GridMap map = Maps.random(rng, w, h, 0.25);
             AttackGrid grid = new AttackGrid(map);
             int[] defenders = new int[1 + rng.nextInt(12)];
             for (int d = 0; d < defenders.length; d++) {
-                defenders[d] = free(map, rng);
+                defenders[d] = Maps.randomFree(map, rng);
             }
             grid.guardAround(new AttackerView(map, 0, new int[0], defenders, new int[0], new int[0], new int[0], new int[0], new int[] {1}));
             for (int round = 0; round < 4; round++) {
                 int[] targets = new int[1 + rng.nextInt(6)];
                 for (int i = 0; i < targets.length; i++) {
-                    targets[i] = rng.nextInt(4) == 0 ? defenders[rng.nextInt(defenders.length)] : free(map, rng);
+                    targets[i] = rng.nextInt(4) == 0 ? defenders[rng.nextInt(defenders.length)] : Maps.randomFree(map, rng);
                 }
                 long[] want = dijkstra(map, grid, targets);
                 assertArrayEquals(want, grid.waysTo(targets, targets.length).clone(), "seed " + seed + " round " + round);
@@ -66,12 +62,4 @@ class LeastGuardedWaysTest {
         return cost;
     }
 
-    private static int free(GridMap map, SplittableRandom rng) {
-        while (true) {
-            int c = rng.nextInt(map.cells());
-            if (map.isPassable(c)) {
-                return c;
-            }
-        }
-    }
 }

@@ -23,19 +23,15 @@ class ShortestWayGuardedTest {
             SplittableRandom rng = new SplittableRandom(seed);
             int w = 15 + rng.nextInt(20);
             int h = 15 + rng.nextInt(20);
-            boolean[] passable = new boolean[w * h];
-            for (int c = 0; c < passable.length; c++) {
-                passable[c] = rng.nextDouble() >= 0.2;
-            }
-            GridMap map = new GridMap("random", w, h, passable);
+            GridMap map = Maps.random(rng, w, h, 0.2);
             AttackGrid grid = new AttackGrid(map);
             int[] defenders = new int[1 + rng.nextInt(6)];
             for (int d = 0; d < defenders.length; d++) {
-                defenders[d] = free(map, rng);
+                defenders[d] = Maps.randomFree(map, rng);
             }
             grid.guardAround(new AttackerView(map, 0, new int[0], defenders, new int[0], new int[0], new int[0], new int[0], new int[] {1}));
             for (int round = 0; round < 5; round++) {
-                int goal = free(map, rng);
+                int goal = Maps.randomFree(map, rng);
                 DistanceField field = map.distances().field(goal);
                 int[] via = viaGuard(map, grid, goal);
                 grid.forgetShortestWays();
@@ -95,12 +91,4 @@ class ShortestWayGuardedTest {
         return passed;
     }
 
-    private static int free(GridMap map, SplittableRandom rng) {
-        while (true) {
-            int c = rng.nextInt(map.cells());
-            if (map.isPassable(c)) {
-                return c;
-            }
-        }
-    }
 }

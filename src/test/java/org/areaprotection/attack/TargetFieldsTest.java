@@ -22,22 +22,18 @@ class TargetFieldsTest {
             SplittableRandom rng = new SplittableRandom(seed);
             int w = 20 + rng.nextInt(15);
             int h = 15 + rng.nextInt(15);
-            boolean[] passable = new boolean[w * h];
             double density = 0.05 + 0.25 * rng.nextDouble();
-            for (int c = 0; c < passable.length; c++) {
-                passable[c] = rng.nextDouble() >= density;
-            }
-            GridMap map = new GridMap("random", w, h, passable);
+            GridMap map = Maps.random(rng, w, h, density);
             AttackGrid grid = new AttackGrid(map);
             int targets = 8;
             int[] target = new int[targets];
             for (int i = 0; i < targets; i++) {
-                target[i] = randomFree(map, rng);
+                target[i] = Maps.randomFree(map, rng);
             }
             boolean[] wall = new boolean[map.cells()];
             int[] attackers = new int[10];
             for (int i = 0; i < attackers.length; i++) {
-                attackers[i] = randomFree(map, rng);
+                attackers[i] = Maps.randomFree(map, rng);
             }
             TargetFields fields = new TargetFields(grid, targets, seed % 4 == 0 ? 0 : Long.MAX_VALUE);
             int[] fromPad = new int[attackers.length];
@@ -45,13 +41,13 @@ class TargetFieldsTest {
             for (int round = 0; round < 60; round++) {
                 if (round % 3 == 0) { // walls change every third round only, so kept fields are used
                     for (int i = 0; i < 6; i++) {
-                        int c = rng.nextInt(5) == 0 ? target[rng.nextInt(targets)] : randomFree(map, rng);
+                        int c = rng.nextInt(5) == 0 ? target[rng.nextInt(targets)] : Maps.randomFree(map, rng);
                         wall[c] = !wall[c];
                     }
                 }
                 for (int i = 0; i < attackers.length; i++) {
                     if (rng.nextInt(3) == 0) {
-                        attackers[i] = randomFree(map, rng);
+                        attackers[i] = Maps.randomFree(map, rng);
                     }
                 }
                 grid.clearWalls();
@@ -107,17 +103,13 @@ class TargetFieldsTest {
     @Test
     void aFullFieldWithoutWallsIsTheMapsDistances() {
         SplittableRandom rng = new SplittableRandom(3);
-        boolean[] passable = new boolean[40 * 30];
-        for (int c = 0; c < passable.length; c++) {
-            passable[c] = rng.nextDouble() >= 0.2;
-        }
-        GridMap map = new GridMap("random", 40, 30, passable);
+        GridMap map = Maps.random(rng, 40, 30, 0.2);
         AttackGrid grid = new AttackGrid(map);
         grid.clearWalls();
         grid.prepareWalls();
         int[] field = new int[grid.paddedCells()];
         for (int k = 0; k < 20; k++) {
-            int source = randomFree(map, rng);
+            int source = Maps.randomFree(map, rng);
             grid.fieldFrom(source, field, Integer.MAX_VALUE);
             for (int c = 0; c < map.cells(); c++) {
                 int want = map.isPassable(c) ? map.distances().between(c, source) : AttackGrid.WALL;
@@ -150,12 +142,4 @@ class TargetFieldsTest {
         return dist;
     }
 
-    private static int randomFree(GridMap map, SplittableRandom rng) {
-        while (true) {
-            int c = rng.nextInt(map.cells());
-            if (map.isPassable(c)) {
-                return c;
-            }
-        }
-    }
 }
