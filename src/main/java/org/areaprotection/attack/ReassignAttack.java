@@ -18,9 +18,12 @@ import org.areaprotection.assignment.MinCostAssignment;
  *
  * <p>Cost of one re-matching with k attackers not yet arrived: a labelling of the map's components
  * around the walls, O(cells); one BFS per free target that some free attacker can reach, stopping at
- * its farthest such attacker ({@link TargetFields}, which keeps it while the walls stay: when the fields
- * fit 32 MB); and the assignment, O(k^2 x targets). Buffers are allocated once per run. An attacker that
- * stays blocked does not trigger re-matching again (only one that has just become blocked).
+ * its farthest such attacker, into one reused field; and the assignment, O(k^2 x targets), skipped when
+ * the matrix is the last one again. Distances are not kept from one matching to the next: in whole runs
+ * the walls (some defender, some arrival) had changed before all but 16 of a greedy run's 5,435 BFS, so
+ * keeping a field per target cost more (4 MB to fill, cold in the cache) than it saved. Buffers are
+ * allocated once per run. An attacker that stays blocked does not trigger re-matching again (only one
+ * that has just become blocked).
  */
 final class ReassignAttack implements AttackerStrategy {
     static final String NAME = "reassign";
@@ -44,8 +47,8 @@ final class ReassignAttack implements AttackerStrategy {
     private int[] fromComponent = new int[0];
     private int[] attackersIn = new int[0]; // component -> free attackers in it
     private org.areaprotection.grid.DistanceField[] staticField = new org.areaprotection.grid.DistanceField[0];
-    private TargetFields fields;
-    private static final long CACHE_INTS = 1L << 23; // 32 MB per run
+    private int[] field = new int[0];      // the distances of the target at hand (AttackGrid.fieldFrom)
+    private long searches;
     private long[] lastCost = new long[0]; // the last matrix solved, its rows and columns: match[] is its answer
     private int[] lastRowIds = new int[0];
     private int[] lastColumnIds = new int[0];
@@ -86,7 +89,7 @@ final class ReassignAttack implements AttackerStrategy {
         fromComponent = new int[m];
         attackersIn = new int[view.map().cells()];
         staticField = new org.areaprotection.grid.DistanceField[m];
-        fields = new TargetFields(grid, m, CACHE_INTS);
+        field = new int[grid.paddedCells()];
     }
 
     @Override
@@ -108,7 +111,6 @@ final class ReassignAttack implements AttackerStrategy {
         int cells = view.map().cells();
         java.util.Arrays.fill(captured, 0, m, false);
         grid.clearWalls();
-        fields.beginWalls();
         for (int d = 0; d < view.defenders(); d++) {
             wall(view.defenderCell(d));
         }
@@ -130,7 +132,6 @@ final class ReassignAttack implements AttackerStrategy {
         if (k == 0) {
             return;
         }
-        fields.walled();
         grid.prepareWalls();
         // a target no free attacker can reach needs no BFS: every pair with it is cut off
         grid.labelComponents();
@@ -147,7 +148,10 @@ final class ReassignAttack implements AttackerStrategy {
             int target = view.target(columns[j]);
             int in = grid.component(target);
             int count = in >= 0 ? attackersIn[in] : 0;
-            int[] field = count == 0 ? null : fields.distances(columns[j], target, in, fromPad, fromComponent, k, count);
+            if (count > 0) {
+                grid.fieldFrom(target, field, count);
+                searches++;
+            }
             if (staticField[columns[j]] == null) {
                 staticField[columns[j]] = view.map().distances().field(target);
             }
@@ -156,7 +160,7 @@ final class ReassignAttack implements AttackerStrategy {
                 int a = rows[i];
                 long keep = view.targetOf(a) == target ? 0 : 1;
                 long c;
-                if (field != null && fromComponent[i] == in) {
+                if (count > 0 && fromComponent[i] == in) {
                     c = 2L * field[fromPad[i]] + keep;
                 } else {
                     int s = around.at(view.attackerCell(a));
@@ -208,7 +212,6 @@ final class ReassignAttack implements AttackerStrategy {
 
     private void wall(int cell) {
         grid.wall(cell);
-        fields.wall(cell);
     }
 
     private static int targetIndex(AttackerView view, int cell) {
@@ -233,8 +236,7 @@ final class ReassignAttack implements AttackerStrategy {
         List<String> out = new ArrayList<>();
         out.add("reassign: every " + every + " steps and after " + blockedAfter + " blocked phases, min-total-distance matching of "
                 + "free attackers to free targets around the defenders' cells; " + matchings + " matchings, " + changedTotal
-                + " target changes in all; distances of " + fields.searched() + " targets by BFS, " + fields.kept()
-                + " kept from the last matching; "
+                + " target changes in all; " + searches + " BFS from targets; "
                 + solvesSaved + " matchings found the last matrix again and kept its assignment");
         out.addAll(explanation);
         return out;

@@ -102,7 +102,7 @@ public final class AttackBench {
             if (orders.takeChanges() == 0) {
                 throw new IllegalStateException("the re-matching changed nothing: the benchmark measures nothing");
             }
-            // a second re-matching at step 1 with the defenders where they were: the fields are reused
+            // a second re-matching at step 1 with nothing moved: the same matrix, so the assignment is not solved again
             for (int a = 0; a < m; a++) {
                 orders.send(a, orders.target(a));
             }
@@ -115,8 +115,8 @@ public final class AttackBench {
                 again[r] = (c3 - c2) / 1e6;
             }
         }
-        return "first " + Benchmark.Timing.of(cpu) + " CPU (wall " + Benchmark.Timing.of(ms) + "); again with nothing moved (every "
-                + "target's distances kept, the same matrix, so its assignment kept) " + Benchmark.Timing.of(again) + " CPU";
+        return "first " + Benchmark.Timing.of(cpu) + " CPU (wall " + Benchmark.Timing.of(ms) + "); again with nothing moved (the BFS "
+                + "redone, the same matrix found, so its assignment kept) " + Benchmark.Timing.of(again) + " CPU";
     }
 
     /** Per round: the simulation's CPU ms, the attackers' planning CPU ms within it, and the difference. */

@@ -10,14 +10,14 @@ import org.areaprotection.grid.GridMap;
 import org.junit.jupiter.api.Test;
 
 /**
- * TargetFields' distances (BFS cut short at the farthest attacker, kept while the walls stay) equal a
- * plain BFS around the walls at every free attacker, on random maps with moving walls and attackers.
+ * AttackGrid.fieldFrom's distances (a BFS cut short at the farthest sought attacker of the target's
+ * component) equal a plain BFS around the walls at every attacker, on random maps with moving walls and
+ * attackers; without walls and sought cells it is the map's distance field.
  */
-class TargetFieldsTest {
+class FieldFromTest {
     @Test
     void distancesAtTheAttackersAreExact() {
-        long kept = 0;
-        long searched = 0;
+        long cutShort = 0;
         for (long seed = 1; seed <= 12; seed++) {
             SplittableRandom rng = new SplittableRandom(seed);
             int w = 20 + rng.nextInt(15);
@@ -35,11 +35,11 @@ class TargetFieldsTest {
             for (int i = 0; i < attackers.length; i++) {
                 attackers[i] = Maps.randomFree(map, rng);
             }
-            TargetFields fields = new TargetFields(grid, targets, seed % 4 == 0 ? 0 : Long.MAX_VALUE);
+            int[] got = new int[grid.paddedCells()];
             int[] fromPad = new int[attackers.length];
             int[] fromComponent = new int[attackers.length];
             for (int round = 0; round < 60; round++) {
-                if (round % 3 == 0) { // walls change every third round only, so kept fields are used
+                if (round % 3 == 0) {
                     for (int i = 0; i < 6; i++) {
                         int c = rng.nextInt(5) == 0 ? target[rng.nextInt(targets)] : Maps.randomFree(map, rng);
                         wall[c] = !wall[c];
@@ -51,14 +51,11 @@ class TargetFieldsTest {
                     }
                 }
                 grid.clearWalls();
-                fields.beginWalls();
                 for (int c = 0; c < map.cells(); c++) {
                     if (wall[c]) {
                         grid.wall(c);
-                        fields.wall(c);
                     }
                 }
-                fields.walled();
                 grid.prepareWalls();
                 grid.labelComponents();
                 int k = 0;
@@ -78,8 +75,11 @@ class TargetFieldsTest {
                     if (count == 0) {
                         continue;
                     }
-                    int[] got = fields.distances(t, target[t], in, fromPad, fromComponent, k, count);
+                    grid.fieldFrom(target[t], got, count);
                     int[] want = bfs(map, wall, target[t]);
+                    for (int c = 0; c < map.cells(); c++) {
+                        cutShort += want[c] != Integer.MAX_VALUE && !AttackGrid.known(got[grid.pad(c)]) ? 1 : 0;
+                    }
                     int i = 0;
                     for (int a : attackers) {
                         if (!wall[a]) {
@@ -93,11 +93,9 @@ class TargetFieldsTest {
                     }
                 }
             }
-            kept += fields.kept();
-            searched += fields.searched();
         }
-        // both ways must happen, or this test checks only one of them
-        assertTrue(kept > 200 && searched > 200, kept + " kept, " + searched + " searched");
+        // the searches must stop short of their component's far end, or the count is not tested
+        assertTrue(cutShort > 10_000, cutShort + " reachable cells left unsearched");
     }
 
     @Test
