@@ -21,6 +21,7 @@ public final class BoundedBfs {
     private int[] members = new int[0];
     private int memberCount;
     private int stamp;
+    private boolean capped;
 
     public BoundedBfs(GridMap map) {
         this.map = map;
@@ -69,8 +70,10 @@ public final class BoundedBfs {
      * blocked. O(cells visited).
      *
      * @return the number of members met; 0 when {@code radius < 0}
+     * @see #capped()
      */
     public int distances(int start, int radius, int need, int[] out) {
+        capped = radius < 0 && need > 0;
         if (radius < 0) {
             return 0;
         }
@@ -98,6 +101,7 @@ public final class BoundedBfs {
                 }
             }
             if (d == radius || d == limit) {
+                capped |= d == radius && d != limit;
                 continue; // nothing farther is needed
             }
             int k = map.neighbours(c, nb);
@@ -110,6 +114,17 @@ public final class BoundedBfs {
                 }
             }
         }
+        capped &= met < need;
         return met;
+    }
+
+    /**
+     * Whether the last {@link #distances} search was cut short by its radius: it met fewer members than it
+     * needed and reached cells at the radius, so members farther away may exist. False means it met every
+     * member it could (the start's component holds no other within any radius). True after a search with
+     * a negative radius that needed a member. O(1).
+     */
+    public boolean capped() {
+        return capped;
     }
 }

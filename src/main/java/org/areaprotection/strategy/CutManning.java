@@ -2,6 +2,7 @@ package org.areaprotection.strategy;
 
 import java.util.Arrays;
 import java.util.List;
+import java.util.stream.IntStream;
 import org.areaprotection.grid.BoundedBfs;
 import org.areaprotection.grid.GridMap;
 
@@ -9,7 +10,7 @@ import org.areaprotection.grid.GridMap;
  * Steps 3 and 4 of {@link CutPlanner}: manning the cut (defenders keep cut cells they are bound for,
  * the others are matched by {@link BottleneckMatching}) and placing the remaining defenders on targets,
  * the closest (defender, cell) pair first. Distances come from one {@link BoundedBfs} reused by every
- * plan on the map. Not thread-safe.
+ * plan on the map, on large maps bounded by a doubling radius (the same decisions). Not thread-safe.
  */
 final class CutManning {
     /*
@@ -19,17 +20,33 @@ final class CutManning {
      * field costs more than the bounded searches it would spare, and memory besides. Same distances.
      */
     private static final int FIELD_CELLS = 1 << 16;
+    /*
+     * Above this many cells visited by unbounded searches in all (searches x cells), distances are found
+     * in rounds of doubling radius, stopping at the first round that provably decides as all distances
+     * would (matchWithin, place): at 2,000 cut cells on a 2000 x 2000 map a search per cell to its
+     * farthest defender costs 8 x 10^9 cell visits, one to the radius the matching needs a few per cent.
+     */
+    static final long ROUND_CELLS = 1L << 24;
 
     private final GridMap map;
     private final BoundedBfs bfs;
     private final boolean fields;
+    private final long roundCells;
     private int[] memberCells = new int[0];
 
-    /** @param cachedFields whether distances may come from (and add to) the map's field cache on small maps */
-    CutManning(GridMap map, boolean cachedFields) {
+    /**
+     * @param cachedFields whether distances may come from (and add to) the map's field cache on small maps
+     * @param roundCells   cells of unbounded searches above which distances are found in rounds
+     *                     ({@link #ROUND_CELLS}; tests pass 0 to take rounds on small maps too)
+     */
+    CutManning(GridMap map, boolean cachedFields, long roundCells) {
+        if (roundCells < 0) {
+            throw new IllegalArgumentException("roundCells must not be negative, got " + roundCells);
+        }
         this.map = map;
         this.bfs = new BoundedBfs(map);
         this.fields = cachedFields && map.cells() <= FIELD_CELLS;
+        this.roundCells = roundCells;
     }
 
     /** Makes {@code cells} the members that {@link #distancesToMembers} measures to. */
@@ -63,25 +80,24 @@ final class CutManning {
             return;
         }
         members(cellsOf(s.defenders(), free));
-        int[][] timely = new int[rows.length][];
+        int[] deadline = new int[rows.length];
         for (int i = 0; i < rows.length; i++) {
             int c = rows[i];
             // in time: moves - headStart + margin < dA, so no need to look further than that
             long radius = isTarget[c] ? Integer.MAX_VALUE : (long) dA[c] + s.headStart() - s.margin() - 1;
-            timely[i] = distancesToMembers(c, (int) Math.max(-1, Math.min(Integer.MAX_VALUE, radius)));
+            deadline[i] = (int) Math.max(-1, Math.min(Integer.MAX_VALUE, radius));
         }
-        int[][] dist = timely;
-        int[] match = BottleneckMatching.assign(timely, free.length);
+        Matched timely = matchWithin(rows, deadline, free.length);
+        int[][] dist = timely.cost();
+        int[] match = timely.match();
         if (matched(match) < rows.length) {
-            int[][] any = new int[rows.length][];
-            for (int i = 0; i < rows.length; i++) {
-                any[i] = distancesToMembers(rows[i], Integer.MAX_VALUE);
-            }
-            int[] anyTime = BottleneckMatching.assign(any, free.length);
-            if (matched(anyTime) > matched(match)) {
+            int[] unbounded = new int[rows.length];
+            Arrays.fill(unbounded, Integer.MAX_VALUE);
+            Matched any = matchWithin(rows, unbounded, free.length);
+            if (matched(any.match()) > matched(match)) {
                 notes.add("the defenders cannot man every cut cell in time: manning them as early as possible instead");
-                match = anyTime;
-                dist = any;
+                match = any.match();
+                dist = any.cost();
             }
         }
         for (int i = 0; i < rows.length; i++) {
@@ -128,60 +144,132 @@ final class CutManning {
             }
             return;
         }
-        long[] keyed = new long[(int) pairs];
-        int k = 0;
-        // one BFS per cell on the shorter side, each stopping once it has found the whole other side
-        if (wanted.length <= free.length) {
-            members(cellsOf(s.defenders(), free));
-            for (int i = 0; i < wanted.length; i++) {
-                int[] row = distancesToMembers(wanted[i], Integer.MAX_VALUE);
-                for (int j = 0; j < free.length; j++) {
-                    keyed[k++] = ((long) row[j] << 32) | ((long) i * free.length + j);
-                }
-            }
-        } else if (fields) {
-            // the same distances as the searches below, read from the wanted cells' fields
-            org.areaprotection.grid.DistanceField[] from = new org.areaprotection.grid.DistanceField[wanted.length];
-            for (int i = 0; i < wanted.length; i++) {
-                from[i] = map.distances().field(wanted[i]);
-            }
-            for (int j = 0; j < free.length; j++) {
-                int c = s.defenders()[free[j]];
-                for (int i = 0; i < wanted.length; i++) {
-                    keyed[k++] = ((long) from[i].at(c) << 32) | ((long) i * free.length + j);
-                }
-            }
-        } else {
-            members(wanted);
-            for (int j = 0; j < free.length; j++) {
-                int[] col = distancesToMembers(s.defenders()[free[j]], Integer.MAX_VALUE);
-                for (int i = 0; i < wanted.length; i++) {
-                    keyed[k++] = ((long) col[i] << 32) | ((long) i * free.length + j);
-                }
-            }
-        }
-        Arrays.sort(keyed);
         boolean[] defenderTaken = new boolean[free.length];
         int left = Math.min(free.length, wanted.length);
-        for (long key : keyed) {
-            if (left == 0) {
-                break;
+        // the closest pairs first: in rounds of doubling radius, each round taking every pair within its
+        // radius in that order (the pairs of earlier rounds are all taken or blocked), the last one all
+        // pairs left, unreachable ones too; on small maps one round of all pairs
+        for (int radius = firstRadius(left, Math.max(free.length, wanted.length)); left > 0; radius = doubled(radius)) {
+            long[] keyed = pairsWithin(s, wanted, used, free, defenderTaken, radius);
+            Arrays.sort(keyed);
+            for (long key : keyed) {
+                if (left == 0) {
+                    break;
+                }
+                int pair = (int) key;
+                int i = pair / free.length;
+                int j = pair % free.length;
+                int c = wanted[i];
+                if (used[c] || defenderTaken[j]) {
+                    continue;
+                }
+                int dd = (int) (key >>> 32);
+                used[c] = true;
+                defenderTaken[j] = true;
+                goals[free[j]] = c;
+                left--;
+                notes.add("defender " + free[j] + " at " + map.format(s.defenders()[free[j]]) + " -> " + what + " "
+                        + map.format(c) + (dd == BottleneckMatching.NONE ? " (unreachable)" : " (" + moves(dd) + ")"));
             }
-            int pair = (int) key;
-            int i = pair / free.length;
-            int j = pair % free.length;
-            int c = wanted[i];
-            if (used[c] || defenderTaken[j]) {
-                continue;
-            }
-            int dd = (int) (key >>> 32);
-            used[c] = true;
-            defenderTaken[j] = true;
-            goals[free[j]] = c;
-            left--;
-            notes.add("defender " + free[j] + " at " + map.format(s.defenders()[free[j]]) + " -> " + what + " "
-                    + map.format(c) + (dd == BottleneckMatching.NONE ? " (unreachable)" : " (" + moves(dd) + ")"));
         }
+    }
+
+    /**
+     * Sort keys {@code distance << 32 | i * free.length + j} of the pairs of a wanted cell i not yet used
+     * and a free defender j not yet taken that are at most {@code radius} apart; when no search was cut
+     * short by the radius, of all such pairs, unreachable ones at {@link BottleneckMatching#NONE}. One
+     * search per cell on the shorter side (from the wanted cells when their fields are read), each
+     * stopping once it has found the whole other side or at the radius.
+     */
+    private long[] pairsWithin(CutPlanner.Situation s, int[] wanted, boolean[] used, int[] free, boolean[] defenderTaken,
+            int radius) {
+        int[] rows = IntStream.range(0, wanted.length).filter(i -> !used[wanted[i]]).toArray();
+        int[] cols = IntStream.range(0, free.length).filter(j -> !defenderTaken[j]).toArray();
+        boolean fromWanted = fields || rows.length <= cols.length;
+        int[] from = fromWanted ? rows : cols;
+        int[] to = fromWanted ? cols : rows;
+        int[] toCells = new int[to.length];
+        for (int k = 0; k < to.length; k++) {
+            toCells[k] = fromWanted ? s.defenders()[free[to[k]]] : wanted[to[k]];
+        }
+        members(toCells);
+        int[][] d = new int[from.length][];
+        boolean complete = true;
+        long within = 0;
+        for (int k = 0; k < from.length; k++) {
+            d[k] = distancesToMembers(fromWanted ? wanted[from[k]] : s.defenders()[free[from[k]]], radius);
+            complete &= !searchCapped();
+            for (int v : d[k]) {
+                within += v != BottleneckMatching.NONE ? 1 : 0;
+            }
+        }
+        long[] keyed = new long[complete ? from.length * to.length : (int) within];
+        int n = 0;
+        for (int k = 0; k < from.length; k++) {
+            for (int l = 0; l < to.length; l++) {
+                int dist = d[k][l];
+                if (complete || dist != BottleneckMatching.NONE) {
+                    int i = fromWanted ? from[k] : to[l];
+                    int j = fromWanted ? to[l] : from[k];
+                    keyed[n++] = ((long) dist << 32) | ((long) i * free.length + j);
+                }
+            }
+        }
+        return keyed;
+    }
+
+    /**
+     * The bottleneck matching of {@code rows} to the members over the pairs at most {@code limit[i]} apart
+     * for row i, as {@link BottleneckMatching#assign} gives it with every such distance known, and the
+     * distances it was found with. On small maps every row's distances are found at once; on large ones in
+     * rounds of doubling radius, stopping at the first round whose matching matches min(rows, members)
+     * (or in which every row is exact): that round's costs hold every pair at most its radius apart, its
+     * bottleneck is within the radius, and the assignment reads only pairs up to the bottleneck, so the
+     * matching is the one all distances give.
+     */
+    private Matched matchWithin(int[] rows, int[] limit, int members) {
+        int[][] cost = new int[rows.length][];
+        boolean[] exact = new boolean[rows.length]; // every pair of the row within its limit is known
+        for (int radius = firstRadius(rows.length, members);; radius = doubled(radius)) {
+            boolean all = true;
+            for (int i = 0; i < rows.length; i++) {
+                if (!exact[i]) {
+                    int r = Math.min(limit[i], radius);
+                    cost[i] = distancesToMembers(rows[i], r);
+                    exact[i] = r == limit[i] || !searchCapped();
+                    all &= exact[i];
+                }
+            }
+            int[] match = BottleneckMatching.assign(cost, members);
+            if (all || matched(match) == Math.min(rows.length, members)) {
+                return new Matched(cost, match);
+            }
+        }
+    }
+
+    /** A matching and the costs it was found with ({@code cost[row][member]}). */
+    private record Matched(int[][] cost, int[] match) {
+    }
+
+    /**
+     * The first radius of the doubling rounds for {@code searches} searches towards {@code members} cells:
+     * unbounded (one round) while those searches would visit at most {@code roundCells} cells in all;
+     * else about the distance between members spread evenly over the map.
+     */
+    private int firstRadius(int searches, int members) {
+        if (fields || (long) searches * map.cells() <= roundCells) {
+            return Integer.MAX_VALUE;
+        }
+        return (int) Math.max(1, Math.ceil(Math.sqrt((double) map.cells() / Math.max(1, members))));
+    }
+
+    private static int doubled(int radius) {
+        return radius > Integer.MAX_VALUE / 2 ? Integer.MAX_VALUE : 2 * radius;
+    }
+
+    /** Whether the last {@link #distancesToMembers} was cut short by its radius (never for a field). */
+    private boolean searchCapped() {
+        return !fields && bfs.capped();
     }
 
     private static String moves(int n) {

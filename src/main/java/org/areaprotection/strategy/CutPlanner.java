@@ -111,6 +111,11 @@ final class CutPlanner {
      *                     above its field budget): distances then come from bounded searches only
      */
     CutPlanner(GridMap map, boolean cachedFields) {
+        this(map, cachedFields, CutManning.ROUND_CELLS);
+    }
+
+    /** @param roundCells see {@link CutManning#CutManning}: 0 makes every search a round of doubling radius */
+    CutPlanner(GridMap map, boolean cachedFields, long roundCells) {
         this.map = Objects.requireNonNull(map, "map");
         this.cells = map.cells();
         queue = new int[cells];
@@ -122,7 +127,7 @@ final class CutPlanner {
         taken = new boolean[cells];
         keepOwner = new int[cells];
         Arrays.fill(keepOwner, -1);
-        manning = new CutManning(map, cachedFields);
+        manning = new CutManning(map, cachedFields, roundCells);
         vc = new VertexCut(map);
         nearest = new Goals.Nearest(map);
         groups = new CellPieces(map);
