@@ -78,6 +78,15 @@ final class SplitGrid {
         return sink[c] ? INF : 0;
     }
 
+    /** The cell whose flow entries {@link #apply} changes for arc k of node x, or -1 for none. */
+    int owner(int x, int k) {
+        int c = x >> 1;
+        if ((x & 1) == 0) {
+            return k == 0 ? c : nbr[4 * c + k - 1];
+        }
+        return k <= 4 ? c : -1;
+    }
+
     void apply(int x, int k, int amount) {
         int c = x >> 1;
         if ((x & 1) == 0) {

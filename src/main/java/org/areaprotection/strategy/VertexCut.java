@@ -57,6 +57,14 @@ final class VertexCut {
     private int[] undo = new int[64];
     private int undoSize;
     private int[] starts = new int[16];
+    /** Cells whose flow entries a push changed since the last reset (so a reset clears only those). */
+    private final int[] touched;
+    private final int[] touchedMark;
+    private int touchedCount;
+    private int touchStamp = 1;
+    /** The sinks added and kept since the last reset, in the order added. */
+    private int[] sinkList = new int[16];
+    private int sinkCount;
 
     /**
      * A network for {@code map} with no sources yet: its O(cells) arrays are allocated here once, and
@@ -76,6 +84,8 @@ final class VertexCut {
         this.toSource = new int[cells];
         this.bucketHead = new int[cells + 2];
         Arrays.fill(bucketHead, -1);
+        this.touched = new int[cells];
+        this.touchedMark = new int[cells];
     }
 
     /**
@@ -88,8 +98,9 @@ final class VertexCut {
     }
 
     /**
-     * Starts a new cut on the same map: no flow, no sinks, the given sources and budget. O(cells), no
-     * allocation; the network is then exactly as a new one.
+     * Starts a new cut on the same map: no flow, no sinks, the given sources and budget. O(cells) for the
+     * sources and their distances, flows cleared where the last cut pushed; no allocation; the network
+     * is then exactly as a new one.
      *
      * @throws IllegalArgumentException on a negative or too large budget or a source array of the wrong length
      */
@@ -108,10 +119,20 @@ final class VertexCut {
         this.weighted = false;
         this.flow = 0;
         this.undoSize = 0;
-        Arrays.fill(net.sink, false);
-        Arrays.fill(net.cellFlow, 0);
-        Arrays.fill(net.edgeFlow, 0);
-        Arrays.fill(toSource, INF);
+        for (int i = 0; i < sinkCount; i++) {
+            net.sink[sinkList[i]] = false;
+        }
+        sinkCount = 0;
+        for (int i = 0; i < touchedCount; i++) {
+            int c = touched[i];
+            net.cellFlow[c] = 0;
+            Arrays.fill(net.edgeFlow, 4 * c, 4 * c + 4, 0);
+        }
+        touchedCount = 0;
+        if (++touchStamp == Integer.MAX_VALUE) {
+            Arrays.fill(touchedMark, 0);
+            touchStamp = 1;
+        }
         if (versions > Integer.MAX_VALUE / 2) {
             Arrays.fill(dead, 0);
             versions = 0;
@@ -129,6 +150,8 @@ final class VertexCut {
             if (s) {
                 toSource[c] = 0;
                 queue[tail++] = c;
+            } else {
+                toSource[c] = INF;
             }
         }
         for (int head = 0; head < tail; head++) {
@@ -171,22 +194,29 @@ final class VertexCut {
         for (int c = 0; c < cells; c++) {
             if (net.cellCap[c] == 1) {
                 net.cellCap[c] = unit + net.narrow[c];
-                net.cellFlow[c] *= unit;
             }
         }
-        for (int i = 0; i < net.edgeFlow.length; i++) {
-            net.edgeFlow[i] *= unit;
+        for (int i = 0; i < touchedCount; i++) { // flows are 0 elsewhere
+            int c = touched[i];
+            if (net.cellCap[c] != INF) {
+                net.cellFlow[c] *= unit;
+            }
+            for (int e = 4 * c; e < 4 * c + 4; e++) {
+                net.edgeFlow[e] *= unit;
+            }
         }
         flow *= unit;
         version = ++versions;
-        int n = 0;
-        for (int c = 0; c < cells; c++) {
-            if (net.sink[c]) {
-                if (n == starts.length) {
-                    starts = Arrays.copyOf(starts, 2 * n);
-                }
-                starts[n++] = 2 * c + 1;
-            }
+        int n = sinkCount;
+        if (starts.length < n) {
+            starts = new int[n];
+        }
+        for (int i = 0; i < n; i++) {
+            starts[i] = sinkList[i];
+        }
+        Arrays.sort(starts, 0, n); // by cell, as a scan of the map gives them
+        for (int i = 0; i < n; i++) {
+            starts[i] = 2 * starts[i] + 1;
         }
         undoSize = 0;
         while (true) {
@@ -226,6 +256,10 @@ final class VertexCut {
             int amount = augment(single, 1, limit - flow - gained);
             if (amount == 0) {
                 flow += gained;
+                if (sinkCount == sinkList.length) {
+                    sinkList = Arrays.copyOf(sinkList, 2 * sinkCount);
+                }
+                sinkList[sinkCount++] = t;
                 return true;
             }
             gained += amount;
@@ -248,12 +282,10 @@ final class VertexCut {
         stamp++;
         int head = 0;
         int tail = 0;
-        for (int c = 0; c < cells; c++) {
-            if (net.sink[c]) {
-                int o = 2 * c + 1;
-                seen[o] = stamp;
-                queue[tail++] = o;
-            }
+        for (int i = 0; i < sinkCount; i++) {
+            int o = 2 * sinkList[i] + 1;
+            seen[o] = stamp;
+            queue[tail++] = o;
         }
         while (head < tail) {
             int y = queue[head++];
@@ -272,14 +304,17 @@ final class VertexCut {
         }
         int n = 0;
         int[] cut = new int[16];
-        for (int c = 0; c < cells; c++) {
-            if (net.cellCap[c] != 0 && !net.source[c] && seen[2 * c + 1] == stamp && seen[2 * c] != stamp) {
+        for (int i = 0; i < tail; i++) { // the out-nodes reached, rather than a scan of the map
+            int y = queue[i];
+            int c = y >> 1;
+            if ((y & 1) == 1 && net.cellCap[c] != 0 && !net.source[c] && seen[2 * c] != stamp) {
                 if (n == cut.length) {
                     cut = Arrays.copyOf(cut, 2 * n);
                 }
                 cut[n++] = c;
             }
         }
+        Arrays.sort(cut, 0, n);
         return Arrays.copyOf(cut, n);
     }
 
@@ -334,7 +369,7 @@ final class VertexCut {
                 via[p] = y;
                 viaArc[p] = net.predArc[i];
                 if ((p & 1) == 1 && net.source[p >> 1]) {
-                    Arrays.fill(bucketHead, Math.min(lo, h), hi + 1, -1);
+                    clearBuckets(Math.min(lo, h), hi, seenCount);
                     return push(p, limit);
                 }
                 queue[seenCount++] = p;
@@ -354,6 +389,20 @@ final class VertexCut {
         return 0;
     }
 
+    /**
+     * Empties the buckets {@code lo..hi} of a search that queued {@code seenCount} nodes: only those
+     * nodes' buckets can hold any, so when they are fewer than the buckets only theirs are cleared.
+     */
+    private void clearBuckets(int lo, int hi, int seenCount) {
+        if (seenCount < hi - lo) {
+            for (int i = 0; i < seenCount; i++) {
+                bucketHead[toSource[queue[i] >> 1]] = -1;
+            }
+        } else {
+            Arrays.fill(bucketHead, lo, hi + 1, -1);
+        }
+    }
+
     /** Pushes along the recorded path from out(source) {@code from} to a start (whose via is -1). */
     private int push(int from, long limit) {
         long amount = limit;
@@ -362,6 +411,7 @@ final class VertexCut {
         }
         int a = (int) amount;
         for (int p = from; via[p] >= 0; p = via[p]) {
+            touch(net.owner(p, viaArc[p]));
             net.apply(p, viaArc[p], a);
             if (undoSize + 3 > undo.length) {
                 undo = Arrays.copyOf(undo, 2 * undo.length);
@@ -372,5 +422,12 @@ final class VertexCut {
         }
         version = ++versions;
         return a;
+    }
+
+    private void touch(int c) {
+        if (c >= 0 && touchedMark[c] != touchStamp) {
+            touchedMark[c] = touchStamp;
+            touched[touchedCount++] = c;
+        }
     }
 }
