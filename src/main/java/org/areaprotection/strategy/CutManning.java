@@ -4,6 +4,7 @@ import java.util.Arrays;
 import java.util.List;
 import java.util.stream.IntStream;
 import org.areaprotection.grid.BoundedBfs;
+import org.areaprotection.grid.DistanceFields;
 import org.areaprotection.grid.GridMap;
 
 /**
@@ -31,21 +32,55 @@ final class CutManning {
     private final GridMap map;
     private final BoundedBfs bfs;
     private final boolean fields;
+    /*
+     * A planner that may not use the map's cache (multi-stage's, one per run) keeps fields of its own on
+     * maps of at most FIELD_CELLS cells: the cut cells and targets a run measures from recur from replan
+     * to replan. At most RUN_FIELD_INTS ints (16 MB) in all, the oldest replaced first; same distances.
+     */
+    private static final int RUN_FIELD_INTS = 1 << 22;
+    private final int[][] runFields; // slot -> field, null when this planner keeps none
+    private final int[] runFieldCell; // slot -> its cell, or -1
+    private final int[] runFieldSlot; // cell -> its slot, or -1
+    private int[] runQueue;
+    private int nextSlot;
+    /** Whether distances come from fields, whatever the radius (no search is ever cut short). */
+    private final boolean exact;
     private final long roundCells;
     private int[] memberCells = new int[0];
 
+    /** Where distances come from on maps of at most {@code FIELD_CELLS} cells; larger maps always search. */
+    enum Distances {
+        /** the map's cached fields (min-cut: the cells recur from seed to seed) */
+        MAP_FIELDS,
+        /** fields of the planner's own, bounded in memory (multi-stage: it adds nothing to the map's cache) */
+        OWN_FIELDS,
+        /** bounded searches only (tests of the searches on small maps) */
+        SEARCHES
+    }
+
     /**
-     * @param cachedFields whether distances may come from (and add to) the map's field cache on small maps
-     * @param roundCells   cells of unbounded searches above which distances are found in rounds
-     *                     ({@link #ROUND_CELLS}; tests pass 0 to take rounds on small maps too)
+     * @param distances  where distances come from on small maps
+     * @param roundCells cells of unbounded searches above which distances are found in rounds
+     *                   ({@link #ROUND_CELLS}; tests pass 0 to take rounds on small maps too)
      */
-    CutManning(GridMap map, boolean cachedFields, long roundCells) {
+    CutManning(GridMap map, Distances distances, long roundCells) {
         if (roundCells < 0) {
             throw new IllegalArgumentException("roundCells must not be negative, got " + roundCells);
         }
         this.map = map;
         this.bfs = new BoundedBfs(map);
-        this.fields = cachedFields && map.cells() <= FIELD_CELLS;
+        boolean small = map.cells() <= FIELD_CELLS;
+        this.fields = distances == Distances.MAP_FIELDS && small;
+        boolean own = distances == Distances.OWN_FIELDS && small;
+        int slots = own ? RUN_FIELD_INTS / Math.max(1, map.cells()) : 0;
+        this.runFields = own ? new int[slots][] : null;
+        this.runFieldCell = own ? new int[slots] : null;
+        this.runFieldSlot = own ? new int[map.cells()] : null;
+        if (own) {
+            Arrays.fill(runFieldCell, -1);
+            Arrays.fill(runFieldSlot, -1);
+        }
+        this.exact = fields || own;
         this.roundCells = roundCells;
     }
 
@@ -185,7 +220,7 @@ final class CutManning {
             int radius) {
         int[] rows = IntStream.range(0, wanted.length).filter(i -> !used[wanted[i]]).toArray();
         int[] cols = IntStream.range(0, free.length).filter(j -> !defenderTaken[j]).toArray();
-        boolean fromWanted = fields || rows.length <= cols.length;
+        boolean fromWanted = exact || rows.length <= cols.length;
         int[] from = fromWanted ? rows : cols;
         int[] to = fromWanted ? cols : rows;
         int[] toCells = new int[to.length];
@@ -257,7 +292,7 @@ final class CutManning {
      * else about the distance between members spread evenly over the map.
      */
     private int firstRadius(int searches, int members) {
-        if (fields || (long) searches * map.cells() <= roundCells) {
+        if (exact || (long) searches * map.cells() <= roundCells) {
             return Integer.MAX_VALUE;
         }
         return (int) Math.max(1, Math.ceil(Math.sqrt((double) map.cells() / Math.max(1, members))));
@@ -269,7 +304,30 @@ final class CutManning {
 
     /** Whether the last {@link #distancesToMembers} was cut short by its radius (never for a field). */
     private boolean searchCapped() {
-        return !fields && bfs.capped();
+        return !exact && bfs.capped();
+    }
+
+    /** This planner's own field of {@code cell}: kept, or computed into the oldest slot. */
+    private int[] runField(int cell) {
+        int slot = runFieldSlot[cell];
+        if (slot >= 0) {
+            return runFields[slot];
+        }
+        slot = nextSlot;
+        nextSlot = (nextSlot + 1) % runFields.length;
+        if (runFieldCell[slot] >= 0) {
+            runFieldSlot[runFieldCell[slot]] = -1;
+        }
+        if (runFields[slot] == null) {
+            runFields[slot] = new int[map.cells()];
+        }
+        if (runQueue == null) {
+            runQueue = new int[map.cells()];
+        }
+        DistanceFields.bfs(map, cell, runFields[slot], runQueue);
+        runFieldCell[slot] = cell;
+        runFieldSlot[cell] = slot;
+        return runFields[slot];
     }
 
     private static String moves(int n) {
@@ -309,6 +367,14 @@ final class CutManning {
             org.areaprotection.grid.DistanceField f = map.distances().field(start);
             for (int j = 0; j < out.length; j++) {
                 int d = f.at(memberCells[j]);
+                out[j] = radius >= 0 && d <= radius ? d : BottleneckMatching.NONE;
+            }
+            return out;
+        }
+        if (runFields != null) {
+            int[] f = runField(start);
+            for (int j = 0; j < out.length; j++) {
+                int d = f[memberCells[j]];
                 out[j] = radius >= 0 && d <= radius ? d : BottleneckMatching.NONE;
             }
             return out;

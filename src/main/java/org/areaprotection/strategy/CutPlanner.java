@@ -103,19 +103,16 @@ final class CutPlanner {
 
     /** A planner that may read and add to the map's cached distance fields (see {@link CutManning}). */
     CutPlanner(GridMap map) {
-        this(map, true);
+        this(map, CutManning.Distances.MAP_FIELDS);
     }
 
-    /**
-     * @param cachedFields false for a caller that keeps no field per cell in the map's cache (multi-stage
-     *                     above its field budget): distances then come from bounded searches only
-     */
-    CutPlanner(GridMap map, boolean cachedFields) {
-        this(map, cachedFields, CutManning.ROUND_CELLS);
+    /** @param distances where the manning's distances come from on small maps ({@link CutManning.Distances}) */
+    CutPlanner(GridMap map, CutManning.Distances distances) {
+        this(map, distances, CutManning.ROUND_CELLS);
     }
 
     /** @param roundCells see {@link CutManning#CutManning}: 0 makes every search a round of doubling radius */
-    CutPlanner(GridMap map, boolean cachedFields, long roundCells) {
+    CutPlanner(GridMap map, CutManning.Distances distances, long roundCells) {
         this.map = Objects.requireNonNull(map, "map");
         this.cells = map.cells();
         queue = new int[cells];
@@ -127,7 +124,7 @@ final class CutPlanner {
         taken = new boolean[cells];
         keepOwner = new int[cells];
         Arrays.fill(keepOwner, -1);
-        manning = new CutManning(map, cachedFields, roundCells);
+        manning = new CutManning(map, distances, roundCells);
         vc = new VertexCut(map);
         nearest = new Goals.Nearest(map);
         groups = new CellPieces(map);

@@ -103,8 +103,8 @@ final class MultiStageStrategy implements Strategy {
         lastSituation = null;
         lastPlan = null;
         // multi-stage's fields are budgeted (multi-stage.fieldBudget: one per target at most), so its planner
-        // adds none of its own to the map's cache
-        planner = new CutPlanner(map, false);
+        // adds none of its own to the map's cache: it keeps a few of its own for the run, bounded in memory
+        planner = new CutPlanner(map, CutManning.Distances.OWN_FIELDS);
         adoptQueue = new int[map.cells()];
         seen = new boolean[map.cells()];
         CutPlanner.Plan plan = planner.plan(new CutPlanner.Situation(map, view.attackerStarts(), targets,

@@ -13,7 +13,8 @@ import org.junit.jupiter.api.Test;
 
 /**
  * The cut planner's manning and placing in rounds of doubling radius (what large maps take) decide
- * exactly as with every distance known (what small maps take): same goals, same notes, on random maps
+ * exactly as with every distance known, and as with distances read from fields (the map's, min-cut's
+ * on small maps, or the planner's own, multi-stage's): same goals, same notes, on random maps
  * with walls, pockets no defender reaches, cut cells with deadlines, kept goals and more cells than
  * defenders or the other way round.
  */
@@ -72,14 +73,16 @@ class CutRoundsTest {
             }
             CutPlanner.Situation s = new CutPlanner.Situation(map, attackers, targets, defenders, currentGoals,
                     rng.nextInt(2), rng.nextInt(3) - 1, new int[0]);
-            CutPlanner.Plan all = new CutPlanner(map, false, Long.MAX_VALUE).plan(s);
-            CutPlanner.Plan rounds = new CutPlanner(map, false, 0).plan(s);
-            CutPlanner.Plan fields = new CutPlanner(map, true, 0).plan(s);
+            CutPlanner.Plan all = new CutPlanner(map, CutManning.Distances.SEARCHES, Long.MAX_VALUE).plan(s);
+            CutPlanner.Plan rounds = new CutPlanner(map, CutManning.Distances.SEARCHES, 0).plan(s);
+            CutPlanner.Plan fields = new CutPlanner(map, CutManning.Distances.MAP_FIELDS, 0).plan(s);
+            CutPlanner.Plan own = new CutPlanner(map, CutManning.Distances.OWN_FIELDS, 0).plan(s);
             assertArrayEquals(all.goals(), rounds.goals(), "trial " + trial + "\n" + String.join("\n", all.notes()));
             assertEquals(all.notes(), rounds.notes(), "trial " + trial);
             assertArrayEquals(all.cut(), rounds.cut(), "trial " + trial);
             assertArrayEquals(all.goals(), fields.goals(), "trial " + trial);
             assertEquals(all.notes(), fields.notes(), "trial " + trial);
+            assertEquals(all.notes(), own.notes(), "trial " + trial);
             plans++;
             manned += all.notes().stream().anyMatch(n -> n.contains("-> cut cell")) ? 1 : 0;
             placed += all.notes().stream().anyMatch(n -> n.contains("-> open target") || n.contains("second line")) ? 1 : 0;
@@ -105,6 +108,6 @@ class CutRoundsTest {
         assertEquals(false, bfs.capped(), "every member met");
         assertEquals(0, bfs.distances(0, -1, 1, out));
         assertTrue(bfs.capped(), "a negative radius meets nobody it needed");
-        assertThrows(IllegalArgumentException.class, () -> new CutManning(line, false, -1));
+        assertThrows(IllegalArgumentException.class, () -> new CutManning(line, CutManning.Distances.SEARCHES, -1));
     }
 }
