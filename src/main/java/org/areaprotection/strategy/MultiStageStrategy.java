@@ -47,6 +47,7 @@ final class MultiStageStrategy implements Strategy {
     private int[] prevAttackers;
     private int[] prevDefenders;
     private int[] misses;
+    private int[] moved; // learn's buffer: the attackers that moved this step
     private int[] still;
     private int[] patience;
     private boolean[] inside;
@@ -93,6 +94,7 @@ final class MultiStageStrategy implements Strategy {
         prevAttackers = view.attackerStarts();
         prevDefenders = view.defenderStarts();
         misses = new int[view.attackers() * targets.length];
+        moved = new int[view.attackers()];
         still = new int[view.defenders()];
         patience = new int[view.defenders()];
         Arrays.fill(patience, stuck);
@@ -184,11 +186,16 @@ final class MultiStageStrategy implements Strategy {
     private void learn(int[] attackers) {
         int k = targets.length;
         TargetDistances dist = targetDistances;
+        int m = 0;
+        for (int a = 0; a < attackers.length; a++) {
+            if (prevAttackers[a] != attackers[a]) {
+                moved[m++] = a; // attackers standing still (arrived, blocked) learn nothing
+            }
+        }
         for (int j = 0; j < k; j++) {
-            for (int a = 0; a < attackers.length; a++) {
-                int from = prevAttackers[a];
-                int to = attackers[a];
-                if (from != to && dist.at(j, to) >= dist.at(j, from)) {
+            for (int i = 0; i < m; i++) {
+                int a = moved[i];
+                if (dist.at(j, attackers[a]) >= dist.at(j, prevAttackers[a])) {
                     misses[a * k + j]++;
                 }
             }

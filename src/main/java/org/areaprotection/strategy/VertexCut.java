@@ -219,13 +219,19 @@ final class VertexCut {
             starts[i] = 2 * starts[i] + 1;
         }
         undoSize = 0;
-        while (true) {
-            int amount = augment(starts, n, INF);
-            if (amount == 0) {
-                break;
+        // sink by sink: once no path reaches a sink, none will (augmenting elsewhere only creates arcs
+        // among nodes the sources already reach), so this ends at a maximum flow; the cut nearest the
+        // sinks is the same for every maximum flow
+        for (int i = 0; i < n; i++) {
+            single[0] = starts[i];
+            while (true) {
+                int amount = augment(single, 1, INF);
+                if (amount == 0) {
+                    break;
+                }
+                flow += amount;
+                undoSize = 0;
             }
-            flow += amount;
-            undoSize = 0;
         }
     }
 
