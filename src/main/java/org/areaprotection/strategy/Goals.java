@@ -50,63 +50,92 @@ final class Goals {
     /**
      * The {@code count} passable cells nearest to the target set (multi-source BFS distance, ties to the
      * lower cell index) that are not already {@code used}; marks them used. Used for defenders beyond the
-     * number of targets. Fewer are returned if the map has no more reachable cells. O(cells): a counting
-     * sort of the BFS distances, no per-distance rescans.
+     * number of targets. Fewer are returned if the map has no more reachable cells. O(cells visited):
+     * the search stops at the distance layer where it has found them ({@link Nearest}).
      */
     static int[] nearestFreeCells(GridMap map, int[] targets, boolean[] used, int count) {
         return new Nearest(map).freeCells(targets, used, count);
     }
 
-    /** {@link #nearestFreeCells} with its per-cell buffers allocated once, for callers that ask often. */
+    /**
+     * {@link #nearestFreeCells} with its per-cell buffers allocated once, for callers that ask often. A
+     * multi-source BFS from the targets, layer by layer, each layer's free cells taken in index order, that
+     * stops at the layer where {@code count} cells are found: O(cells visited + their sort).
+     */
     static final class Nearest {
         private final GridMap map;
-        private final int[] dist;
+        private final int[] mark; // == stamp: reached by the current search
         private final int[] queue;
-        private final int[] start;
-        private final int[] order;
+        private final int[] layer;
+        private int stamp;
 
         Nearest(GridMap map) {
             this.map = map;
             int cells = map.cells();
-            dist = new int[cells];
+            mark = new int[cells];
             queue = new int[cells];
-            start = new int[cells + 1];
-            order = new int[cells];
+            layer = new int[cells];
         }
 
         /** See {@link Goals#nearestFreeCells}. */
         int[] freeCells(int[] targets, boolean[] used, int count) {
+            if (++stamp == Integer.MAX_VALUE) {
+                Arrays.fill(mark, 0);
+                stamp = 1;
+            }
+            int[] out = new int[Math.max(0, count)];
+            int n = 0;
+            int tail = 0;
+            for (int t : targets) {
+                if (map.isPassable(t) && mark[t] != stamp) {
+                    mark[t] = stamp;
+                    queue[tail++] = t;
+                }
+            }
+            int w = map.width();
             int cells = map.cells();
-            DistanceFields.bfs(map, targets, dist, queue);
-            int max = -1;
-            for (int d : dist) {
-                if (d != DistanceFields.UNREACHABLE && d > max) {
-                    max = d;
+            for (int head = 0; head < tail && n < out.length;) {
+                int end = tail;
+                int m = 0;
+                for (int i = head; i < end; i++) {
+                    if (!used[queue[i]]) {
+                        layer[m++] = queue[i];
+                    }
                 }
-            }
-            // counting sort by distance; scanning cells in index order keeps the lower index first on ties
-            Arrays.fill(start, 0, max + 2, 0);
-            for (int c = 0; c < cells; c++) {
-                if (dist[c] != DistanceFields.UNREACHABLE && !used[c]) {
-                    start[dist[c] + 1]++;
+                Arrays.sort(layer, 0, m); // ties in distance: the lower index first
+                for (int i = 0; i < m && n < out.length; i++) {
+                    out[n++] = layer[i];
                 }
-            }
-            for (int d = 0; d <= max; d++) {
-                start[d + 1] += start[d];
-            }
-            int total = start[max + 1];
-            for (int c = 0; c < cells; c++) {
-                if (dist[c] != DistanceFields.UNREACHABLE && !used[c]) {
-                    order[start[dist[c]]++] = c;
+                for (int i = head; i < end && n < out.length; i++) {
+                    int c = queue[i];
+                    int x = c % w;
+                    if (c >= w) {
+                        tail = visit(c - w, tail);
+                    }
+                    if (x > 0) {
+                        tail = visit(c - 1, tail);
+                    }
+                    if (x < w - 1) {
+                        tail = visit(c + 1, tail);
+                    }
+                    if (c + w < cells) {
+                        tail = visit(c + w, tail);
+                    }
                 }
+                head = end;
             }
-            int k = Math.min(count, total);
-            int[] out = new int[k];
-            for (int i = 0; i < k; i++) {
-                out[i] = order[i];
-                used[order[i]] = true;
+            for (int i = 0; i < n; i++) {
+                used[out[i]] = true;
             }
-            return out;
+            return n == out.length ? out : Arrays.copyOf(out, n);
+        }
+
+        private int visit(int c, int tail) {
+            if (map.isPassable(c) && mark[c] != stamp) {
+                mark[c] = stamp;
+                queue[tail++] = c;
+            }
+            return tail;
         }
     }
 
