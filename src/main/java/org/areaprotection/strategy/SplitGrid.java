@@ -8,7 +8,8 @@ import org.areaprotection.grid.GridMap;
  * {@code in(c) = 2c -> out(c) = 2c + 1} with capacity {@code cellCap[c]}; neighbour arcs
  * {@code out(u) -> in(v)} are unbounded; the super-source feeds {@code out(s)} of every source cell and
  * {@code out(t)} of every sink feeds the super-sink. Flows live in two int arrays (per cell, per cell and
- * direction), so a 512 x 512 map needs no object per cell and no arc lists. The arrays are package
+ * direction), so a 512 x 512 map needs no object per cell and no arc lists; the cells whose flows changed
+ * are listed, so that clearing or scaling the flows costs what was pushed, not O(cells). The arrays are package
  * fields: the cut's searches read them in their inner loops.
  */
 final class SplitGrid {
@@ -25,6 +26,11 @@ final class SplitGrid {
     final int[] cellCap;
     final int[] cellFlow;
     final int[] edgeFlow;
+    /** Cells whose flow entries {@link #apply} changed since the last {@link #clearFlows}. */
+    private final int[] touched;
+    private final int[] touchedMark;
+    private int touchedCount;
+    private int touchStamp = 1;
     /** What {@link #predecessors} found. */
     final int[] predNode = new int[8];
     final byte[] predArc = new byte[8];
@@ -38,6 +44,8 @@ final class SplitGrid {
         this.narrow = new int[cells];
         this.cellFlow = new int[cells];
         this.edgeFlow = new int[4 * cells];
+        this.touched = new int[cells];
+        this.touchedMark = new int[cells];
         int[] out = new int[4];
         int w = map.width();
         for (int c = 0; c < cells; c++) {
@@ -78,28 +86,58 @@ final class SplitGrid {
         return sink[c] ? INF : 0;
     }
 
-    /** The cell whose flow entries {@link #apply} changes for arc k of node x, or -1 for none. */
-    int owner(int x, int k) {
-        int c = x >> 1;
-        if ((x & 1) == 0) {
-            return k == 0 ? c : nbr[4 * c + k - 1];
+    /** Every flow back to 0: O(cells whose flows changed since the last call). */
+    void clearFlows() {
+        for (int i = 0; i < touchedCount; i++) {
+            int c = touched[i];
+            cellFlow[c] = 0;
+            Arrays.fill(edgeFlow, 4 * c, 4 * c + 4, 0);
         }
-        return k <= 4 ? c : -1;
+        touchedCount = 0;
+        if (++touchStamp == Integer.MAX_VALUE) {
+            Arrays.fill(touchedMark, 0);
+            touchStamp = 1;
+        }
     }
 
+    /** Multiplies every flow by {@code unit} but source cells' (which carry none): O(cells whose flows changed). */
+    void scaleFlows(int unit) {
+        for (int i = 0; i < touchedCount; i++) { // flows are 0 elsewhere
+            int c = touched[i];
+            if (cellCap[c] != INF) {
+                cellFlow[c] *= unit;
+            }
+            for (int e = 4 * c; e < 4 * c + 4; e++) {
+                edgeFlow[e] *= unit;
+            }
+        }
+    }
+
+    private void touch(int c) {
+        if (touchedMark[c] != touchStamp) {
+            touchedMark[c] = touchStamp;
+            touched[touchedCount++] = c;
+        }
+    }
+
+    /** Adds {@code amount} of flow along arc k of node x (see {@link #residual}); remembers the cell changed. */
     void apply(int x, int k, int amount) {
         int c = x >> 1;
         if ((x & 1) == 0) {
             if (k == 0) {
                 cellFlow[c] += amount;
+                touch(c);
             } else {
                 int d = k - 1;
                 edgeFlow[4 * nbr[4 * c + d] + OPP[d]] -= amount;
+                touch(nbr[4 * c + d]);
             }
         } else if (k < 4) {
             edgeFlow[4 * c + k] += amount;
+            touch(c);
         } else if (k == 4) {
             cellFlow[c] -= amount;
+            touch(c);
         }
     }
 

@@ -57,11 +57,6 @@ final class VertexCut {
     private int[] undo = new int[64];
     private int undoSize;
     private int[] starts = new int[16];
-    /** Cells whose flow entries a push changed since the last reset (so a reset clears only those). */
-    private final int[] touched;
-    private final int[] touchedMark;
-    private int touchedCount;
-    private int touchStamp = 1;
     /** The sinks added and kept since the last reset, in the order added. */
     private int[] sinkList = new int[16];
     private int sinkCount;
@@ -84,8 +79,6 @@ final class VertexCut {
         this.toSource = new int[cells];
         this.bucketHead = new int[cells + 2];
         Arrays.fill(bucketHead, -1);
-        this.touched = new int[cells];
-        this.touchedMark = new int[cells];
     }
 
     /**
@@ -123,16 +116,7 @@ final class VertexCut {
             net.sink[sinkList[i]] = false;
         }
         sinkCount = 0;
-        for (int i = 0; i < touchedCount; i++) {
-            int c = touched[i];
-            net.cellFlow[c] = 0;
-            Arrays.fill(net.edgeFlow, 4 * c, 4 * c + 4, 0);
-        }
-        touchedCount = 0;
-        if (++touchStamp == Integer.MAX_VALUE) {
-            Arrays.fill(touchedMark, 0);
-            touchStamp = 1;
-        }
+        net.clearFlows();
         if (versions > Integer.MAX_VALUE / 2) {
             Arrays.fill(dead, 0);
             versions = 0;
@@ -196,15 +180,7 @@ final class VertexCut {
                 net.cellCap[c] = unit + net.narrow[c];
             }
         }
-        for (int i = 0; i < touchedCount; i++) { // flows are 0 elsewhere
-            int c = touched[i];
-            if (net.cellCap[c] != INF) {
-                net.cellFlow[c] *= unit;
-            }
-            for (int e = 4 * c; e < 4 * c + 4; e++) {
-                net.edgeFlow[e] *= unit;
-            }
-        }
+        net.scaleFlows(unit);
         flow *= unit;
         version = ++versions;
         int n = sinkCount;
@@ -417,7 +393,6 @@ final class VertexCut {
         }
         int a = (int) amount;
         for (int p = from; via[p] >= 0; p = via[p]) {
-            touch(net.owner(p, viaArc[p]));
             net.apply(p, viaArc[p], a);
             if (undoSize + 3 > undo.length) {
                 undo = Arrays.copyOf(undo, 2 * undo.length);
@@ -428,12 +403,5 @@ final class VertexCut {
         }
         version = ++versions;
         return a;
-    }
-
-    private void touch(int c) {
-        if (c >= 0 && touchedMark[c] != touchStamp) {
-            touchedMark[c] = touchStamp;
-            touched[touchedCount++] = c;
-        }
     }
 }
