@@ -3,19 +3,15 @@ package org.areaprotection.attack;
 import org.areaprotection.grid.GridMap;
 
 /**
- * The per-cell work of the attacker strategies over one map, with buffers allocated once per run: a BFS
- * on a bordered copy of the map that treats marked cells as walls (the defenders' current cells, arrived
- * attackers) and stops at the last cell it looks for, the components around those walls, a search for
+ * The per-cell work of the attacker strategies over one map, with buffers allocated once per run: a
+ * bordered copy of the map that treats marked cells as walls (the defenders' current cells, arrived
+ * attackers) for {@link WaveDistances}, the components around those walls, a search for
  * the least-guarded way to a cell (Dijkstra on {@code 1 + cells x guarded}, so the number of guarded cells
  * on the way comes first and its length second), and whether a shortest way to a cell is guarded. Marks
  * are stamps, so clearing is O(1). Not thread-safe.
  */
 final class AttackGrid {
     static final int UNREACHABLE = Integer.MAX_VALUE;
-    /** A field's value on walls, obstacles and the border ({@link #fieldFrom}). */
-    static final int WALL = -1;
-    /** A sought cell's value in a {@link #fieldFrom} field until the search reaches it. */
-    static final int SOUGHT = Integer.MAX_VALUE - 1;
     private final GridMap map;
     private final int[] blocked;
     private int blockStamp = 1;
@@ -23,11 +19,10 @@ final class AttackGrid {
     private final int[] component;   // cell -> its component around the walls, -1 on walls (labelComponents)
     private final int[] labelQueue;
     private final org.areaprotection.grid.Components.Closed walled = this::isWall;
-    // the bordered copy for the re-matching's BFS: (width + 2) x (height + 2), row stride width + 2
+    // the bordered copy for the re-matching's BFS (WaveDistances): (width + 2) x (height + 2), row stride
+    // width + 2; all ones on the open cells, zero on walls, obstacles and the border
     private final int stride;
-    private final byte[] open;
-    private final int[] padQueue;
-    private final int[] blank;       // a field before its BFS: UNREACHABLE on open cells, WALL elsewhere
+    private final long[] openMask;
     private int guardStamp = 1;
     private final long[] cost;
     private final int[] taint;        // cell -> taintStamp + 1: a shortest way from it is guarded; taintStamp: none is
@@ -48,10 +43,7 @@ final class AttackGrid {
         labelQueue = new int[n];
         stride = map.width() + 2;
         int padded = stride * (map.height() + 2);
-        open = new byte[padded];
-        padQueue = new int[padded];
-        blank = new int[padded];
-        java.util.Arrays.fill(blank, WALL);
+        openMask = new long[padded];
         cost = new long[n];
         taint = new int[n];
         taintStack = new int[n];
@@ -84,66 +76,19 @@ final class AttackGrid {
         return component[cell];
     }
 
-    /**
-     * Marks {@code cell} (open) as one a {@link #fieldFrom} with a count looks for; after
-     * {@link #prepareWalls}, which forgets the marks.
-     */
-    void seek(int cell) {
-        blank[pad(cell)] = SOUGHT;
-    }
-
-    /**
-     * Distances from {@code source} around the walls into {@code field} (length {@link #paddedCells}), by
-     * a BFS that stops once it has taken {@code count} sought cells from its queue ({@link #seek}; Integer.MAX_VALUE: the
-     * whole component). A cell it reached holds its exact distance ({@link #known}); an open cell it did
-     * not reach holds {@link #UNREACHABLE} ({@link #SOUGHT} if sought), which means cut off only when
-     * the search ran to its end; walls, obstacles and the border hold {@link #WALL}. Call after
-     * {@link #prepareWalls}. O(cells): a copy of the blank field and one BFS that uses the field itself as
-     * its visited marks, without a branch per neighbour (each is queued and kept by moving the tail when
-     * it was new), since which neighbours are new is what a branch predictor cannot guess.
-     */
-    void fieldFrom(int source, int[] field, int count) {
-        System.arraycopy(blank, 0, field, 0, blank.length);
-        int s = pad(source);
-        if (open[s] == 0) {
-            return;
-        }
-        int[] q = padQueue;
-        int head = 0;
-        int tail = 0;
-        int found = 0;
-        field[s] = 0;
-        q[tail++] = s;
-        while (head < tail) {
-            int c = q[head++];
-            if (blank[c] == SOUGHT && ++found >= count) {
-                break; // every sought cell has its distance
-            }
-            int d = field[c] + 1;
-            tail = visit(field, q, tail, c + 1, d);
-            tail = visit(field, q, tail, c - 1, d);
-            tail = visit(field, q, tail, c + stride, d);
-            tail = visit(field, q, tail, c - stride, d);
-        }
-    }
-
-    /** One neighbour of the BFS: its distance and a place in the queue if new, without a branch; the new tail. */
-    private static int visit(int[] field, int[] q, int tail, int n, int d) {
-        int was = field[n];
-        boolean fresh = was >= SOUGHT;
-        field[n] = fresh ? d : was;
-        q[tail] = n;
-        return tail + (fresh ? 1 : 0);
-    }
-
-    /** Whether a value of a {@link #fieldFrom} field is a distance (the cell was reached). */
-    static boolean known(int value) {
-        return value >= 0 && value < SOUGHT;
-    }
-
-    /** Cells of the bordered grid: the length of a field for {@link #keepLast}. */
+    /** Cells of the bordered grid. */
     int paddedCells() {
-        return open.length;
+        return openMask.length;
+    }
+
+    /** The bordered grid's row stride: width + 2. */
+    int stride() {
+        return stride;
+    }
+
+    /** Per cell of the bordered grid, all ones when open at the last {@link #prepareWalls}, else zero (shared, not a copy). */
+    long[] openMask() {
+        return openMask;
     }
 
     /** Copies passability minus the walls into the bordered grid; call after the walls are set. O(cells). */
@@ -154,8 +99,7 @@ final class AttackGrid {
                 int c = y * w + x;
                 int p = pad(c);
                 boolean on = map.isPassable(c) && !isWall(c);
-                open[p] = (byte) (on ? 1 : 0);
-                blank[p] = on ? UNREACHABLE : WALL;
+                openMask[p] = on ? -1L : 0L;
             }
         }
     }

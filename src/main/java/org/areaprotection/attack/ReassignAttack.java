@@ -17,11 +17,12 @@ import org.areaprotection.assignment.MinCostAssignment;
  * does not shuffle attackers for nothing.
  *
  * <p>Cost of one re-matching with k attackers not yet arrived: a labelling of the map's components
- * around the walls, O(cells); one BFS per free target that some free attacker can reach, stopping at
- * its farthest such attacker, into one reused field; and the assignment, O(k^2 x targets), skipped when
- * the matrix is the last one again. Distances are not kept from one matching to the next: in whole runs
- * the walls (some defender, some arrival) had changed before all but 16 of a greedy run's 5,435 BFS, so
- * keeping a field per target cost more (4 MB to fill, cold in the cache) than it saved. Buffers are
+ * around the walls, O(cells); one bit-parallel BFS ({@link WaveDistances}) from all the free targets
+ * that some free attacker can reach at once, 64 per word, stopping once every free attacker has the
+ * distance of every target of its component, O(words x cells) per level; and the assignment,
+ * O(k^2 x targets), skipped when the matrix is the last one again. Distances are not kept from one
+ * matching to the next: in whole runs the walls (some defender, some arrival) had changed before all
+ * but 16 of a greedy run's 5,435 per-target searches, so keeping them cost more than it saved. Buffers are
  * allocated once per run. An attacker that stays blocked does not trigger re-matching again (only one
  * that has just become blocked).
  */
@@ -43,11 +44,14 @@ final class ReassignAttack implements AttackerStrategy {
     private int[] match = new int[0];
     private long[] cost = new long[0];
     private boolean[] captured = new boolean[0];
-    private int[] fromPad = new int[0];      // per free attacker, its cell on the bordered grid
+    private int[] fromCell = new int[0];     // per free attacker, its cell
     private int[] fromComponent = new int[0];
+    private int[] sourceCell = new int[0];   // the free targets some free attacker can reach
+    private int[] sourceOf = new int[0];     // per free target, its index among those, or -1
     private int[] attackersIn = new int[0]; // component -> free attackers in it
     private org.areaprotection.grid.DistanceField[] staticField = new org.areaprotection.grid.DistanceField[0];
-    private int[] field = new int[0];      // the distances of the target at hand (AttackGrid.fieldFrom)
+    private WaveDistances waves;
+    private int[] distance = new int[0];   // free attacker x source: the distance around the walls
     private long searches;
     private long[] lastCost = new long[0]; // the last matrix solved, its rows and columns: match[] is its answer
     private int[] lastRowIds = new int[0];
@@ -85,11 +89,14 @@ final class ReassignAttack implements AttackerStrategy {
         lastRowIds = new int[m];
         lastColumnIds = new int[m];
         captured = new boolean[m];
-        fromPad = new int[m];
+        fromCell = new int[m];
+        sourceCell = new int[m];
+        sourceOf = new int[m];
         fromComponent = new int[m];
         attackersIn = new int[view.map().cells()];
         staticField = new org.areaprotection.grid.DistanceField[m];
-        field = new int[grid.paddedCells()];
+        waves = new WaveDistances(grid);
+        distance = new int[cost.length];
     }
 
     @Override
@@ -133,25 +140,30 @@ final class ReassignAttack implements AttackerStrategy {
             return;
         }
         grid.prepareWalls();
-        // a target no free attacker can reach needs no BFS: every pair with it is cut off
+        // a target no free attacker can reach is no source of the BFS: every pair with it is cut off
         grid.labelComponents();
         for (int i = 0; i < k; i++) {
-            int from = view.attackerCell(rows[i]);
-            grid.seek(from);
-            fromPad[i] = grid.pad(from);
-            fromComponent[i] = grid.component(from);
+            fromCell[i] = view.attackerCell(rows[i]);
+            fromComponent[i] = grid.component(fromCell[i]);
             attackersIn[fromComponent[i]]++;
         }
+        int sources = 0;
+        for (int j = 0; j < free; j++) {
+            int in = grid.component(view.target(columns[j]));
+            boolean reached = in >= 0 && attackersIn[in] > 0;
+            sourceOf[j] = reached ? sources : -1;
+            if (reached) {
+                sourceCell[sources++] = view.target(columns[j]);
+            }
+        }
+        waves.distances(sourceCell, sources, fromCell, k, distance);
+        searches += sources;
         // reachable: 2d (+1 unless it is the attacker's target now); cut off: above all of those
         long cutOff = 2L * cells + 2;
         for (int j = 0; j < free; j++) {
             int target = view.target(columns[j]);
             int in = grid.component(target);
-            int count = in >= 0 ? attackersIn[in] : 0;
-            if (count > 0) {
-                grid.fieldFrom(target, field, count);
-                searches++;
-            }
+            int source = sourceOf[j];
             if (staticField[columns[j]] == null) {
                 staticField[columns[j]] = view.map().distances().field(target);
             }
@@ -160,8 +172,8 @@ final class ReassignAttack implements AttackerStrategy {
                 int a = rows[i];
                 long keep = view.targetOf(a) == target ? 0 : 1;
                 long c;
-                if (count > 0 && fromComponent[i] == in) {
-                    c = 2L * field[fromPad[i]] + keep;
+                if (source >= 0 && fromComponent[i] == in) {
+                    c = 2L * distance[i * sources + source] + keep;
                 } else {
                     int s = around.at(view.attackerCell(a));
                     c = cutOff + 2L * (s == Integer.MAX_VALUE ? cells : s) + keep;
@@ -236,7 +248,7 @@ final class ReassignAttack implements AttackerStrategy {
         List<String> out = new ArrayList<>();
         out.add("reassign: every " + every + " steps and after " + blockedAfter + " blocked phases, min-total-distance matching of "
                 + "free attackers to free targets around the defenders' cells; " + matchings + " matchings, " + changedTotal
-                + " target changes in all; " + searches + " BFS from targets; "
+                + " target changes in all; " + searches + " targets searched from; "
                 + solvesSaved + " matchings found the last matrix again and kept its assignment");
         out.addAll(explanation);
         return out;
