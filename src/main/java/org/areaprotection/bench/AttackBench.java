@@ -22,7 +22,7 @@ import org.areaprotection.strategy.Strategies;
 /**
  * {@code bench --only attack}: the attackers' strategies' cost. (1) One {@code reassign} re-matching of
  * 100 attackers to 100 targets on a 100 x 100 map with 10% random obstacles and 50 defenders as walls
- * (100 BFS and the exact assignment), through the public API. (2) Whole paper-size runs (100 attackers,
+ * (the distances from 100 targets and the exact assignment), through the public API. (2) Whole paper-size runs (100 attackers,
  * 50 defenders, 150 steps) on a given map per defence, the simulation's thread CPU time with each
  * attacker strategy against the one-sided run ({@code fixed}), and how much of it the attackers' own
  * planning takes (their strategy's {@code replan}, timed through a wrapper), so the rest, the mover's
