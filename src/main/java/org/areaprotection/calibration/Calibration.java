@@ -235,10 +235,13 @@ public final class Calibration {
         return null;
     }
 
-    /** The cell with the candidate's map in place of the scenario's, under the candidate's label. */
+    /**
+     * The cell with the candidate's map in place of the scenario's, under the candidate's label, and with the
+     * candidate's rectangles where it brings some for the cell's placement.
+     */
     static Cell on(Candidate k, Cell cell) {
         return new Cell(k.label(), k.map(), cell.placement(), cell.distance(), cell.ratio(), cell.attackers(), cell.defenders(),
-                cell.steps(), cell.areas(), cell.origin());
+                cell.steps(), k.areas().getOrDefault(cell.placement(), cell.areas()), cell.origin());
     }
 
     private static List<Job> jobs(Config c, List<Candidate> candidates, List<Cell> cells, List<String> strategies, long[] seeds) {
@@ -262,6 +265,8 @@ public final class Calibration {
         Digest d = new Digest();
         for (Candidate k : all) {
             d.add(k.label() + " " + k.map().width() + "x" + k.map().height() + "\n").add(k.map().passability());
+            k.areas().entrySet().stream().sorted(Map.Entry.comparingByKey()) // a candidate's own rectangles are part of it
+                    .forEach(e -> d.add(e.getKey() + " " + e.getValue() + "\n"));
         }
         return Map.of("scenario", c.scenario().name() + " " + c.scenario().digest(), "calibrate", c.mapName() + " " + d.text());
     }

@@ -4,11 +4,14 @@ import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.LinkedHashSet;
 import java.util.List;
+import java.util.Map;
 import java.util.Objects;
 import java.util.Set;
 import org.areaprotection.InputException;
 import org.areaprotection.grid.GridMap;
+import org.areaprotection.grid.Rect;
 import org.areaprotection.scenario.Houses;
+import org.areaprotection.sim.Placement;
 
 /**
  * Families of candidate maps: the square windows of a large map (each in up to 8 orientations), a list
@@ -33,6 +36,15 @@ public final class Families {
      *                        more than {@link #MAX_CANDIDATES} candidates
      */
     public static List<Candidate> windows(GridMap source, String name, int size, int stride, int[] region, List<Integer> orientations) {
+        return windows(source, name, name, size, stride, region, orientations);
+    }
+
+    /**
+     * As {@link #windows(GridMap, String, int, int, int[], List)}, with {@code what} naming the source in
+     * the candidates' descriptions (e.g. {@code darkforest.map reduced 4:1}).
+     */
+    public static List<Candidate> windows(GridMap source, String name, String what, int size, int stride, int[] region,
+            List<Integer> orientations) {
         Objects.requireNonNull(source, "source");
         if (size < 1 || size > Math.min(source.width(), source.height())) {
             throw new InputException("--size " + size + ": must be 1.." + Math.min(source.width(), source.height()) + " for " + name);
@@ -61,11 +73,46 @@ public final class Families {
                 for (int t : orientations) {
                     String label = name + "-x" + x0 + "-y" + y0 + "-" + TRANSFORMS[t];
                     out.add(new Candidate(label, window(source, label, x0, y0, size, t),
-                            name + " window at x " + x0 + ", y " + y0 + ", " + size + "x" + size + ", " + describe(t)));
+                            what + " window at x " + x0 + ", y " + y0 + ", " + size + "x" + size + ", " + describe(t)));
                 }
             }
         }
         return out;
+    }
+
+    /**
+     * The map reduced {@code factor}:1, as a coarser drawing of the same land: cell (x, y) of the result
+     * stands for the {@code factor x factor} block at ({@code x * factor}, {@code y * factor}) and is passable
+     * when at least half of the block is (so a 2-cell lane through a 4:1 block survives, a single free cell
+     * in a forest does not). Rows and columns that do not fill a block are left out. Factor 1 returns the
+     * source. Cost: O(source cells).
+     *
+     * @throws InputException for a factor below 1 or above the map's shorter side
+     */
+    public static GridMap reduced(GridMap source, int factor) {
+        Objects.requireNonNull(source, "source");
+        if (factor < 1 || factor > Math.min(source.width(), source.height())) {
+            throw new InputException("--scale " + factor + ": must be 1.." + Math.min(source.width(), source.height()) + " for "
+                    + source.name());
+        }
+        if (factor == 1) {
+            return source;
+        }
+        int w = source.width() / factor;
+        int h = source.height() / factor;
+        boolean[] passable = new boolean[w * h];
+        for (int y = 0; y < h; y++) {
+            for (int x = 0; x < w; x++) {
+                int free = 0;
+                for (int dy = 0; dy < factor; dy++) {
+                    for (int dx = 0; dx < factor; dx++) {
+                        free += source.isPassable(x * factor + dx, y * factor + dy) ? 1 : 0;
+                    }
+                }
+                passable[y * w + x] = 2 * free >= factor * factor;
+            }
+        }
+        return new GridMap(source.name() + "-s" + factor, w, h, passable);
     }
 
     /**
@@ -149,28 +196,99 @@ public final class Families {
 
     /**
      * The house of {@code orthogonal-rooms} and {@code ruins} with doors of each width given, intact
-     * ({@code house-dW}) and, if {@code ruined}, damaged ({@code ruins-dW}) too; {@code damage} chooses which:
-     * {@code none}, {@code ruins} or {@code both}.
+     * ({@code house-dW}) and, if {@code damage} says so, damaged ({@code ruins-dW}) too: {@code none},
+     * {@code ruins} or {@code both}. The scenario's rectangles everywhere.
      *
      * @throws InputException for no width, a width outside 1..{@link Houses#MAX_DOOR_WIDTH}, or another damage
      */
     public static List<Candidate> houses(List<Integer> doorWidths, String damage) {
-        if (doorWidths.isEmpty()) {
+        return houses(doorWidths, damages(damage), List.of(), null);
+    }
+
+    /**
+     * The damages as typed: {@code none}, {@code ruins}, {@code holes}, {@code both} (none and ruins),
+     * {@code all}, or a list of the first three such as {@code none,holes}.
+     *
+     * @throws InputException for anything else or a damage given twice
+     */
+    public static List<Houses.Damage> damages(String text) {
+        String t = text.trim();
+        if (t.equals("both")) {
+            return List.of(Houses.Damage.NONE, Houses.Damage.RUINS);
+        }
+        if (t.equals("all")) {
+            return List.of(Houses.Damage.values());
+        }
+        List<Houses.Damage> out = new ArrayList<>();
+        for (String s : t.split(",", -1)) {
+            Houses.Damage d = switch (s.trim()) {
+                case "none" -> Houses.Damage.NONE;
+                case "ruins" -> Houses.Damage.RUINS;
+                case "holes" -> Houses.Damage.HOLES;
+                default -> null;
+            };
+            if (d == null || out.contains(d)) {
+                throw new InputException("--damage " + text + ": expected none, ruins or both, holes, all, or distinct names such as none,holes");
+            }
+            out.add(d);
+        }
+        return out;
+    }
+
+    /**
+     * The house with doors of each width, each damage, and, when {@code rooms} is not empty, the defenders
+     * of the {@code separated} placement in each of those rooms of {@link Houses#ROOMS} (the attackers' and
+     * targets' rectangles of {@code separated} as given). Labels: {@code house-dW}, {@code ruins-dW},
+     * {@code holes-dW} for the damages, then {@code -sR} for room R. Damage varies slowest, then width, then room.
+     *
+     * @param separated the scenario's {@code separated} rectangles, needed when {@code rooms} is not empty
+     * @throws InputException for no width, no damage, a width outside 1..{@link Houses#MAX_DOOR_WIDTH}, an
+     *                        unknown or repeated room, rooms without {@code separated} rectangles, or more
+     *                        than {@link #MAX_CANDIDATES} candidates
+     */
+    public static List<Candidate> houses(List<Integer> doorWidths, List<Houses.Damage> damages, List<String> rooms, Placement separated) {
+        if (doorWidths.isEmpty() || damages.isEmpty()) {
             throw new InputException("--house: the family is empty");
         }
-        if (!List.of("none", "ruins", "both").contains(damage)) {
-            throw new InputException("--damage " + damage + ": expected none, ruins or both");
+        for (int w : doorWidths) {
+            if (w < 1 || w > Houses.MAX_DOOR_WIDTH) {
+                throw new InputException("--house " + w + ": door widths are 1.." + Houses.MAX_DOOR_WIDTH);
+            }
+        }
+        Set<String> seen = new LinkedHashSet<>();
+        for (String r : rooms) {
+            if (!Houses.ROOMS.containsKey(r) || !seen.add(r)) {
+                throw new InputException("--rooms " + String.join(",", rooms) + ": expected distinct rooms among "
+                        + String.join(",", Houses.ROOMS.keySet()));
+            }
+        }
+        if (!rooms.isEmpty() && separated == null) {
+            throw new InputException("--rooms: the map has no separated placement whose defenders could move");
+        }
+        if ((long) doorWidths.size() * damages.size() * Math.max(1, rooms.size()) > MAX_CANDIDATES) {
+            throw new InputException("--house: more than " + MAX_CANDIDATES + " candidates");
         }
         List<Candidate> out = new ArrayList<>();
-        for (String kind : damage.equals("both") ? List.of("none", "ruins") : List.of(damage)) {
+        for (Houses.Damage d : damages) {
+            String kind = d.name().toLowerCase(java.util.Locale.ROOT);
+            String prefix = d == Houses.Damage.NONE ? "house" : kind;
+            String what = switch (d) {
+                case NONE -> "orthogonal rooms";
+                case RUINS -> "ruins";
+                case HOLES -> "holed house (the ruins' holes, nothing shifted)";
+            };
             for (int w : doorWidths) {
-                if (w < 1 || w > Houses.MAX_DOOR_WIDTH) {
-                    throw new InputException("--house " + w + ": door widths are 1.." + Houses.MAX_DOOR_WIDTH);
+                GridMap map = Houses.map(prefix + "-d" + w, w, d);
+                String base = what + " (MapMaker's house) with " + w + "-cell doors";
+                if (rooms.isEmpty()) {
+                    out.add(new Candidate(prefix + "-d" + w, map, base));
                 }
-                boolean ruined = kind.equals("ruins");
-                String label = (ruined ? "ruins" : "house") + "-d" + w;
-                out.add(new Candidate(label, Houses.map(label, w, ruined), (ruined ? "ruins" : "orthogonal rooms")
-                        + " (MapMaker's house) with " + w + "-cell doors"));
+                for (String r : rooms) {
+                    Rect room = Houses.ROOMS.get(r);
+                    out.add(new Candidate(prefix + "-d" + w + "-s" + r, map, base + ", separated defenders in room " + r + " ("
+                            + room.x0() + "," + room.y0() + "," + room.x1() + "," + room.y1() + ")",
+                            Map.of("separated", new Placement(separated.attackers(), room, separated.targets()))));
+                }
             }
         }
         return out;

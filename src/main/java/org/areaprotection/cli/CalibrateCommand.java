@@ -16,7 +16,9 @@ import org.areaprotection.calibration.TargetTable;
 import org.areaprotection.experiment.ExperimentRunner;
 import org.areaprotection.experiment.Progress;
 import org.areaprotection.grid.GridMap;
+import org.areaprotection.scenario.Cell;
 import org.areaprotection.scenario.Scenario;
+import org.areaprotection.sim.Placement;
 import org.areaprotection.sim.Semantics;
 
 /** {@code calibrate SCENARIO --map NAME --out DIR (--windows FILE | --files A,B)}: choose the map that fits the targets. */
@@ -34,9 +36,9 @@ final class CalibrateCommand implements Command {
     @Override
     public String help() {
         return """
-                usage: calibrate SCENARIO --map NAME --out DIR (--windows FILE [--size N] [--stride N] [--region X0,Y0,X1,Y1]
-                                 [--orientations 1|8|r0,m1,...] | --files A.map,B.map,...
-                                 | --house W1,W2 [--damage none|ruins|both]) [--target CSV] [--fit RND,GRD]
+                usage: calibrate SCENARIO --map NAME --out DIR (--windows FILE[,FILE2] [--scale K[,K2]] [--size N] [--stride N]
+                                 [--region X0,Y0,X1,Y1] [--orientations 1|8|r0,m1,...] | --files A.map,B.map,...
+                                 | --house W1,W2 [--damage none|ruins|holes|both|all] [--rooms B,C,...]) [--target CSV] [--fit RND,GRD]
                                  [--held-out SIM] [--seeds 1..5] [--coarse 2] [--test 6..10] [--keep 8] [--threads N]
                                  [--resume] [--semantics prototype]
 
@@ -49,15 +51,20 @@ final class CalibrateCommand implements Command {
                 under the fitting semantics and the other one; report DIR/calibration.md.
 
                 Families (exactly one):
-                  --windows FILE     the SIZE x SIZE windows of a large map whose top-left corners lie on a grid
-                                     of step STRIDE (within REGION, corners inclusive), each in 1 or 8 orientations
-                                     (r0-r3: 0-3 quarter turns clockwise; m0-m3: the same after a left-right
-                                     mirror) or those named, e.g. r2,m1; defaults: size
-                                     of the scenario's map, stride 32, the whole map, 8 orientations
+                  --windows FILE     the SIZE x SIZE windows of a large map (or of each map listed, comma-separated)
+                                     whose top-left corners lie on a grid of step STRIDE (within REGION, corners
+                                     inclusive), each in 1 or 8 orientations (r0-r3: 0-3 quarter turns clockwise;
+                                     m0-m3: the same after a left-right mirror) or those named, e.g. r2,m1;
+                                     --scale K[,K2] first reduces the map K:1 (a K x K block is free when at least
+                                     half of it is; labels NAME-sK-...), each factor in turn; defaults: size of the
+                                     scenario's map, stride 32, the whole map, 8 orientations, scale 1
                   --files A,B        these map files (they must be the scenario map's size for its rectangles)
                   --house W1,W2      MapMaker's house (orthogonal rooms, 71 x 61) with doors of these widths
-                                     (1-7; the committed maps have 3), intact (house-dW) and ruined (ruins-dW):
-                                     --damage none, ruins or both (default both)
+                                     (1-7; the committed maps have 3), intact (house-dW), ruined (ruins-dW) or
+                                     with the ruins' holes alone (holes-dW): --damage none, ruins, holes, both
+                                     (none,ruins; the default), all, or a list; --rooms B,C,...: the separated
+                                     placement's defenders in each of these rooms (A-C top, D-E middle, F-G
+                                     bottom, H the hall; label suffix -sR) instead of the scenario's rectangle
 
                   --map NAME         the scenario's map to calibrate (required)
                   --out DIR          output folder (required); existing results need --resume
@@ -79,7 +86,7 @@ final class CalibrateCommand implements Command {
     @Override
     public int run(List<String> argList, PrintStream out, PrintStream err) throws Exception {
         Args args = new Args("calibrate").option("--map").option("--out").option("--windows").option("--size").option("--stride")
-                .option("--region").option("--orientations").option("--files").option("--house").option("--damage").option("--target").option("--fit").option("--held-out")
+                .option("--region").option("--orientations").option("--files").option("--house").option("--damage").option("--rooms").option("--scale").option("--target").option("--fit").option("--held-out")
                 .option("--seeds").option("--coarse").option("--test").option("--keep").option("--threads").flag("--resume")
                 .option(SemanticsFlag.FLAG).parse(argList);
         if (args.positional().size() != 1) {
@@ -88,11 +95,13 @@ final class CalibrateCommand implements Command {
         if ((args.has("--windows") ? 1 : 0) + (args.has("--files") ? 1 : 0) + (args.has("--house") ? 1 : 0) != 1) {
             throw new InputException("give exactly one family: --windows FILE, --files A,B or --house W1,W2 (see: calibrate --help)");
         }
-        if (args.has("--damage") && !args.has("--house")) {
-            throw new InputException("--damage belongs to --house");
+        for (String f : List.of("--damage", "--rooms")) {
+            if (args.has(f) && !args.has("--house")) {
+                throw new InputException(f + " belongs to --house");
+            }
         }
         if (!args.has("--windows")) {
-            for (String f : List.of("--size", "--stride", "--region", "--orientations")) {
+            for (String f : List.of("--size", "--stride", "--region", "--orientations", "--scale")) {
                 if (args.has(f)) {
                     throw new InputException(f + " belongs to --windows");
                 }
@@ -143,13 +152,33 @@ final class CalibrateCommand implements Command {
         }
         List<Candidate> family;
         if (args.has("--windows")) {
-            Path file = Path.of(args.get("--windows", null));
-            GridMap source = GridMap.load(file);
-            String name = file.getFileName().toString().replaceFirst("\\.map$", "").replaceAll("[^A-Za-z0-9._+-]", "_");
+            family = new ArrayList<>();
+            List<Integer> scales = new ArrayList<>();
+            for (String k : args.get("--scale", "1").split(",", -1)) {
+                try {
+                    scales.add(Integer.parseInt(k.trim()));
+                } catch (NumberFormatException e) {
+                    throw new InputException("--scale " + args.get("--scale", "1") + ": expected whole factors such as 1,2,4");
+                }
+            }
             GridMap current = scenario.map(mapName);
             int size = args.getInt("--size", Math.max(current.width(), current.height()), 1);
-            family = Families.windows(source, name, size, args.getInt("--stride", 32, 1), region(args.get("--region", null)),
-                    Families.orientations(args.get("--orientations", "8")));
+            int stride = args.getInt("--stride", 32, 1);
+            List<Integer> orientations = Families.orientations(args.get("--orientations", "8"));
+            for (String f : args.get("--windows", null).split(",", -1)) {
+                if (f.isBlank()) {
+                    throw new InputException("--windows " + args.get("--windows", null) + ": an empty file name");
+                }
+                Path file = Path.of(f.trim());
+                GridMap whole = GridMap.load(file);
+                String base = file.getFileName().toString().replaceFirst("\\.map$", "").replaceAll("[^A-Za-z0-9._+-]", "_");
+                for (int scale : scales) {
+                    GridMap source = Families.reduced(whole, scale);
+                    String name = base + (scale == 1 ? "" : "-s" + scale);
+                    String what = scale == 1 ? base : file.getFileName() + " reduced " + scale + ":1";
+                    family.addAll(Families.windows(source, name, what, size, stride, region(args.get("--region", null)), orientations));
+                }
+            }
         } else if (args.has("--house")) {
             List<Integer> widths = new ArrayList<>();
             for (String w : args.get("--house", "").split(",", -1)) {
@@ -159,7 +188,11 @@ final class CalibrateCommand implements Command {
                     throw new InputException("--house " + args.get("--house", "") + ": expected door widths such as 2,3,4");
                 }
             }
-            family = Families.houses(widths, args.get("--damage", "both"));
+            List<String> rooms = args.has("--rooms") ? Arrays.stream(args.get("--rooms", "").split(",", -1)).map(String::trim).toList()
+                    : List.of();
+            Placement separated = scenario.cells().stream().filter(cell -> cell.mapName().equals(mapName)
+                    && cell.placement().equals("separated")).map(Cell::areas).findFirst().orElse(null);
+            family = Families.houses(widths, Families.damages(args.get("--damage", "both")), rooms, separated);
         } else {
             List<Path> files = new ArrayList<>();
             for (String f : args.get("--files", "").split(",", -1)) {

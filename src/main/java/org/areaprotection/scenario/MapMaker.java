@@ -115,9 +115,21 @@ final class MapMaker {
      * @throws IllegalArgumentException for a width outside 1..{@link #MAX_DOOR_WIDTH}
      */
     static String house(int doorWidth, boolean ruined) {
+        return house(doorWidth, ruined ? Houses.Damage.RUINS : Houses.Damage.NONE);
+    }
+
+    /**
+     * The house with every door {@code doorWidth} cells wide (centred where the 3-cell door is) and the
+     * damage given: none, the ruins' (holes, shifted and fallen pieces, rubble) or the ruins' holes alone
+     * (every cleared cell of the ruins open, nothing shifted or fallen).
+     *
+     * @throws IllegalArgumentException for a width outside 1..{@link #MAX_DOOR_WIDTH}
+     */
+    static String house(int doorWidth, Houses.Damage damage) {
         if (doorWidth < 1 || doorWidth > MAX_DOOR_WIDTH) {
             throw new IllegalArgumentException("door width must be 1.." + MAX_DOOR_WIDTH + ", got " + doorWidth);
         }
+        Objects.requireNonNull(damage, "damage");
         char[][] g = grid(HOUSE_WIDTH, HOUSE_HEIGHT, '.');
         paint(g, HOUSE_WALLS, '@');
         for (int[] d : HOUSE_DOORS) {
@@ -127,8 +139,10 @@ final class MapMaker {
             int to = centre + doorWidth / 2;
             paint(g, new int[][] {vertical ? new int[] {d[0], from, d[0], to} : new int[] {from, d[1], to, d[1]}}, '.');
         }
-        if (ruined) {
+        if (damage != Houses.Damage.NONE) {
             paint(g, RUIN_CLEARED, '.');
+        }
+        if (damage == Houses.Damage.RUINS) {
             paint(g, RUIN_PLACED, '@');
         }
         return format(g);

@@ -3,12 +3,16 @@ package org.areaprotection.calibration;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertThrows;
+import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.util.HashSet;
 import java.util.List;
 import java.util.Set;
 import org.areaprotection.InputException;
 import org.areaprotection.grid.GridMap;
+import org.areaprotection.grid.Rect;
+import org.areaprotection.scenario.Houses;
+import org.areaprotection.sim.Placement;
 import org.junit.jupiter.api.Test;
 
 /** Windows of a large map: positions, sizes, the 8 orientations cell by cell. */
@@ -79,5 +83,61 @@ class FamiliesTest {
         assertThrows(InputException.class, () -> Families.houses(List.of(8), "none"));
         assertThrows(InputException.class, () -> Families.houses(List.of(), "none"));
         assertThrows(InputException.class, () -> Families.houses(List.of(3), "rubble"));
+    }
+
+    @Test
+    void aReducedMapKeepsABlockFreeWhenAtLeastHalfOfItIs() {
+        // 4 x 4 in 2 x 2 blocks: 4 free, 2 free (top row), 1 free, 0 free (bottom row)
+        GridMap m = GridMap.fromRows("m", "..@.", "..@.", ".@@@", "@@@@");
+        GridMap r = Families.reduced(m, 2);
+        assertEquals(List.of("..", "@@"), rows(r), "blocks with 4 and 2 free cells are free, 1 and 0 are not");
+        assertEquals(List.of("."), rows(Families.reduced(GridMap.fromRows("n", "...@@", "..@@@", "@@@@@", "@@@@@", "@@@@@"), 3)),
+                "5 of 9 free; the cells past the last whole block are left out");
+        assertEquals(rows(m), rows(Families.reduced(m, 1)));
+        assertThrows(InputException.class, () -> Families.reduced(m, 0));
+        assertThrows(InputException.class, () -> Families.reduced(m, 5));
+    }
+
+    @Test
+    void theHouseFamilyHolesTheWallsAndMovesTheSeparatedDefendersToEachRoom() throws Exception {
+        assertEquals(List.of(Houses.Damage.NONE, Houses.Damage.RUINS), Families.damages("both"));
+        assertEquals(List.of(Houses.Damage.HOLES, Houses.Damage.NONE), Families.damages("holes,none"));
+        assertEquals(3, Families.damages("all").size());
+        assertThrows(InputException.class, () -> Families.damages("none,none"));
+        Placement separated = new Placement(new Rect(1, 1, 20, 20), new Rect(23, 1, 42, 20), new Rect(50, 40, 69, 59));
+        List<Candidate> h = Families.houses(List.of(2), List.of(Houses.Damage.NONE, Houses.Damage.HOLES), List.of("B", "F"), separated);
+        assertEquals(List.of("house-d2-sB", "house-d2-sF", "holes-d2-sB", "holes-d2-sF"), h.stream().map(Candidate::label).toList());
+        assertEquals(Set.of("separated"), h.get(1).areas().keySet(), "only the separated placement moves");
+        Placement f = h.get(1).areas().get("separated");
+        assertEquals(Houses.ROOMS.get("F"), f.defenders());
+        assertEquals(separated.attackers(), f.attackers());
+        assertEquals(separated.targets(), f.targets());
+        assertEquals(separated, h.get(0).areas().get("separated"), "room B is the scenario's rectangle");
+        // every room rectangle lies on free cells of the intact house, and holes only open walls of it
+        GridMap intact = h.get(0).map();
+        for (Rect room : Houses.ROOMS.values()) {
+            for (int y = room.y0(); y <= room.y1(); y++) {
+                for (int x = room.x0(); x <= room.x1(); x++) {
+                    assertTrue(intact.isPassable(x, y), room + " at " + x + "," + y);
+                }
+            }
+        }
+        GridMap holed = h.get(2).map();
+        GridMap ruins = Families.houses(List.of(2), "ruins").get(0).map();
+        assertTrue(holed.freeCells() > intact.freeCells() && holed.freeCells() > ruins.freeCells());
+        for (int y = 0; y < intact.height(); y++) {
+            for (int x = 0; x < intact.width(); x++) {
+                if (intact.isPassable(x, y)) {
+                    assertTrue(holed.isPassable(x, y), "holes close nothing, at " + x + "," + y);
+                }
+                if (ruins.isPassable(x, y) && !intact.isPassable(x, y)) {
+                    assertTrue(holed.isPassable(x, y), "every wall the ruins open is open, at " + x + "," + y);
+                }
+            }
+        }
+        assertThrows(InputException.class, () -> Families.houses(List.of(2), List.of(Houses.Damage.NONE), List.of("Z"), separated));
+        assertThrows(InputException.class, () -> Families.houses(List.of(2), List.of(Houses.Damage.NONE), List.of("B", "B"), separated));
+        assertThrows(InputException.class, () -> Families.houses(List.of(2), List.of(Houses.Damage.NONE), List.of("B"), null));
+        assertThrows(InputException.class, () -> Families.houses(List.of(2), List.of(), List.of(), null));
     }
 }
