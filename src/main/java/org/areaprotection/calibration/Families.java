@@ -11,6 +11,7 @@ import org.areaprotection.InputException;
 import org.areaprotection.grid.GridMap;
 import org.areaprotection.grid.Rect;
 import org.areaprotection.scenario.Houses;
+import org.areaprotection.scenario.MapWindow;
 import org.areaprotection.sim.Placement;
 
 /**
@@ -21,7 +22,7 @@ public final class Families {
     /** Most candidates one family may hold. */
     public static final int MAX_CANDIDATES = 100_000;
     /** The 8 orientations' names: r0..r3 turn a quarter clockwise per step; m0..m3 mirror (left-right) first. */
-    static final String[] TRANSFORMS = {"r0", "r1", "r2", "r3", "m0", "m1", "m2", "m3"};
+    static final String[] TRANSFORMS = MapWindow.TRANSFORMS;
 
     private Families() {
     }
@@ -124,19 +125,8 @@ public final class Families {
         boolean[] passable = new boolean[size * size];
         for (int y = 0; y < size; y++) {
             for (int x = 0; x < size; x++) {
-                // undo the quarter turns (clockwise: (u, v) -> (size-1-v, u)), then the mirror
-                int u = x;
-                int v = y;
-                for (int k = 0; k < t % 4; k++) {
-                    int pu = v;
-                    int pv = size - 1 - u;
-                    u = pu;
-                    v = pv;
-                }
-                if (t >= 4) {
-                    u = size - 1 - u;
-                }
-                passable[y * size + x] = source.isPassable(x0 + u, y0 + v);
+                int uv = MapWindow.source(x, y, size, t);
+                passable[y * size + x] = source.isPassable(x0 + uv % size, y0 + uv / size);
             }
         }
         return new GridMap(label, size, size, passable);

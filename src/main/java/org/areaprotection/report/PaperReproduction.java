@@ -164,7 +164,7 @@ public final class PaperReproduction {
                 readme.append("\n## Cross-check against the authors' prototype\n\n")
                         .append("Every run of the authors' own prototype in `scenarios/crosscheck/`, replayed under both semantics by ")
                         .append("`java -jar target/area-protection.jar crosscheck --out results/crosscheck.md`: see ")
-                        .append("[crosscheck.md](crosscheck.md).\n\n").append(crossCheckSummary(out.resolve("crosscheck.md")));
+                        .append("[crosscheck.md](crosscheck.md).\n\n").append(firstTable(out.resolve("crosscheck.md")));
             }
             Path adversarial = out.resolve(ADVERSARIAL).resolve(ExperimentRunner.RUNS_FILE);
             if (Files.isRegularFile(adversarial)) { // made by experiment scenarios/adversarial.scenario, then report
@@ -174,7 +174,8 @@ public final class PaperReproduction {
                 readme.append("\n## Calibrating the maps\n\n")
                         .append("Which map each of the paper's would have to be for our random and greedy to match its RND and GRD, ")
                         .append("and whether SIM then follows (`calibrate`, fitted under the prototype's semantics, tested on unseen ")
-                        .append("seeds under both): see [calibration.md](calibration.md).\n");
+                        .append("seeds under both): see [calibration.md](calibration.md).\n\n")
+                        .append(firstTable(out.resolve("calibration.md")));
             }
         }
         AtomicFile.writeText(out.resolve("README.md"), readme.toString());
@@ -187,8 +188,8 @@ public final class PaperReproduction {
                 seconds, threads, Runtime.getRuntime().availableProcessors(), System.getProperty("os.arch"), System.getProperty("java.version")));
     }
 
-    /** The first table of a crosscheck report (its summary), or nothing. */
-    private static String crossCheckSummary(Path report) {
+    /** The first table of a report (a crosscheck's summary, a calibration's per-map gaps), or nothing. */
+    private static String firstTable(Path report) {
         try {
             StringBuilder sb = new StringBuilder();
             boolean inTable = false;

@@ -34,8 +34,14 @@ final class MapMaker {
     static final int EMPTY_WIDTH = 150;
     static final int EMPTY_HEIGHT = 50;
 
-    /** A crop of a MovingAI map: the source file in maps/movingai/, the top-left cell and the size. */
-    record Crop(String name, String source, int x0, int y0, int width, int height) {
+    /**
+     * A crop of a MovingAI map: the source file in maps/movingai/, the top-left cell, the size and the
+     * orientation it is cut out in ({@link MapWindow#TRANSFORMS}; a turned or mirrored crop is square).
+     */
+    record Crop(String name, String source, int x0, int y0, int width, int height, int transform) {
+        Crop(String name, String source, int x0, int y0, int width, int height) {
+            this(name, source, x0, y0, width, height, 0);
+        }
     }
 
     /** The two crops (offsets chosen by inspecting the maps; see maps/README.md). */
@@ -155,6 +161,32 @@ final class MapMaker {
      * @throws InputException when the text is not a map of at least that size
      */
     public static String crop(String source, String text, int x0, int y0, int width, int height) {
+        return crop(source, text, x0, y0, width, height, 0);
+    }
+
+    /**
+     * As {@link #crop(String, String, int, int, int, int)}, then turned or mirrored: {@code transform} is an
+     * index into {@link MapWindow#TRANSFORMS}, cell (x, y) of the result being cell
+     * {@link MapWindow#source} of the crop; the characters are kept.
+     *
+     * @throws InputException when the text is not a map of at least that size
+     * @throws IllegalArgumentException for a transform outside 0..7, or a turned crop that is not square
+     */
+    public static String crop(String source, String text, int x0, int y0, int width, int height, int transform) {
+        if (transform != 0) {
+            if (width != height || transform < 0 || transform >= MapWindow.TRANSFORMS.length) {
+                throw new IllegalArgumentException("a crop in orientation " + transform + " must be square, got " + width + "x" + height);
+            }
+            List<String> rows = crop(source, text, x0, y0, width, height, 0).lines().skip(4).toList();
+            char[][] g = new char[height][width];
+            for (int y = 0; y < height; y++) {
+                for (int x = 0; x < width; x++) {
+                    int uv = MapWindow.source(x, y, width, transform);
+                    g[y][x] = rows.get(uv / width).charAt(uv % width);
+                }
+            }
+            return format(g);
+        }
         Objects.requireNonNull(text, "text");
         List<String> lines = text.lines().toList();
         if (lines.size() < 4 || !lines.get(3).trim().equals("map")) {
@@ -181,7 +213,8 @@ final class MapMaker {
         for (Crop c : CROPS) {
             Path src = movingAiDir.resolve(c.source());
             String text = TextFiles.read(src, StandardCharsets.ISO_8859_1);
-            out.add(new String[] {c.name() + ".map", crop(src.toString(), text, c.x0(), c.y0(), c.width(), c.height())});
+            out.add(new String[] {c.name() + ".map", crop(src.toString(), text, c.x0(), c.y0(), c.width(), c.height(),
+                    c.transform())});
         }
         return out;
     }

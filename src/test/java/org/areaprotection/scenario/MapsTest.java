@@ -42,7 +42,12 @@ class MapsTest {
             assertEquals(List.of("type octile", "height " + c.height(), "width " + c.width(), "map"), crop.subList(0, 4));
             assertEquals(4 + c.height(), crop.size());
             for (int y = 0; y < c.height(); y++) {
-                assertEquals(whole.get(4 + c.y0() + y).substring(c.x0(), c.x0() + c.width()), crop.get(4 + y), c.name() + " row " + y);
+                for (int x = 0; x < c.width(); x++) {
+                    // the orientation as calibrate's windows use it: cell (x, y) shows (u, v) of the unturned crop
+                    int uv = c.transform() == 0 ? y * c.width() + x : MapWindow.source(x, y, c.width(), c.transform());
+                    assertEquals(whole.get(4 + c.y0() + uv / c.width()).charAt(c.x0() + uv % c.width()), crop.get(4 + y).charAt(x),
+                            c.name() + " cell " + x + "," + y);
+                }
             }
         }
     }
