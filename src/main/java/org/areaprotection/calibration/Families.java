@@ -83,37 +83,67 @@ public final class Families {
 
     /**
      * The map reduced {@code factor}:1, as a coarser drawing of the same land: cell (x, y) of the result
-     * stands for the {@code factor x factor} block at ({@code x * factor}, {@code y * factor}) and is passable
-     * when at least half of the block is (so a 2-cell lane through a 4:1 block survives, a single free cell
-     * in a forest does not). Rows and columns that do not fill a block are left out. Factor 1 returns the
-     * source. Cost: O(source cells).
+     * stands for the block of columns {@code floor(x * factor) .. floor((x + 1) * factor) - 1} and the rows
+     * likewise, and is passable when at least half of the block is (so a 2-cell lane through a 4:1 block
+     * survives, a single free cell in a forest does not). The factor is given in hundredths ({@code 400} is
+     * 4:1, {@code 512} brings 512 cells to 100), so the blocks are exact; for a whole factor every block is
+     * {@code factor x factor}. The result is {@code floor(width / factor) x floor(height / factor)}; rows and
+     * columns that do not fill a block are left out. Factor 100 returns the source. Cost: O(source cells).
      *
-     * @throws InputException for a factor below 1 or above the map's shorter side
+     * @throws InputException for a factor below 1:1 or one that leaves fewer than one cell
      */
-    public static GridMap reduced(GridMap source, int factor) {
+    public static GridMap reduced(GridMap source, int hundredths) {
         Objects.requireNonNull(source, "source");
-        if (factor < 1 || factor > Math.min(source.width(), source.height())) {
-            throw new InputException("--scale " + factor + ": must be 1.." + Math.min(source.width(), source.height()) + " for "
-                    + source.name());
+        int w = (int) (source.width() * 100L / Math.max(1, hundredths));
+        int h = (int) (source.height() * 100L / Math.max(1, hundredths));
+        if (hundredths < 100 || w < 1 || h < 1) {
+            throw new InputException("--scale " + scaleText(hundredths) + ": must be 1 or more and leave a cell of " + source.name());
         }
-        if (factor == 1) {
+        if (hundredths == 100) {
             return source;
         }
-        int w = source.width() / factor;
-        int h = source.height() / factor;
         boolean[] passable = new boolean[w * h];
         for (int y = 0; y < h; y++) {
+            int sy0 = (int) (y * (long) hundredths / 100);
+            int sy1 = (int) ((y + 1) * (long) hundredths / 100);
             for (int x = 0; x < w; x++) {
+                int sx0 = (int) (x * (long) hundredths / 100);
+                int sx1 = (int) ((x + 1) * (long) hundredths / 100);
                 int free = 0;
-                for (int dy = 0; dy < factor; dy++) {
-                    for (int dx = 0; dx < factor; dx++) {
-                        free += source.isPassable(x * factor + dx, y * factor + dy) ? 1 : 0;
+                for (int sy = sy0; sy < sy1; sy++) {
+                    for (int sx = sx0; sx < sx1; sx++) {
+                        free += source.isPassable(sx, sy) ? 1 : 0;
                     }
                 }
-                passable[y * w + x] = 2 * free >= factor * factor;
+                passable[y * w + x] = 2 * free >= (sx1 - sx0) * (sy1 - sy0);
             }
         }
-        return new GridMap(source.name() + "-s" + factor, w, h, passable);
+        return new GridMap(source.name() + "-s" + scaleText(hundredths), w, h, passable);
+    }
+
+    /** A factor in hundredths as typed: {@code 4}, {@code 5.12}, {@code 4.5}. */
+    public static String scaleText(int hundredths) {
+        String whole = Integer.toString(hundredths / 100);
+        int frac = hundredths % 100;
+        return frac == 0 ? whole : whole + "." + (frac % 10 == 0 ? Integer.toString(frac / 10) : String.format(java.util.Locale.ROOT, "%02d", frac));
+    }
+
+    /**
+     * A factor as typed ({@code 4}, {@code 5.12}: at most two decimals) in hundredths.
+     *
+     * @throws InputException for anything else
+     */
+    public static int scale(String text) {
+        String t = text.trim();
+        if (!t.matches("[0-9]{1,4}(\\.[0-9]{1,2})?")) {
+            throw new InputException("--scale " + text + ": expected factors such as 4 or 5.12 (at most two decimals)");
+        }
+        int dot = t.indexOf('.');
+        if (dot < 0) {
+            return Integer.parseInt(t) * 100;
+        }
+        String frac = (t.substring(dot + 1) + "0").substring(0, 2);
+        return Integer.parseInt(t.substring(0, dot)) * 100 + Integer.parseInt(frac);
     }
 
     /**

@@ -55,8 +55,9 @@ final class CalibrateCommand implements Command {
                                      whose top-left corners lie on a grid of step STRIDE (within REGION, corners
                                      inclusive), each in 1 or 8 orientations (r0-r3: 0-3 quarter turns clockwise;
                                      m0-m3: the same after a left-right mirror) or those named, e.g. r2,m1;
-                                     --scale K[,K2] first reduces the map K:1 (a K x K block is free when at least
-                                     half of it is; labels NAME-sK-...), each factor in turn; defaults: size of the
+                                     --scale K[,K2] first reduces the map K:1 (K whole or with two decimals, e.g.
+                                     5.12 brings 512 cells to 100; a block is free when at least half of it is;
+                                     labels NAME-sK-...), each factor in turn; defaults: size of the
                                      scenario's map, stride 32, the whole map, 8 orientations, scale 1
                   --files A,B        these map files (they must be the scenario map's size for its rectangles)
                   --house W1,W2      MapMaker's house (orthogonal rooms, 71 x 61) with doors of these widths
@@ -155,11 +156,7 @@ final class CalibrateCommand implements Command {
             family = new ArrayList<>();
             List<Integer> scales = new ArrayList<>();
             for (String k : args.get("--scale", "1").split(",", -1)) {
-                try {
-                    scales.add(Integer.parseInt(k.trim()));
-                } catch (NumberFormatException e) {
-                    throw new InputException("--scale " + args.get("--scale", "1") + ": expected whole factors such as 1,2,4");
-                }
+                scales.add(Families.scale(k));
             }
             GridMap current = scenario.map(mapName);
             int size = args.getInt("--size", Math.max(current.width(), current.height()), 1);
@@ -174,8 +171,8 @@ final class CalibrateCommand implements Command {
                 String base = file.getFileName().toString().replaceFirst("\\.map$", "").replaceAll("[^A-Za-z0-9._+-]", "_");
                 for (int scale : scales) {
                     GridMap source = Families.reduced(whole, scale);
-                    String name = base + (scale == 1 ? "" : "-s" + scale);
-                    String what = scale == 1 ? base : file.getFileName() + " reduced " + scale + ":1";
+                    String name = base + (scale == 100 ? "" : "-s" + Families.scaleText(scale));
+                    String what = scale == 100 ? base : file.getFileName() + " reduced " + Families.scaleText(scale) + ":1";
                     family.addAll(Families.windows(source, name, what, size, stride, region(args.get("--region", null)), orientations));
                 }
             }

@@ -89,13 +89,23 @@ class FamiliesTest {
     void aReducedMapKeepsABlockFreeWhenAtLeastHalfOfItIs() {
         // 4 x 4 in 2 x 2 blocks: 4 free, 2 free (top row), 1 free, 0 free (bottom row)
         GridMap m = GridMap.fromRows("m", "..@.", "..@.", ".@@@", "@@@@");
-        GridMap r = Families.reduced(m, 2);
+        GridMap r = Families.reduced(m, 200);
         assertEquals(List.of("..", "@@"), rows(r), "blocks with 4 and 2 free cells are free, 1 and 0 are not");
-        assertEquals(List.of("."), rows(Families.reduced(GridMap.fromRows("n", "...@@", "..@@@", "@@@@@", "@@@@@", "@@@@@"), 3)),
+        assertEquals(List.of("."), rows(Families.reduced(GridMap.fromRows("n", "...@@", "..@@@", "@@@@@", "@@@@@", "@@@@@"), 300)),
                 "5 of 9 free; the cells past the last whole block are left out");
-        assertEquals(rows(m), rows(Families.reduced(m, 1)));
-        assertThrows(InputException.class, () -> Families.reduced(m, 0));
-        assertThrows(InputException.class, () -> Families.reduced(m, 5));
+        assertEquals(rows(m), rows(Families.reduced(m, 100)));
+        // 4 columns to 3 (factor 1.33): blocks of columns 0, 1, 2-3; rows likewise
+        assertEquals(List.of("..@", "..@", ".@@"), rows(Families.reduced(m, 133)));
+        assertEquals(List.of("m-s1.33"), List.of(Families.reduced(m, 133).name()));
+        assertThrows(InputException.class, () -> Families.reduced(m, 99));
+        assertThrows(InputException.class, () -> Families.reduced(m, 500));
+        assertEquals(512, Families.scale("5.12"));
+        assertEquals(450, Families.scale("4.5"));
+        assertEquals(400, Families.scale("4"));
+        assertEquals("5.12 4.5 4 4.05", Families.scaleText(512) + " " + Families.scaleText(450) + " " + Families.scaleText(400) + " "
+                + Families.scaleText(405));
+        assertThrows(InputException.class, () -> Families.scale("5.123"));
+        assertThrows(InputException.class, () -> Families.scale("x"));
     }
 
     @Test

@@ -171,8 +171,8 @@ class CalibrateCommandTest {
         cases.put(new String[] {"--house", "3", "--rooms", "C"}, "--rooms: the map has no separated placement");
         cases.put(new String[] {"--house", "3", "--damage", "holes,holes"}, "--damage holes,holes: expected");
         cases.put(new String[] {files, "--scale", "2"}, "--scale belongs to --windows");
-        cases.put(new String[] {"--windows", dir.resolve("open.map").toString(), "--scale", "2,x"}, "--scale 2,x: expected whole factors");
-        cases.put(new String[] {"--windows", dir.resolve("open.map").toString(), "--scale", "13"}, "--scale 13: must be 1..12");
+        cases.put(new String[] {"--windows", dir.resolve("open.map").toString(), "--scale", "2,x"}, "--scale x: expected factors such as 4 or 5.12");
+        cases.put(new String[] {"--windows", dir.resolve("open.map").toString(), "--scale", "20"}, "--scale 20: must be 1 or more and leave a cell");
         cases.put(new String[] {"--windows", dir.resolve("open.map") + ",", "--size", "5"}, "an empty file name");
         cases.put(new String[] {files, "--seeds", "1..3", "--test", "3..4"}, "--seeds and --test share seed 3");
         cases.put(new String[] {files, "--coarse", "9"}, "--coarse 9: more than the 5 fitting seeds");
