@@ -102,23 +102,7 @@ public final class Families {
         if (hundredths == 100) {
             return source;
         }
-        boolean[] passable = new boolean[w * h];
-        for (int y = 0; y < h; y++) {
-            int sy0 = (int) (y * (long) hundredths / 100);
-            int sy1 = (int) ((y + 1) * (long) hundredths / 100);
-            for (int x = 0; x < w; x++) {
-                int sx0 = (int) (x * (long) hundredths / 100);
-                int sx1 = (int) ((x + 1) * (long) hundredths / 100);
-                int free = 0;
-                for (int sy = sy0; sy < sy1; sy++) {
-                    for (int sx = sx0; sx < sx1; sx++) {
-                        free += source.isPassable(sx, sy) ? 1 : 0;
-                    }
-                }
-                passable[y * w + x] = 2 * free >= (sx1 - sx0) * (sy1 - sy0);
-            }
-        }
-        return new GridMap(source.name() + "-s" + scaleText(hundredths), w, h, passable);
+        return GridMap.fromRows(source.name() + "-s" + scaleText(hundredths), MapWindow.reducedRows(source, hundredths));
     }
 
     /** A factor in hundredths as typed: {@code 4}, {@code 5.12}, {@code 4.5}. */

@@ -35,12 +35,14 @@ final class MapMaker {
     static final int EMPTY_HEIGHT = 50;
 
     /**
-     * A crop of a MovingAI map: the source file in maps/movingai/, the top-left cell, the size and the
-     * orientation it is cut out in ({@link MapWindow#TRANSFORMS}; a turned or mirrored crop is square).
+     * A crop of a MovingAI map: the source file in maps/movingai/, the factor it is first reduced by (in
+     * hundredths, {@link MapWindow#reducedRows}; 100: not reduced), the top-left cell and the size in the
+     * reduced map, and the orientation it is cut out in ({@link MapWindow#TRANSFORMS}; a turned or mirrored
+     * crop is square).
      */
-    record Crop(String name, String source, int x0, int y0, int width, int height, int transform) {
+    record Crop(String name, String source, int scale, int x0, int y0, int width, int height, int transform) {
         Crop(String name, String source, int x0, int y0, int width, int height) {
-            this(name, source, x0, y0, width, height, 0);
+            this(name, source, 100, x0, y0, width, height, 0);
         }
     }
 
@@ -213,6 +215,10 @@ final class MapMaker {
         for (Crop c : CROPS) {
             Path src = movingAiDir.resolve(c.source());
             String text = TextFiles.read(src, StandardCharsets.ISO_8859_1);
+            if (c.scale() != 100) {
+                text = format(java.util.Arrays.stream(MapWindow.reducedRows(org.areaprotection.grid.GridMap.parse(src.toString(), text),
+                        c.scale())).map(String::toCharArray).toArray(char[][]::new));
+            }
             out.add(new String[] {c.name() + ".map", crop(src.toString(), text, c.x0(), c.y0(), c.width(), c.height(),
                     c.transform())});
         }

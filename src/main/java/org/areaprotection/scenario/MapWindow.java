@@ -37,4 +37,57 @@ public final class MapWindow {
         }
         return v * size + u;
     }
+
+    /**
+     * The rows of {@code source} reduced {@code hundredths}/100 : 1: cell (x, y) stands for the block of
+     * columns {@code floor(x * f) .. floor((x + 1) * f) - 1} (f the factor) and the rows likewise; it is {@code .}
+     * when at least half of the block is passable, else the block's commonest blocked character (ties: the
+     * lowest). The result has {@code floor(width / f)} columns and {@code floor(height / f)} rows; a factor of
+     * 100 hundredths copies the map. Exact integer blocks, O(source cells).
+     *
+     * @throws IllegalArgumentException for a factor below 100 or one that leaves no cell
+     */
+    public static String[] reducedRows(org.areaprotection.grid.GridMap source, int hundredths) {
+        int w = (int) (source.width() * 100L / Math.max(1, hundredths));
+        int h = (int) (source.height() * 100L / Math.max(1, hundredths));
+        if (hundredths < 100 || w < 1 || h < 1) {
+            throw new IllegalArgumentException("factor " + hundredths + "/100 for a " + source.width() + "x" + source.height() + " map");
+        }
+        String[] rows = new String[h];
+        int[] count = new int[Character.MAX_VALUE + 1];
+        StringBuilder row = new StringBuilder(w);
+        for (int y = 0; y < h; y++) {
+            int sy0 = (int) (y * (long) hundredths / 100);
+            int sy1 = (int) ((y + 1) * (long) hundredths / 100);
+            row.setLength(0);
+            for (int x = 0; x < w; x++) {
+                int sx0 = (int) (x * (long) hundredths / 100);
+                int sx1 = (int) ((x + 1) * (long) hundredths / 100);
+                int free = 0;
+                char common = '@';
+                for (int sy = sy0; sy < sy1; sy++) {
+                    for (int sx = sx0; sx < sx1; sx++) {
+                        int cell = source.cell(sx, sy);
+                        if (source.isPassable(cell)) {
+                            free++;
+                        } else {
+                            char c = source.terrain(cell);
+                            count[c]++;
+                            if (count[c] > count[common] || (count[c] == count[common] && c < common)) {
+                                common = c;
+                            }
+                        }
+                    }
+                }
+                for (int sy = sy0; sy < sy1; sy++) { // clear the counts for the next block
+                    for (int sx = sx0; sx < sx1; sx++) {
+                        count[source.terrain(source.cell(sx, sy))] = 0;
+                    }
+                }
+                row.append(2 * free >= (sx1 - sx0) * (sy1 - sy0) ? '.' : common);
+            }
+            rows[y] = row.toString();
+        }
+        return rows;
+    }
 }

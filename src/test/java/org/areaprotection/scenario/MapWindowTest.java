@@ -28,4 +28,14 @@ class MapWindowTest {
         assertThrows(IllegalArgumentException.class, () -> MapWindow.source(3, 0, 3, 0));
         assertThrows(IllegalArgumentException.class, () -> MapWindow.source(0, 0, 3, 8));
     }
+
+    @Test
+    void aReducedBlockIsFreeWhenHalfOfItIsElseItsCommonestObstacle() {
+        // 2 x 2 blocks: 2 free (free), 1 free with T T @ (T), 0 free with W W @ @ (@: a tie goes to the lower character)
+        org.areaprotection.grid.GridMap m = org.areaprotection.grid.GridMap.parse("m",
+                "type octile\nheight 2\nwidth 6\nmap\n.TT.WW\n@.T@@@\n");
+        assertEquals(List.of(".T@"), List.of(MapWindow.reducedRows(m, 200)));
+        assertEquals(List.of(".TT.WW", "@.T@@@"), List.of(MapWindow.reducedRows(m, 100)));
+        assertThrows(IllegalArgumentException.class, () -> MapWindow.reducedRows(m, 300));
+    }
 }

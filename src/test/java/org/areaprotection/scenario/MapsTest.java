@@ -38,6 +38,12 @@ class MapsTest {
     void cropsAreWindowsOfTheMovingAiFilesCharacterForCharacter() throws IOException {
         for (MapMaker.Crop c : MapMaker.CROPS) {
             List<String> whole = Files.readAllLines(MAPS.resolve("movingai").resolve(c.source()), StandardCharsets.ISO_8859_1);
+            if (c.scale() != 100) { // a reduced crop is a window of the reduced map
+                List<String> reduced = new java.util.ArrayList<>(whole.subList(0, 4));
+                reduced.addAll(List.of(MapWindow.reducedRows(org.areaprotection.grid.GridMap.load(MAPS.resolve("movingai").resolve(c.source())),
+                        c.scale())));
+                whole = reduced;
+            }
             List<String> crop = Files.readAllLines(MAPS.resolve(c.name() + ".map"), StandardCharsets.ISO_8859_1);
             assertEquals(List.of("type octile", "height " + c.height(), "width " + c.width(), "map"), crop.subList(0, 4));
             assertEquals(4 + c.height(), crop.size());
