@@ -38,11 +38,12 @@ final class MapMaker {
      * A crop of a MovingAI map: the source file in maps/movingai/, the factor it is first reduced by (in
      * hundredths, {@link MapWindow#reducedRows}; 100: not reduced), the top-left cell and the size in the
      * reduced map, and the orientation it is cut out in ({@link MapWindow#TRANSFORMS}; a turned or mirrored
-     * crop is square).
+     * crop is square). With {@code closePockets}, free cells outside the crop's largest 4-connected component
+     * are blocked (as the commonest obstacle character of the crop), so that the map is one component.
      */
-    record Crop(String name, String source, int scale, int x0, int y0, int width, int height, int transform) {
+    record Crop(String name, String source, int scale, int x0, int y0, int width, int height, int transform, boolean closePockets) {
         Crop(String name, String source, int x0, int y0, int width, int height) {
-            this(name, source, 100, x0, y0, width, height, 0);
+            this(name, source, 100, x0, y0, width, height, 0, false);
         }
     }
 
@@ -206,6 +207,55 @@ final class MapMaker {
         return sb.toString();
     }
 
+    /**
+     * The map text with every free cell outside the largest 4-connected component of free cells blocked, as
+     * the commonest obstacle character of the map (ties: the lowest); the first-found of equal components stays.
+     */
+    static String closePockets(String name, String text) {
+        org.areaprotection.grid.GridMap m = org.areaprotection.grid.GridMap.parse(name, text);
+        int[] dist = new int[m.cells()];
+        int[] queue = new int[m.cells()];
+        int[] component = new int[m.cells()];
+        Arrays.fill(component, -1);
+        int best = -1;
+        int bestSize = 0;
+        for (int c = 0; c < m.cells(); c++) {
+            if (m.isPassable(c) && component[c] < 0) {
+                org.areaprotection.grid.DistanceFields.bfs(m, c, dist, queue);
+                int size = 0;
+                for (int k = 0; k < m.cells(); k++) {
+                    if (dist[k] != org.areaprotection.grid.DistanceFields.UNREACHABLE) {
+                        component[k] = c;
+                        size++;
+                    }
+                }
+                if (size > bestSize) {
+                    best = c;
+                    bestSize = size;
+                }
+            }
+        }
+        int[] count = new int[Character.MAX_VALUE + 1];
+        char common = '@';
+        for (int c = 0; c < m.cells(); c++) {
+            if (!m.isPassable(c)) {
+                char t = m.terrain(c);
+                count[t]++;
+                if (count[t] > count[common] || (count[t] == count[common] && t < common)) {
+                    common = t;
+                }
+            }
+        }
+        char[][] g = new char[m.height()][m.width()];
+        for (int y = 0; y < m.height(); y++) {
+            for (int x = 0; x < m.width(); x++) {
+                int c = m.cell(x, y);
+                g[y][x] = m.isPassable(c) && component[c] != best ? common : m.terrain(c);
+            }
+        }
+        return format(g);
+    }
+
     /** Every map this class makes: file name in maps/ and its text. */
     static List<String[]> all(Path movingAiDir) {
         List<String[]> out = new java.util.ArrayList<>();
@@ -219,8 +269,8 @@ final class MapMaker {
                 text = format(java.util.Arrays.stream(MapWindow.reducedRows(org.areaprotection.grid.GridMap.parse(src.toString(), text),
                         c.scale())).map(String::toCharArray).toArray(char[][]::new));
             }
-            out.add(new String[] {c.name() + ".map", crop(src.toString(), text, c.x0(), c.y0(), c.width(), c.height(),
-                    c.transform())});
+            String cut = crop(src.toString(), text, c.x0(), c.y0(), c.width(), c.height(), c.transform());
+            out.add(new String[] {c.name() + ".map", c.closePockets() ? closePockets(c.name(), cut) : cut});
         }
         return out;
     }

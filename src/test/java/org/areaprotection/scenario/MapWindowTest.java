@@ -38,4 +38,12 @@ class MapWindowTest {
         assertEquals(List.of(".TT.WW", "@.T@@@"), List.of(MapWindow.reducedRows(m, 100)));
         assertThrows(IllegalArgumentException.class, () -> MapWindow.reducedRows(m, 300));
     }
+
+    @Test
+    void closingPocketsBlocksFreeCellsOutsideTheLargestComponent() {
+        String text = "type octile\nheight 3\nwidth 5\nmap\n..T.T\n..TTT\nTTT.@\n";
+        assertEquals("type octile\nheight 3\nwidth 5\nmap\n..TTT\n..TTT\nTTTT@\n", MapMaker.closePockets("p", text));
+        String one = "type octile\nheight 2\nwidth 2\nmap\n..\n.@\n";
+        assertEquals(one, MapMaker.closePockets("q", one), "one component: unchanged");
+    }
 }
