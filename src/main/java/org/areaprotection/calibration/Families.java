@@ -131,6 +131,21 @@ public final class Families {
     }
 
     /**
+     * The candidates with their maps' pockets closed ({@link MapWindow#closedRows}: free cells outside
+     * each map's largest component blocked), labels and rectangles kept, {@code ", pockets closed"} added
+     * to the descriptions; candidates already one component are returned as they are.
+     */
+    public static List<Candidate> closePockets(List<Candidate> family) {
+        List<Candidate> out = new ArrayList<>();
+        for (Candidate k : family) {
+            GridMap closed = GridMap.fromRows(k.label(), MapWindow.closedRows(k.map()));
+            out.add(closed.freeCells() == k.map().freeCells() ? k
+                    : new Candidate(k.label(), closed, k.description() + ", pockets closed", k.areas()));
+        }
+        return out;
+    }
+
+    /**
      * One window: cell (x, y) of the result is the cell of the {@code size x size} window at (x0, y0) that
      * transform {@code t} brings there. {@code r1} turns the window a quarter clockwise; {@code m0} mirrors
      * it left to right; {@code mK} is {@code m0} then {@code rK}.

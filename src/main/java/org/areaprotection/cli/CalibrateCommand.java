@@ -40,7 +40,7 @@ final class CalibrateCommand implements Command {
                                  [--region X0,Y0,X1,Y1] [--orientations 1|8|r0,m1,...] | --files A.map,B.map,...
                                  | --house W1,W2 [--damage none|ruins|holes|both|all] [--rooms B,C,...]) [--target CSV] [--fit RND,GRD]
                                  [--held-out SIM] [--seeds 1..5] [--coarse 2] [--test 6..10] [--keep 8] [--threads N]
-                                 [--resume] [--semantics prototype]
+                                 [--resume] [--close-pockets] [--semantics prototype]
 
                 Plays the scenario's cells of map NAME (its placements, ratios, rectangles and counts) on every
                 candidate map of the family and ranks the candidates by the root-mean-square gap between their
@@ -79,6 +79,8 @@ final class CalibrateCommand implements Command {
                   --keep N           candidates refined on all fitting seeds (default 8)
                   --threads N        worker threads (default: all cores)
                   --resume           keep finished runs in DIR and play only what is missing
+                  --close-pockets    block the free cells outside each candidate map's largest 4-connected
+                                     component (as the committed maps are one component)
                   --semantics S      the semantics fitted under: prototype (default; the paper's numbers came from
                                      the prototype's code) or standard; the test stage plays both
                 """;
@@ -88,7 +90,7 @@ final class CalibrateCommand implements Command {
     public int run(List<String> argList, PrintStream out, PrintStream err) throws Exception {
         Args args = new Args("calibrate").option("--map").option("--out").option("--windows").option("--size").option("--stride")
                 .option("--region").option("--orientations").option("--files").option("--house").option("--damage").option("--rooms").option("--scale").option("--target").option("--fit").option("--held-out")
-                .option("--seeds").option("--coarse").option("--test").option("--keep").option("--threads").flag("--resume")
+                .option("--seeds").option("--coarse").option("--test").option("--keep").option("--threads").flag("--resume").flag("--close-pockets")
                 .option(SemanticsFlag.FLAG).parse(argList);
         if (args.positional().size() != 1) {
             throw new InputException("calibrate needs exactly one scenario file (see: calibrate --help)");
@@ -200,6 +202,9 @@ final class CalibrateCommand implements Command {
             family = Families.files(files);
         }
 
+        if (args.has("--close-pockets")) {
+            family = Families.closePockets(family);
+        }
         long t0 = System.nanoTime();
         boolean terminal = Progress.stderrIsTerminal();
         Calibration.Result r = Calibration.run(new Calibration.Config(scenario, mapName, family, target, fit, heldOut, fitSeeds, coarse,

@@ -207,53 +207,10 @@ final class MapMaker {
         return sb.toString();
     }
 
-    /**
-     * The map text with every free cell outside the largest 4-connected component of free cells blocked, as
-     * the commonest obstacle character of the map (ties: the lowest); the first-found of equal components stays.
-     */
+    /** The map text with its pockets closed ({@link MapWindow#closedRows}). */
     static String closePockets(String name, String text) {
-        org.areaprotection.grid.GridMap m = org.areaprotection.grid.GridMap.parse(name, text);
-        int[] dist = new int[m.cells()];
-        int[] queue = new int[m.cells()];
-        int[] component = new int[m.cells()];
-        Arrays.fill(component, -1);
-        int best = -1;
-        int bestSize = 0;
-        for (int c = 0; c < m.cells(); c++) {
-            if (m.isPassable(c) && component[c] < 0) {
-                org.areaprotection.grid.DistanceFields.bfs(m, c, dist, queue);
-                int size = 0;
-                for (int k = 0; k < m.cells(); k++) {
-                    if (dist[k] != org.areaprotection.grid.DistanceFields.UNREACHABLE) {
-                        component[k] = c;
-                        size++;
-                    }
-                }
-                if (size > bestSize) {
-                    best = c;
-                    bestSize = size;
-                }
-            }
-        }
-        int[] count = new int[Character.MAX_VALUE + 1];
-        char common = '@';
-        for (int c = 0; c < m.cells(); c++) {
-            if (!m.isPassable(c)) {
-                char t = m.terrain(c);
-                count[t]++;
-                if (count[t] > count[common] || (count[t] == count[common] && t < common)) {
-                    common = t;
-                }
-            }
-        }
-        char[][] g = new char[m.height()][m.width()];
-        for (int y = 0; y < m.height(); y++) {
-            for (int x = 0; x < m.width(); x++) {
-                int c = m.cell(x, y);
-                g[y][x] = m.isPassable(c) && component[c] != best ? common : m.terrain(c);
-            }
-        }
-        return format(g);
+        return format(java.util.Arrays.stream(MapWindow.closedRows(org.areaprotection.grid.GridMap.parse(name, text)))
+                .map(String::toCharArray).toArray(char[][]::new));
     }
 
     /** Every map this class makes: file name in maps/ and its text. */

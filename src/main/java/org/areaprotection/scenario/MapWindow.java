@@ -90,4 +90,58 @@ public final class MapWindow {
         }
         return rows;
     }
+
+    /**
+     * The rows of {@code map} with its pockets closed: every free cell outside the largest 4-connected
+     * component of free cells (the first found of equal ones) becomes the commonest obstacle character of
+     * the map (ties: the lowest; {@code @} if it has none), every other cell keeps its character. O(cells x
+     * components) BFS work.
+     */
+    public static String[] closedRows(org.areaprotection.grid.GridMap map) {
+        int n = map.cells();
+        int[] dist = new int[n];
+        int[] queue = new int[n];
+        int[] component = new int[n];
+        java.util.Arrays.fill(component, -1);
+        int best = -1;
+        int bestSize = 0;
+        for (int c = 0; c < n; c++) {
+            if (map.isPassable(c) && component[c] < 0) {
+                org.areaprotection.grid.DistanceFields.bfs(map, c, dist, queue);
+                int size = 0;
+                for (int k = 0; k < n; k++) {
+                    if (dist[k] != org.areaprotection.grid.DistanceFields.UNREACHABLE) {
+                        component[k] = c;
+                        size++;
+                    }
+                }
+                if (size > bestSize) {
+                    best = c;
+                    bestSize = size;
+                }
+            }
+        }
+        int[] count = new int[Character.MAX_VALUE + 1];
+        char common = '@';
+        for (int c = 0; c < n; c++) {
+            if (!map.isPassable(c)) {
+                char t = map.terrain(c);
+                count[t]++;
+                if (count[t] > count[common] || (count[t] == count[common] && t < common)) {
+                    common = t;
+                }
+            }
+        }
+        String[] rows = new String[map.height()];
+        StringBuilder row = new StringBuilder(map.width());
+        for (int y = 0; y < map.height(); y++) {
+            row.setLength(0);
+            for (int x = 0; x < map.width(); x++) {
+                int c = map.cell(x, y);
+                row.append(map.isPassable(c) && component[c] != best ? common : map.terrain(c));
+            }
+            rows[y] = row.toString();
+        }
+        return rows;
+    }
 }

@@ -150,4 +150,15 @@ class FamiliesTest {
         assertThrows(InputException.class, () -> Families.houses(List.of(2), List.of(Houses.Damage.NONE), List.of("B"), null));
         assertThrows(InputException.class, () -> Families.houses(List.of(2), List.of(), List.of(), null));
     }
+
+    @Test
+    void closingPocketsBlocksWhatTheLargestComponentCannotReach() {
+        Candidate open = new Candidate("a", GridMap.fromRows("a", "..@.", "..@@", "@@@."), "two pockets");
+        Candidate whole = new Candidate("b", GridMap.fromRows("b", "..", ".."), "one component");
+        List<Candidate> closed = Families.closePockets(List.of(open, whole));
+        assertEquals(List.of("..@@", "..@@", "@@@@"), rows(closed.get(0).map()));
+        assertEquals("two pockets, pockets closed", closed.get(0).description());
+        assertEquals("a", closed.get(0).label());
+        assertTrue(closed.get(1) == whole, "a map of one component is kept as it is");
+    }
 }
