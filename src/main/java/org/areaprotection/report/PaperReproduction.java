@@ -174,7 +174,8 @@ public final class PaperReproduction {
                 readme.append("\n## Calibrating the maps\n\n")
                         .append("Which map each of the paper's would have to be for our random and greedy to match its RND and GRD, ")
                         .append("and whether SIM then follows (`calibrate`, fitted under the prototype's semantics, tested on unseen ")
-                        .append("seeds under both): see [calibration.md](calibration.md).\n\n")
+                        .append("seeds under both): see [calibration.md](calibration.md), which also re-checks the paper's findings on ")
+                        .append("the chosen maps and says which were replaced. Its first table, on the test seeds:\n\n")
                         .append(firstTable(out.resolve("calibration.md")));
             }
         }
