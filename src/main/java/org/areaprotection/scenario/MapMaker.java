@@ -34,8 +34,17 @@ final class MapMaker {
     static final int EMPTY_WIDTH = 150;
     static final int EMPTY_HEIGHT = 50;
 
-    /** A crop of a MovingAI map: the source file in maps/movingai/, the top-left cell and the size. */
-    record Crop(String name, String source, int x0, int y0, int width, int height) {
+    /**
+     * A crop of a MovingAI map: the source file in maps/movingai/, the factor it is first reduced by (in
+     * hundredths, {@link MapWindow#reducedRows}; 100: not reduced), the top-left cell and the size in the
+     * reduced map, and the orientation it is cut out in ({@link MapWindow#TRANSFORMS}; a turned or mirrored
+     * crop is square). With {@code closePockets}, free cells outside the crop's largest 4-connected component
+     * are blocked (as the commonest obstacle character of the crop), so that the map is one component.
+     */
+    record Crop(String name, String source, int scale, int x0, int y0, int width, int height, int transform, boolean closePockets) {
+        Crop(String name, String source, int x0, int y0, int width, int height) {
+            this(name, source, 100, x0, y0, width, height, 0, false);
+        }
     }
 
     /** The two crops (offsets chosen by inspecting the maps; see maps/README.md). */
@@ -115,9 +124,21 @@ final class MapMaker {
      * @throws IllegalArgumentException for a width outside 1..{@link #MAX_DOOR_WIDTH}
      */
     static String house(int doorWidth, boolean ruined) {
+        return house(doorWidth, ruined ? Houses.Damage.RUINS : Houses.Damage.NONE);
+    }
+
+    /**
+     * The house with every door {@code doorWidth} cells wide (centred where the 3-cell door is) and the
+     * damage given: none, the ruins' (holes, shifted and fallen pieces, rubble) or the ruins' holes alone
+     * (every cleared cell of the ruins open, nothing shifted or fallen).
+     *
+     * @throws IllegalArgumentException for a width outside 1..{@link #MAX_DOOR_WIDTH}
+     */
+    static String house(int doorWidth, Houses.Damage damage) {
         if (doorWidth < 1 || doorWidth > MAX_DOOR_WIDTH) {
             throw new IllegalArgumentException("door width must be 1.." + MAX_DOOR_WIDTH + ", got " + doorWidth);
         }
+        Objects.requireNonNull(damage, "damage");
         char[][] g = grid(HOUSE_WIDTH, HOUSE_HEIGHT, '.');
         paint(g, HOUSE_WALLS, '@');
         for (int[] d : HOUSE_DOORS) {
@@ -127,8 +148,10 @@ final class MapMaker {
             int to = centre + doorWidth / 2;
             paint(g, new int[][] {vertical ? new int[] {d[0], from, d[0], to} : new int[] {from, d[1], to, d[1]}}, '.');
         }
-        if (ruined) {
+        if (damage != Houses.Damage.NONE) {
             paint(g, RUIN_CLEARED, '.');
+        }
+        if (damage == Houses.Damage.RUINS) {
             paint(g, RUIN_PLACED, '@');
         }
         return format(g);
@@ -141,6 +164,32 @@ final class MapMaker {
      * @throws InputException when the text is not a map of at least that size
      */
     public static String crop(String source, String text, int x0, int y0, int width, int height) {
+        return crop(source, text, x0, y0, width, height, 0);
+    }
+
+    /**
+     * As {@link #crop(String, String, int, int, int, int)}, then turned or mirrored: {@code transform} is an
+     * index into {@link MapWindow#TRANSFORMS}, cell (x, y) of the result being cell
+     * {@link MapWindow#source} of the crop; the characters are kept.
+     *
+     * @throws InputException when the text is not a map of at least that size
+     * @throws IllegalArgumentException for a transform outside 0..7, or a turned crop that is not square
+     */
+    public static String crop(String source, String text, int x0, int y0, int width, int height, int transform) {
+        if (transform != 0) {
+            if (width != height || transform < 0 || transform >= MapWindow.TRANSFORMS.length) {
+                throw new IllegalArgumentException("a crop in orientation " + transform + " must be square, got " + width + "x" + height);
+            }
+            List<String> rows = crop(source, text, x0, y0, width, height, 0).lines().skip(4).toList();
+            char[][] g = new char[height][width];
+            for (int y = 0; y < height; y++) {
+                for (int x = 0; x < width; x++) {
+                    int uv = MapWindow.source(x, y, width, transform);
+                    g[y][x] = rows.get(uv / width).charAt(uv % width);
+                }
+            }
+            return format(g);
+        }
         Objects.requireNonNull(text, "text");
         List<String> lines = text.lines().toList();
         if (lines.size() < 4 || !lines.get(3).trim().equals("map")) {
@@ -158,6 +207,12 @@ final class MapMaker {
         return sb.toString();
     }
 
+    /** The map text with its pockets closed ({@link MapWindow#closedRows}). */
+    static String closePockets(String name, String text) {
+        return format(java.util.Arrays.stream(MapWindow.closedRows(org.areaprotection.grid.GridMap.parse(name, text)))
+                .map(String::toCharArray).toArray(char[][]::new));
+    }
+
     /** Every map this class makes: file name in maps/ and its text. */
     static List<String[]> all(Path movingAiDir) {
         List<String[]> out = new java.util.ArrayList<>();
@@ -167,7 +222,12 @@ final class MapMaker {
         for (Crop c : CROPS) {
             Path src = movingAiDir.resolve(c.source());
             String text = TextFiles.read(src, StandardCharsets.ISO_8859_1);
-            out.add(new String[] {c.name() + ".map", crop(src.toString(), text, c.x0(), c.y0(), c.width(), c.height())});
+            if (c.scale() != 100) {
+                text = format(java.util.Arrays.stream(MapWindow.reducedRows(org.areaprotection.grid.GridMap.parse(src.toString(), text),
+                        c.scale())).map(String::toCharArray).toArray(char[][]::new));
+            }
+            String cut = crop(src.toString(), text, c.x0(), c.y0(), c.width(), c.height(), c.transform());
+            out.add(new String[] {c.name() + ".map", c.closePockets() ? closePockets(c.name(), cut) : cut});
         }
         return out;
     }

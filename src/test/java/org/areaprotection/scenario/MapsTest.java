@@ -38,11 +38,22 @@ class MapsTest {
     void cropsAreWindowsOfTheMovingAiFilesCharacterForCharacter() throws IOException {
         for (MapMaker.Crop c : MapMaker.CROPS) {
             List<String> whole = Files.readAllLines(MAPS.resolve("movingai").resolve(c.source()), StandardCharsets.ISO_8859_1);
+            if (c.scale() != 100) { // a reduced crop is a window of the reduced map
+                List<String> reduced = new java.util.ArrayList<>(whole.subList(0, 4));
+                reduced.addAll(List.of(MapWindow.reducedRows(org.areaprotection.grid.GridMap.load(MAPS.resolve("movingai").resolve(c.source())),
+                        c.scale())));
+                whole = reduced;
+            }
             List<String> crop = Files.readAllLines(MAPS.resolve(c.name() + ".map"), StandardCharsets.ISO_8859_1);
             assertEquals(List.of("type octile", "height " + c.height(), "width " + c.width(), "map"), crop.subList(0, 4));
             assertEquals(4 + c.height(), crop.size());
             for (int y = 0; y < c.height(); y++) {
-                assertEquals(whole.get(4 + c.y0() + y).substring(c.x0(), c.x0() + c.width()), crop.get(4 + y), c.name() + " row " + y);
+                for (int x = 0; x < c.width(); x++) {
+                    // the orientation as calibrate's windows use it: cell (x, y) shows (u, v) of the unturned crop
+                    int uv = c.transform() == 0 ? y * c.width() + x : MapWindow.source(x, y, c.width(), c.transform());
+                    assertEquals(whole.get(4 + c.y0() + uv / c.width()).charAt(c.x0() + uv % c.width()), crop.get(4 + y).charAt(x),
+                            c.name() + " cell " + x + "," + y);
+                }
             }
         }
     }
