@@ -4,7 +4,7 @@
 #   java -cp target/area-protection.jar org.areaprotection.scenario.MapMaker maps
 set -euo pipefail
 cd "$(dirname "$0")/.."
-jar=target/area-protection.jar
+jar=${JAR:-target/area-protection.jar}
 out=maps/pictures
 mkdir -p "$out"
 for map in orthogonal-rooms ruins waterfront dark-forest; do
@@ -16,7 +16,8 @@ done
 java -jar "$jar" render --scenario scenarios/empty-side-by-side.scenario --png "$out/empty-side-by-side.png"
 java -jar "$jar" render --scenario scenarios/empty-opposite.scenario --png "$out/empty-opposite.png"
 # where the two crops were cut from (offsets as in org.areaprotection.scenario.MapMaker.CROPS)
-java -jar "$jar" render --map maps/movingai/darkforest.map --frame 328,312,427,411 \
-  --title "darkforest.map (512 x 512): the dark-forest crop" --png "$out/darkforest-crop.png"
-java -jar "$jar" render --map maps/movingai/mysticisles.map --frame 24,300,123,399 \
-  --title "mysticisles.map (512 x 512): the waterfront crop" --png "$out/mysticisles-crop.png"
+# (the dark forest is the reduced map's window x 0-99, y 6-105 at 4.8:1: cells x 0-479, y 28-507 here)
+java -jar "$jar" render --map maps/movingai/darkforest.map --frame 0,28,479,507 \
+  --title "darkforest.map (512 x 512): the dark-forest crop, drawn at 4.8:1" --png "$out/darkforest-crop.png"
+java -jar "$jar" render --map maps/movingai/mysticisles.map --frame 96,192,195,291 \
+  --title "mysticisles.map (512 x 512): the waterfront crop, mirrored" --png "$out/mysticisles-crop.png"

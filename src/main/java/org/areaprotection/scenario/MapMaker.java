@@ -47,10 +47,14 @@ final class MapMaker {
         }
     }
 
-    /** The two crops (offsets chosen by inspecting the maps; see maps/README.md). */
+    /**
+     * The two crops, chosen by {@code calibrate} against the paper's random and greedy columns (see
+     * maps/README.md and results/calibration.md): the dark forest reduced 4.8:1 with its pockets closed, and a
+     * mirrored window of Mystic Isles for the waterfront (a substitute).
+     */
     static final List<Crop> CROPS = List.of(
-            new Crop("dark-forest", "darkforest.map", 328, 312, 100, 100),
-            new Crop("waterfront", "mysticisles.map", 24, 300, 100, 100));
+            new Crop("dark-forest", "darkforest.map", 480, 0, 6, 100, 100, 0, true),
+            new Crop("waterfront", "mysticisles.map", 100, 96, 192, 100, 100, 4, false));
 
     // Rectangles as x0, y0, x1, y1 (inclusive; x = column, y = row). Rooms: A B C at the top (rows 1-20),
     // the hall (rows 22-25), D E in the middle (rows 27-37), F G J at the bottom (rows 39-59).

@@ -47,14 +47,22 @@ class MapsTest {
             List<String> crop = Files.readAllLines(MAPS.resolve(c.name() + ".map"), StandardCharsets.ISO_8859_1);
             assertEquals(List.of("type octile", "height " + c.height(), "width " + c.width(), "map"), crop.subList(0, 4));
             assertEquals(4 + c.height(), crop.size());
+            int closed = 0;
             for (int y = 0; y < c.height(); y++) {
                 for (int x = 0; x < c.width(); x++) {
                     // the orientation as calibrate's windows use it: cell (x, y) shows (u, v) of the unturned crop
                     int uv = c.transform() == 0 ? y * c.width() + x : MapWindow.source(x, y, c.width(), c.transform());
-                    assertEquals(whole.get(4 + c.y0() + uv / c.width()).charAt(c.x0() + uv % c.width()), crop.get(4 + y).charAt(x),
-                            c.name() + " cell " + x + "," + y);
+                    char source = whole.get(4 + c.y0() + uv / c.width()).charAt(c.x0() + uv % c.width());
+                    char drawn = crop.get(4 + y).charAt(x);
+                    if (c.closePockets() && source == '.' && drawn != '.') {
+                        closed++; // a pocket's cell, blocked (that every map is one component is checked by its own test)
+                        continue;
+                    }
+                    assertEquals(source, drawn, c.name() + " cell " + x + "," + y);
                 }
             }
+            // closing pockets blocks a few stray cells, never a region: the window stays the window
+            assertTrue(closed * 50 <= c.width() * c.height(), c.name() + ": " + closed + " cells closed");
         }
     }
 

@@ -62,14 +62,19 @@ class MinVertexCutTest {
         assertEquals(6, MinVertexCut.between(rooms.map(), rooms.areas().attackers(), rooms.areas().targets()).size());
     }
 
+    /**
+     * The calibrated crops (maps/README.md): the dark forest drawn at 4.8:1 puts its targets behind a cut
+     * of 8 cells, from either team's rectangle; the waterfront's window needs 16 cells to shut the
+     * attackers out and 27 between the separated defenders and the targets (they start on the far side).
+     */
     @Test
-    void waterfrontTargetsSitBehindOneNarrowPassage() {
+    void cropsCutTheWayInAsTheMapsReadmeStates() {
         Scenario s = Scenario.load(Path.of("scenarios/paper.scenario"));
-        Cell c = s.cells("waterfront", "separated").get(0);
-        assertEquals(8, MinVertexCut.between(c.map(), c.areas().attackers(), c.areas().targets()).size());
-        assertEquals(8, MinVertexCut.between(c.map(), c.areas().defenders(), c.areas().targets()).size());
-        // dark forest has no such single door: wider ways between forest patches
         Cell df = s.cells("dark-forest", "separated").get(0);
-        assertTrue(MinVertexCut.between(df.map(), df.areas().attackers(), df.areas().targets()).size() >= 12);
+        assertEquals(8, MinVertexCut.between(df.map(), df.areas().attackers(), df.areas().targets()).size());
+        assertEquals(8, MinVertexCut.between(df.map(), df.areas().defenders(), df.areas().targets()).size());
+        Cell wf = s.cells("waterfront", "separated").get(0);
+        assertEquals(16, MinVertexCut.between(wf.map(), wf.areas().attackers(), wf.areas().targets()).size());
+        assertEquals(27, MinVertexCut.between(wf.map(), wf.areas().defenders(), wf.areas().targets()).size());
     }
 }
