@@ -188,8 +188,10 @@ final class Findings {
 
                 - **Maps.** The paper did not publish orthogonal rooms and ruins; ours are our own drawings after its
                   description (see `maps/README.md`), so door widths, room sizes and trip lengths differ. Its waterfront
-                  map could not be identified; ours is a crop of MovingAI *mysticisles*, a substitute. Our dark forest is
-                  a crop of the MovingAI file of about the paper's size, not necessarily the paper's window.
+                  map could not be identified; ours is a window of MovingAI *mysticisles*, a substitute. Our dark forest is
+                  the MovingAI file drawn at 4.8:1, a guess at the paper's unpublished map. Both windows were chosen by
+                  `calibrate` to fit the paper's RND and GRD (see [calibration.md](calibration.md)), so those two columns
+                  are fitted there, not predicted.
                 - **Rectangles and seeds.** The paper does not give its rectangles (except what its prototype shows) or its
                   random draws; ours are in `scenarios/`. With 10 seeds per cell the standard deviations above show how
                   much a single cell can move.

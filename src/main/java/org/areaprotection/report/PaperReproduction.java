@@ -147,8 +147,9 @@ public final class PaperReproduction {
                 + "` (do not edit by hand: it is regenerated, ")
                 .append("byte for byte the same on every machine). Wall times differ between runs, so they are kept out of the ")
                 .append("committed files: each experiment's `timings.csv` and `timings.md` here, both ignored by git.\n\n");
-        readme.append("Maps: our own drawings of *orthogonal rooms* and *ruins*, a crop of MovingAI *darkforest* for *dark forest*, ")
-                .append("and a crop of MovingAI *mysticisles* as a **substitute** for *waterfront*, whose file could not be identified ")
+        readme.append("Maps: our own drawings of *orthogonal rooms* and *ruins*, MovingAI *darkforest* drawn at 4.8:1 for *dark forest*, ")
+                .append("and a window of MovingAI *mysticisles* as a **substitute** for *waterfront*, whose file could not be identified; ")
+                .append("both windows chosen by `calibrate` ")
                 .append("(see [maps/README.md](" + up + "maps/README.md)). Scenarios: [scenarios/](" + up + "scenarios/).\n\n");
         readme.append("| experiment | runs | file |\n|---|---:|---|\n");
         readme.append("| the paper's matrix (Tables 1-4) | ").append(matrix.size()).append(" | [paper/runs.csv](paper/runs.csv) |\n");

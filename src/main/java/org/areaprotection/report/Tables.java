@@ -20,7 +20,7 @@ final class Tables {
         return switch (map) {
             case "orthogonal-rooms" -> "Orthogonal rooms";
             case "ruins" -> "Ruins";
-            case "waterfront" -> "Waterfront (substitute map: a crop of MovingAI mysticisles)";
+            case "waterfront" -> "Waterfront (substitute map: a window of MovingAI mysticisles)";
             case "dark-forest" -> "Dark forest";
             case "empty" -> "Empty";
             default -> map;
