@@ -87,8 +87,11 @@ public final class TuningReport {
                     .append(num(r.testChosen().mean())).append(" |\n");
             sb.append("| default `").append(strategy).append("` | ").append(num(defaultTrain.mean())).append(" | ")
                     .append(num(r.testDefault().mean())).append(" |\n\n");
+            CellStats paired = r.testPaired().difference();
+            boolean withinNoise = d != 0 && paired.n() >= 2 && Math.abs(paired.mean()) <= paired.ci95();
             sb.append(testRuns).append(" runs each, in `").append(Tuning.TEST_DIR).append("/runs.csv`. On the test seeds the chosen setting is ")
-                    .append(d < 0 ? "better than the default" : d > 0 ? "worse than the default: the training gain does not carry over"
+                    .append(withinNoise ? "not told apart from the default: the difference lies within its 95% interval"
+                            : d < 0 ? "better than the default" : d > 0 ? "worse than the default: the training gain does not carry over"
                             : "as good as the default")
                     .append(".\n\n");
             comparison(sb, r.testPaired());

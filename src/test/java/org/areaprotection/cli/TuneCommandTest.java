@@ -155,6 +155,7 @@ class TuneCommandTest {
                 + mean(test.get(DEFAULT)[0], 4) + " |"), report);
         assertTrue(report.contains(paired(out.resolve("test/runs.csv"), expected)), report);
         assertTrue(report.contains(paired(out.resolve("train/runs.csv"), expected)), report);
+        assertVerdictFollowsTheInterval(report);
         assertTrue(o.out().contains("best " + expected + " mean " + mean(train.get(expected)[0], 6)), o.out());
 
         // The same grid with the second axis's values swapped: the same settings, so the same sums, but ties
@@ -167,6 +168,25 @@ class TuneCommandTest {
             assertEquals(train.get(c)[0], trainSwapped.get(c)[0], c);
         }
         assertEquals(expectedChoice(swappedOrder, trainSwapped), chosenIn(Files.readString(swapped.resolve("tune.md"))));
+    }
+
+    /** The committed tuning (results/tune, made by the README's command) names no winner within the noise. */
+    @Test
+    void theCommittedTuningsVerdictFollowsItsInterval() throws Exception {
+        String report = Files.readString(org.areaprotection.testing.RepoFiles.root().resolve("results/tune/tune.md"));
+        assertVerdictFollowsTheInterval(report);
+        // its test difference (-0.03 +- 2.72) lies within the interval: the report must say so in its verdict
+        assertTrue(report.contains("not told apart from the default"), report);
+    }
+
+    /** A test difference within its 95% interval is reported as such, never as better or worse. */
+    private static void assertVerdictFollowsTheInterval(String report) {
+        String testSection = report.substring(report.indexOf("## Test"), report.indexOf("Per cell"));
+        if (testSection.contains("it includes 0")) {
+            assertFalse(testSection.contains("better than the default") || testSection.contains("worse than the default"), testSection);
+        } else {
+            assertFalse(testSection.contains("not told apart from the default"), testSection);
+        }
     }
 
     @Test
