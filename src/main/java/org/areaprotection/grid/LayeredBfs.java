@@ -3,7 +3,7 @@ package org.areaprotection.grid;
 import java.util.Objects;
 
 /**
- * A breadth-first search from one cell that hands out its cells one distance layer at a time and can be
+ * A breadth-first search from one cell (or several at once) that hands out its cells one distance layer at a time and can be
  * stopped at any layer: the kernel for "the nearest X from here" questions that must not cost a whole
  * distance field (16 MB on a 2000 x 2000 map) per question.
  *
@@ -53,9 +53,36 @@ public final class LayeredBfs {
      * @throws IllegalArgumentException if source is not a cell of the map
      */
     public void start(int source) {
+        checkCell(source);
+        clear();
+        addSource(source);
+    }
+
+    /**
+     * Begins a search from every cell of {@code sources} at once (a multi-source search: {@link #distance()}
+     * is then the distance to the nearest source); layer 0 is the passable sources, each once, in the
+     * order given. O(sources + cells the previous search reached).
+     *
+     * @throws IllegalArgumentException if a source is not a cell of the map (nothing is changed then)
+     */
+    public void start(int[] sources) {
+        for (int source : sources) {
+            checkCell(source);
+        }
+        clear();
+        for (int source : sources) {
+            addSource(source);
+        }
+    }
+
+    private void checkCell(int source) {
         if (source < 0 || source >= map.cells()) {
             throw new IllegalArgumentException("source " + source + " is not a cell of " + map.name());
         }
+    }
+
+    /** Forgets the previous search: O(cells it reached). */
+    private void clear() {
         for (int i = 0; i < layerEnd; i++) { // every cell the previous search reached is passable
             int c = queue[i];
             closed[c >>> 6] &= ~(1L << c);
@@ -63,8 +90,13 @@ public final class LayeredBfs {
         distance = 0;
         layerStart = 0;
         layerEnd = 0;
-        if (map.isPassable(source)) {
-            closed[source >>> 6] |= 1L << source;
+    }
+
+    /** Puts a passable source not yet in layer 0 into it. */
+    private void addSource(int source) {
+        long bit = 1L << source;
+        if ((closed[source >>> 6] & bit) == 0) { // blocked cells are closed from the start
+            closed[source >>> 6] |= bit;
             column[layerEnd] = map.x(source);
             queue[layerEnd++] = source;
         }

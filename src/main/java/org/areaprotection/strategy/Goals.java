@@ -5,6 +5,7 @@ import java.util.List;
 import java.util.SplittableRandom;
 import org.areaprotection.grid.DistanceFields;
 import org.areaprotection.grid.GridMap;
+import org.areaprotection.grid.LayeredBfs;
 
 /** Shared pieces of allocation: random draws and placing defenders beyond the number of targets. */
 final class Goals {
@@ -59,83 +60,42 @@ final class Goals {
 
     /**
      * {@link #nearestFreeCells} with its per-cell buffers allocated once, for callers that ask often. A
-     * multi-source BFS from the targets, layer by layer, each layer's free cells taken in index order, that
-     * stops at the layer where {@code count} cells are found: O(cells visited + their sort).
+     * multi-source {@link LayeredBfs} from the targets, layer by layer, each layer's free cells taken in
+     * index order, that stops at the layer where {@code count} cells are found: O(cells visited + their sort).
      */
     static final class Nearest {
-        private final GridMap map;
-        private final int[] mark; // == stamp: reached by the current search
-        private final int[] queue;
+        private final LayeredBfs bfs;
         private final int[] layer;
-        private int stamp;
 
         Nearest(GridMap map) {
-            this.map = map;
-            int cells = map.cells();
-            mark = new int[cells];
-            queue = new int[cells];
-            layer = new int[cells];
+            bfs = new LayeredBfs(map);
+            layer = new int[map.cells()];
         }
 
         /** See {@link Goals#nearestFreeCells}. */
         int[] freeCells(int[] targets, boolean[] used, int count) {
-            if (++stamp == Integer.MAX_VALUE) {
-                Arrays.fill(mark, 0);
-                stamp = 1;
-            }
             int[] out = new int[Math.max(0, count)];
             int n = 0;
-            int tail = 0;
-            for (int t : targets) {
-                if (map.isPassable(t) && mark[t] != stamp) {
-                    mark[t] = stamp;
-                    queue[tail++] = t;
-                }
-            }
-            int w = map.width();
-            int cells = map.cells();
-            for (int head = 0; head < tail && n < out.length;) {
-                int end = tail;
-                int m = 0;
-                for (int i = head; i < end; i++) {
-                    if (!used[queue[i]]) {
-                        layer[m++] = queue[i];
+            if (out.length > 0) {
+                bfs.start(targets);
+                do {
+                    int m = 0;
+                    for (int i = 0; i < bfs.layerSize(); i++) {
+                        int c = bfs.layerCell(i);
+                        if (!used[c]) {
+                            layer[m++] = c;
+                        }
                     }
-                }
-                Arrays.sort(layer, 0, m); // ties in distance: the lower index first
-                for (int i = 0; i < m && n < out.length; i++) {
-                    out[n++] = layer[i];
-                }
-                for (int i = head; i < end && n < out.length; i++) {
-                    int c = queue[i];
-                    int x = c % w;
-                    if (c >= w) {
-                        tail = visit(c - w, tail);
+                    Arrays.sort(layer, 0, m); // ties in distance: the lower index first
+                    for (int i = 0; i < m && n < out.length; i++) {
+                        out[n++] = layer[i];
                     }
-                    if (x > 0) {
-                        tail = visit(c - 1, tail);
-                    }
-                    if (x < w - 1) {
-                        tail = visit(c + 1, tail);
-                    }
-                    if (c + w < cells) {
-                        tail = visit(c + w, tail);
-                    }
-                }
-                head = end;
+                } while (n < out.length && bfs.nextLayer());
             }
             for (int i = 0; i < n; i++) {
                 used[out[i]] = true;
             }
             return n == out.length ? out : Arrays.copyOf(out, n);
-        }
-
-        private int visit(int c, int tail) {
-            if (map.isPassable(c) && mark[c] != stamp) {
-                mark[c] = stamp;
-                queue[tail++] = c;
-            }
-            return tail;
         }
     }
 
