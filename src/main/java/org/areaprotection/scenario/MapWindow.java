@@ -94,31 +94,17 @@ public final class MapWindow {
     /**
      * The rows of {@code map} with its pockets closed: every free cell outside the largest 4-connected
      * component of free cells (the first found of equal ones) becomes the commonest obstacle character of
-     * the map (ties: the lowest; {@code @} if it has none), every other cell keeps its character. O(cells x
-     * components) BFS work.
+     * the map (ties: the lowest; {@code @} if it has none), every other cell keeps its character. O(cells).
      */
     public static String[] closedRows(org.areaprotection.grid.GridMap map) {
         int n = map.cells();
-        int[] dist = new int[n];
-        int[] queue = new int[n];
         int[] component = new int[n];
-        java.util.Arrays.fill(component, -1);
-        int best = -1;
-        int bestSize = 0;
-        for (int c = 0; c < n; c++) {
-            if (map.isPassable(c) && component[c] < 0) {
-                org.areaprotection.grid.DistanceFields.bfs(map, c, dist, queue);
-                int size = 0;
-                for (int k = 0; k < n; k++) {
-                    if (dist[k] != org.areaprotection.grid.DistanceFields.UNREACHABLE) {
-                        component[k] = c;
-                        size++;
-                    }
-                }
-                if (size > bestSize) {
-                    best = c;
-                    bestSize = size;
-                }
+        int[] size = new int[n];
+        int components = org.areaprotection.grid.Components.label(map, null, component, size, new int[n]);
+        int best = -1; // labels follow each component's lowest cell: the first of equal largest ones
+        for (int id = 0; id < components; id++) {
+            if (best < 0 || size[id] > size[best]) {
+                best = id;
             }
         }
         int[] count = new int[Character.MAX_VALUE + 1];
