@@ -304,16 +304,14 @@ public final class ExperimentRunner {
         // multi-stage runs, then side by side, competing for the caches) for no wall time; each of the
         // matrix's cells mixes long and short runs anyway. When a run starts changes nothing in its row; rows are rewritten in
         // canonical order at the end.
-        List<int[]> order = new ArrayList<>();
-        for (int b = 0; b < parts.size(); b++) {
-            for (int i = 0; i < parts.get(b).todo().size(); i++) {
-                order.add(new int[] {b, i});
-            }
+        int total = 0;
+        for (Prepared p : parts) {
+            total += p.todo().size();
         }
-        if (order.isEmpty()) {
+        if (total == 0) {
             return;
         }
-        ExecutorService pool = Executors.newFixedThreadPool(Math.min(threads, order.size()), r -> {
+        ExecutorService pool = Executors.newFixedThreadPool(Math.min(threads, total), r -> {
             Thread t = new Thread(r, "experiment-worker");
             t.setDaemon(true);
             return t;
@@ -326,12 +324,13 @@ public final class ExperimentRunner {
                 times.add(FileChannel.open(p.timings(), StandardOpenOption.WRITE, StandardOpenOption.APPEND));
             }
             ExecutorCompletionService<Finished> done = new ExecutorCompletionService<>(pool);
-            for (int[] bi : order) {
-                Job j = parts.get(bi[0]).todo().get(bi[1]);
-                int batch = bi[0];
-                done.submit(() -> new Finished(batch, ResultsCsv.Row.of(j, play(j, semantics))));
+            for (int b = 0; b < parts.size(); b++) {
+                int batch = b;
+                for (Job j : parts.get(b).todo()) {
+                    done.submit(() -> new Finished(batch, ResultsCsv.Row.of(j, play(j, semantics))));
+                }
             }
-            for (int i = 0; i < order.size(); i++) {
+            for (int i = 0; i < total; i++) {
                 Future<Finished> f = done.take();
                 Finished row;
                 try {
