@@ -8,35 +8,64 @@ import org.areaprotection.Params;
 import org.areaprotection.assignment.MinCostAssignment;
 
 /**
- * {@code reassign}: at step 1, every {@code reassign.every} steps, and when an attacker not yet arrived
- * has been blocked for {@code reassign.blockedAfter} phases, the attackers not yet arrived are matched
- * anew to the targets not yet captured, by minimum total distance on the map with the defenders' current
- * cells and the arrived attackers as walls (an exact assignment, {@link MinCostAssignment}). Pairs with no
- * way around the walls cost more than any pair with one, ranked among themselves by their distance on
- * the static map, so they are matched last; on equal cost an attacker keeps its target, so re-matching
- * does not shuffle attackers for nothing.
+ * {@code reassign}: the attackers not yet arrived are matched anew to the targets not yet captured, by
+ * minimum total distance on the map with the defenders' current cells and the arrived attackers as walls
+ * (an exact assignment, {@link MinCostAssignment}). Pairs with no way around the walls cost more than any
+ * pair with one, ranked among themselves by their distance on the static map, so they are matched last;
+ * on equal cost an attacker keeps its target, so re-matching does not shuffle attackers for nothing.
+ *
+ * <p>When: at step 1; early, as soon as {@code reassign.blockedCount} attackers not yet arrived have
+ * become blocked (stood still for {@code reassign.blockedAfter} phases; each counts once, when it has
+ * just become blocked) since the last re-matching, but not before {@code reassign.minGap} steps after
+ * it; and in any case {@code reassign.every} steps after the last one ({@code reassign.restart}; without
+ * it at steps 1, 1 + every, 1 + 2 every, ...). The defaults (50 steps, 3 phases, 5 attackers, a gap of
+ * 30) give at most five re-matchings in 150 steps: chosen on a sweep of the adversarial matrix (results/bench.md)
+ * so that a two-sided run costs at most twice a one-sided one while this attacker still beats
+ * {@code fixed} in most cells against every paper defence. The first rule of this strategy, re-matching
+ * every 10 steps and whenever one attacker has just become blocked (42-117 re-matchings per run against
+ * the paper's defences), is {@code reassign.every=10 reassign.blockedCount=1 reassign.minGap=1
+ * reassign.restart=false}, move for move.
  *
  * <p>Cost of one re-matching with k attackers not yet arrived: a labelling of the map's components
  * around the walls, O(cells); one bit-parallel BFS ({@link WaveDistances}) from all the free targets
  * that some free attacker can reach at once, 64 per word, stopping once every free attacker has the
  * distance of every target of its component, O(words x cells) per level; and the assignment,
- * O(k^2 x targets), skipped when the matrix is the last one again. Distances are not kept from one
- * matching to the next: in whole runs the walls (some defender, some arrival) had changed before all
- * but 16 of a greedy run's 5,435 per-target searches, so keeping them cost more than it saved. Buffers are
- * allocated once per run. An attacker that stays blocked does not trigger re-matching again (only one
- * that has just become blocked).
+ * O(k^2 x targets), skipped when the matrix is the last one again. A re-matching whose inputs are the last
+ * one's (every attacker's cell, target and arrival, every defender's cell) is not redone at all: it is a
+ * function of them, so its orders are those already held (O(attackers + defenders) to check). Distances
+ * are not kept from one matching to the next: in whole runs the walls (some defender, some arrival) had
+ * changed before all but 16 of a greedy run's 5,435 per-target searches, so keeping them cost more than
+ * it saved. Buffers are allocated once per run.
  */
 final class ReassignAttack implements AttackerStrategy {
     static final String NAME = "reassign";
-    static final Parameter EVERY = Parameter.integer("reassign.every", 10, 1, 1_000_000,
+    static final Parameter EVERY = Parameter.integer("reassign.every", 50, 1, 1_000_000,
             "steps between re-matchings of attackers to free targets (one also at step 1)");
     static final Parameter BLOCKED_AFTER = Parameter.integer("reassign.blockedAfter", 3, 1, 1_000_000,
             "phases an attacker not yet arrived stands still before the attackers re-match early");
-    static final List<Parameter> PARAMETERS = List.of(EVERY, BLOCKED_AFTER);
+    static final Parameter BLOCKED_COUNT = Parameter.integer("reassign.blockedCount", 5, 1, 1_000_000,
+            "attackers newly blocked since the last re-matching that make the attackers re-match early");
+    static final Parameter RESTART = Parameter.bool("reassign.restart", true,
+            "an early re-matching restarts the cadence: the next one comes reassign.every steps after it");
+    static final Parameter MIN_GAP = Parameter.integer("reassign.minGap", 30, 1, 1_000_000,
+            "fewest steps from one re-matching to an early one (newly blocked attackers wait for it)");
+    static final List<Parameter> PARAMETERS = List.of(EVERY, BLOCKED_AFTER, BLOCKED_COUNT, MIN_GAP, RESTART);
     private static final int EXPLAINED = 12;
 
     private final int every;
     private final int blockedAfter;
+    private final int blockedCount;
+    private final boolean restart;
+    private final int minGap;
+    private int newlyBlocked;      // attackers that reached blockedAfter still phases since the last re-matching
+    private int lastMatchStep;     // the step of the last re-matching, 0 before the first
+    // the inputs of the last re-matching: per attacker its cell, target and arrival, per defender its cell
+    private int[] lastAttackerCell = new int[0];
+    private int[] lastTarget = new int[0];
+    private boolean[] lastArrived = new boolean[0];
+    private int[] lastDefenderCell = new int[0];
+    private boolean lastInputs;
+    private int repeats;
     private AttackGrid grid;
     private final MinCostAssignment solver = new MinCostAssignment();
     private int[] rows = new int[0];   // free attackers
@@ -64,12 +93,15 @@ final class ReassignAttack implements AttackerStrategy {
     private final List<String> explanation = new ArrayList<>();
 
     ReassignAttack(Params p) {
-        this(EVERY.intValue(p), BLOCKED_AFTER.intValue(p));
+        this(EVERY.intValue(p), BLOCKED_AFTER.intValue(p), BLOCKED_COUNT.intValue(p), MIN_GAP.intValue(p), RESTART.booleanValue(p));
     }
 
-    ReassignAttack(int every, int blockedAfter) {
+    ReassignAttack(int every, int blockedAfter, int blockedCount, int minGap, boolean restart) {
         this.every = every;
         this.blockedAfter = blockedAfter;
+        this.blockedCount = blockedCount;
+        this.minGap = minGap;
+        this.restart = restart;
     }
 
     @Override
@@ -97,19 +129,61 @@ final class ReassignAttack implements AttackerStrategy {
         staticField = new org.areaprotection.grid.DistanceField[m];
         waves = new WaveDistances(grid);
         distance = new int[cost.length];
+        lastAttackerCell = new int[m];
+        lastTarget = new int[m];
+        lastArrived = new boolean[m];
+        lastDefenderCell = new int[view.defenders()];
+        lastInputs = false;
+        newlyBlocked = 0;
+        lastMatchStep = 0;
     }
 
     @Override
     public void replan(AttackerView view, Orders orders) {
         int t = view.step();
-        boolean due = (t - 1) % every == 0;
-        // early only when an attacker has just become blocked: one that stays blocked waits for the cadence
-        for (int a = 0; a < view.attackers() && !due; a++) {
-            due = !view.arrived(a) && view.stuckPhases(a) == blockedAfter;
+        boolean due = restart ? lastMatchStep == 0 || t - lastMatchStep >= every : (t - 1) % every == 0;
+        // an attacker counts once, when it has just become blocked: one that stays blocked waits for the cadence
+        for (int a = 0; a < view.attackers(); a++) {
+            if (!view.arrived(a) && view.stuckPhases(a) == blockedAfter) {
+                newlyBlocked++;
+            }
         }
-        if (due) {
+        if (due || newlyBlocked >= blockedCount && t - lastMatchStep >= minGap) {
+            newlyBlocked = 0;
+            lastMatchStep = t;
+            if (sameInputs(view)) {
+                // a re-matching is a function of these inputs: the same ones give the orders it gave last time, held now
+                matchings++;
+                repeats++;
+                return;
+            }
             rematch(view, orders);
         }
+    }
+
+    /**
+     * Whether the walls, the free attackers' cells and targets and the free targets are those of the last
+     * re-matching (every attacker's cell, target and arrival, every defender's cell as then), and records
+     * them for the next call. O(attackers + defenders).
+     */
+    private boolean sameInputs(AttackerView view) {
+        boolean same = lastInputs;
+        for (int a = 0; a < view.attackers(); a++) {
+            int cell = view.attackerCell(a);
+            int target = view.targetOf(a);
+            boolean arrived = view.arrived(a);
+            same &= cell == lastAttackerCell[a] && target == lastTarget[a] && arrived == lastArrived[a];
+            lastAttackerCell[a] = cell;
+            lastTarget[a] = target;
+            lastArrived[a] = arrived;
+        }
+        for (int d = 0; d < view.defenders(); d++) {
+            int cell = view.defenderCell(d);
+            same &= cell == lastDefenderCell[d];
+            lastDefenderCell[d] = cell;
+        }
+        lastInputs = true;
+        return same;
     }
 
     /** Matches the free attackers to the free targets; package-private for the benchmark and tests. */
@@ -222,6 +296,16 @@ final class ReassignAttack implements AttackerStrategy {
         }
     }
 
+    /** Re-matchings so far, those not redone on the last inputs included; package-private for tests. */
+    int matchings() {
+        return matchings;
+    }
+
+    /** Of those, the ones not redone because their inputs were the last one's; package-private for tests. */
+    int repeats() {
+        return repeats;
+    }
+
     private void wall(int cell) {
         grid.wall(cell);
     }
@@ -246,10 +330,13 @@ final class ReassignAttack implements AttackerStrategy {
     @Override
     public List<String> explanation() {
         List<String> out = new ArrayList<>();
-        out.add("reassign: every " + every + " steps and after " + blockedAfter + " blocked phases, min-total-distance matching of "
+        out.add("reassign: at step 1, " + (restart ? every + " steps after the last re-matching" : "every " + every + " steps")
+                + " and once " + blockedCount + " attackers have become blocked (" + blockedAfter + " still phases) since the last, " + minGap
+                + " steps after it at the soonest; min-total-distance matching of "
                 + "free attackers to free targets around the defenders' cells; " + matchings + " matchings, " + changedTotal
                 + " target changes in all; " + searches + " targets searched from; "
-                + solvesSaved + " matchings found the last matrix again and kept its assignment");
+                + solvesSaved + " matchings found the last matrix again and kept its assignment, " + repeats
+                + " had the last one's inputs and were not redone");
         out.addAll(explanation);
         return out;
     }

@@ -32,11 +32,14 @@ public final class AttackBench {
     private final int warmup;
     private final int rounds;
     private final PrintStream out;
+    private final Params params;
 
-    public AttackBench(int warmup, int rounds, PrintStream out) {
+    /** {@code params}: the attacker strategies' parameters (e.g. {@code reassign.every}), for every run. */
+    public AttackBench(int warmup, int rounds, PrintStream out, Params params) {
         this.warmup = warmup;
         this.rounds = rounds;
         this.out = Objects.requireNonNull(out, "out");
+        this.params = Objects.requireNonNull(params, "params");
     }
 
     /** Prints both figures; {@code map} and {@code placement} are those of the whole runs. */
@@ -86,10 +89,9 @@ public final class AttackBench {
         int timed = Math.max(rounds, 15);
         double[] ms = new double[timed];
         double[] cpu = new double[timed];
-        double[] again = new double[timed];
         java.lang.management.ThreadMXBean threads = java.lang.management.ManagementFactory.getThreadMXBean();
         for (int r = -warm; r < timed; r++) {
-            AttackerStrategy s = AttackerStrategies.create("reassign", Params.empty());
+            AttackerStrategy s = AttackerStrategies.create("reassign", params);
             AttackerView view = new AttackerView(map, m, inst.attackerTargets(), cells, inst.attackerTargets(), fill(m, -1), new int[m],
                     new int[m], new int[] {1});
             s.start(view, rng);
@@ -102,21 +104,12 @@ public final class AttackBench {
             if (orders.takeChanges() == 0) {
                 throw new IllegalStateException("the re-matching changed nothing: the benchmark measures nothing");
             }
-            // a second re-matching at step 1 with nothing moved: the same matrix, so the assignment is not solved again
-            for (int a = 0; a < m; a++) {
-                orders.send(a, orders.target(a));
-            }
-            long c2 = threads.getCurrentThreadCpuTime();
-            s.replan(view, orders); // same view object state: step 1 again, walls unchanged
-            long c3 = threads.getCurrentThreadCpuTime();
             if (r >= 0) {
                 ms[r] = (t1 - t0) / 1e6;
                 cpu[r] = (c1 - c0) / 1e6;
-                again[r] = (c3 - c2) / 1e6;
             }
         }
-        return "first " + Benchmark.Timing.of(cpu) + " CPU (wall " + Benchmark.Timing.of(ms) + "); again with nothing moved (the BFS "
-                + "redone, the same matrix found, so its assignment kept) " + Benchmark.Timing.of(again) + " CPU";
+        return Benchmark.Timing.of(cpu) + " CPU (wall " + Benchmark.Timing.of(ms) + ")";
     }
 
     /** Per round: the simulation's CPU ms, the attackers' planning CPU ms within it, and the difference. */
@@ -124,7 +117,7 @@ public final class AttackBench {
         double[][] ms = new double[3][rounds];
         for (int r = -warmup; r < rounds; r++) {
             Instance inst = InstanceGenerator.generate(map, placement, 100, 50, 150, 1 + Math.max(r, 0));
-            TimedAttack timed = new TimedAttack(AttackerStrategies.create(attack, Params.empty()));
+            TimedAttack timed = new TimedAttack(AttackerStrategies.create(attack, params));
             RunResult res = new Simulation(inst, Strategies.create(defence, Params.empty()), 1).attackers(timed).run();
             if (r >= 0) {
                 ms[0][r] = res.simulationCpuNanos() / 1e6;

@@ -37,7 +37,7 @@ final class BenchCommand implements Command {
                        bench --only two-rooms
                        bench --only prototype [--quick] [--map FILE] [--crosscheck DIR]
                        java -Xmx1g -jar ... bench --only scale [--strategy A,B]
-                       bench [--quick] --only attack [--map FILE]
+                       bench [--quick] --only attack [--map FILE] [--param KEY=VALUE]
                        bench --only paper-matrix [--seeds K] [--scenario FILE]
 
                 Prints Markdown: the floor (one BFS distance field times the distinct goals of a run), one
@@ -65,7 +65,8 @@ final class BenchCommand implements Command {
                                150 steps on the map
                                attack: one reassign re-matching of 100 attackers on a 100 x 100 map, and
                                two-sided against one-sided runs per defence on maps/waterfront.map (the
-                               paper's separated cell, 1:2)
+                               paper's separated cell, 1:2); --param sets the attacker strategies'
+                               parameters (e.g. reassign.every=10 reassign.blockedCount=1, the old rule)
                                paper-matrix: the paper's matrix on one thread, seeds 1..K of every
                                cell (default 2; 10 is the whole matrix), after a warm-up pass of seed 1:
                                per strategy thread CPU and wall time per run, its ratio to greedy's,
@@ -98,9 +99,10 @@ final class BenchCommand implements Command {
         }
         if (!only.equals("allocation")) {
             for (String f : List.of("--strategy", "--param", "--seeds")) {
-                if (args.has(f) && !(only.equals("scale") && f.equals("--strategy")) && !(only.equals("paper-matrix") && f.equals("--seeds"))) {
+                if (args.has(f) && !(only.equals("scale") && f.equals("--strategy")) && !(only.equals("paper-matrix") && f.equals("--seeds"))
+                        && !(only.equals("attack") && f.equals("--param"))) {
                     throw new InputException(f + " goes with --only allocation" + (f.equals("--strategy") ? " or --only scale"
-                            : f.equals("--seeds") ? " or --only paper-matrix" : ""));
+                            : f.equals("--seeds") ? " or --only paper-matrix" : " or --only attack"));
                 }
             }
         }
@@ -127,7 +129,9 @@ final class BenchCommand implements Command {
                 throw new InputException(water + ": no such file (give --map)");
             }
             boolean quick = args.has("--quick");
-            new org.areaprotection.bench.AttackBench(quick ? 1 : 3, quick ? 3 : 7, out).run(GridMap.load(water),
+            org.areaprotection.Params params = RunCommand.params(args);
+            org.areaprotection.attack.AttackerStrategies.create("reassign", params); // a bad key or value fails before any run
+            new org.areaprotection.bench.AttackBench(quick ? 1 : 3, quick ? 3 : 7, out, params).run(GridMap.load(water),
                     new Placement(new Rect(25, 70, 44, 89), new Rect(50, 30, 69, 49), new Rect(20, 1, 39, 20)));
             return 0;
         }

@@ -74,7 +74,7 @@ class AttackerStrategiesTest {
         int[] stuck = new int[m];
         int[] clock = {6};
         AttackerView view = new AttackerView(map, m, targets, cells, assigned, waypoints, arrival, stuck, clock);
-        ReassignAttack re = new ReassignAttack(1, 1);
+        ReassignAttack re = new ReassignAttack(1, 1, 1, 1, false);
         re.start(view, new SplittableRandom(1));
         Orders orders = new Orders(assigned);
         re.rematch(view, orders);
@@ -95,7 +95,7 @@ class AttackerStrategiesTest {
         for (long seed = 1; seed <= 6; seed++) {
             Instance inst = org.areaprotection.sim.InstanceGenerator.generate(Maps.ROOMS, Maps.PLACEMENT, 30, 15, 60, seed);
             RunResult r = new Simulation(inst, org.areaprotection.strategy.Strategies.create("greedy", Params.empty()), seed)
-                    .attackers(new ReassignAttack(3, 2)).run();
+                    .attackers(new ReassignAttack(3, 2, 1, 1, false)).run();
             Set<Integer> seen = new HashSet<>();
             for (int t : r.attackerTargets()) {
                 assertTrue(seen.add(t), "seed " + seed + ": a target given twice");

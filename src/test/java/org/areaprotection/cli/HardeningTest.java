@@ -172,4 +172,11 @@ class HardeningTest {
         refused(Cli.run("bench", "--only", "scale", "--strategy", "greedy,greedy"), "listed twice");
         refused(Cli.run("bench", "--strategy", "greedy"), "--strategy goes with --only allocation or --only scale");
     }
+
+    @Test
+    void theAttackBenchRefusesBadParametersBeforeAnyRun() {
+        refused(Cli.run("bench", "--only", "attack", "--param", "reassign.evry=3"), "unknown parameter reassign.evry for reassign");
+        refused(Cli.run("bench", "--only", "attack", "--param", "reassign.minGap=0"), "reassign.minGap");
+        refused(Cli.run("bench", "--only", "run", "--param", "reassign.every=3"), "--param goes with --only allocation or --only attack");
+    }
 }

@@ -29,7 +29,7 @@ class TwoSidedCommandsTest {
                 "reassign.evry=3");
         assertEquals(2, o.code());
         assertEquals(1, o.err().strip().lines().count(), o.err());
-        assertTrue(o.err().contains("unknown parameter reassign.evry for reassign (known: reassign.blockedAfter, reassign.every)"), o.err());
+        assertTrue(o.err().contains("unknown parameter reassign.evry for reassign (known: reassign.blockedAfter, reassign.blockedCount, reassign.every, reassign.minGap, reassign.restart)"), o.err());
         o = Cli.run("run", "--scenario", s.toString(), "--ratio", "1:1", "--param", "detour.every=0");
         assertEquals(2, o.code());
         assertTrue(o.err().contains("parameter detour.every=0: must be in 1..1000000"), o.err());
@@ -57,7 +57,7 @@ class TwoSidedCommandsTest {
                 "--explain");
         assertEquals(0, re.code(), re.err());
         assertTrue(re.out().contains(", attacker strategy reassign"), re.out());
-        assertTrue(re.out().contains("attackers:\n  reassign: every 10 steps"), re.out());
+        assertTrue(re.out().contains("attackers:\n  reassign: at step 1, 50 steps after the last re-matching and once 5 attackers have become blocked (3 still phases) since the last, 30 steps after it at the soonest"), re.out());
     }
 
     @Test
