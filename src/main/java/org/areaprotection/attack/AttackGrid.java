@@ -33,6 +33,15 @@ final class AttackGrid {
     private long[] level = new long[64];
     private long[] queue = new long[64];
     private long[] nextLevel = new long[64];
+    // where the least-cost search stands (startWaysTo, settleNext): cells settled carry settleStamp
+    private final int[] settled;
+    private int settleStamp;
+    private long searchBase;
+    private int searchFrom;
+    private int searchHead;
+    private int searchTail;
+    private int searchAbove;
+    private int searchSeeds;
 
     AttackGrid(GridMap map) {
         this.map = map;
@@ -47,6 +56,7 @@ final class AttackGrid {
         cost = new long[n];
         taint = new int[n];
         taintStack = new int[n];
+        settled = new int[n];
     }
 
     GridMap map() {
@@ -147,54 +157,98 @@ final class AttackGrid {
     }
 
     /**
-     * As {@link #waysTo(int)}, to the nearest of {@code targets[0..count)} (a multi-source search). A cost
-     * is {@code guarded x cells + length} with {@code length < cells}, so the search runs level by level
-     * of guarded cells passed, each level a BFS in order of length that merges the ways arriving from the
-     * level below (already in order of length) with its own queue: Dijkstra's order and costs without a
-     * heap, O(cells).
+     * As {@link #waysTo(int)}, to the nearest of {@code targets[0..count)} (a multi-source search), run to
+     * the end. O(cells).
      */
     long[] waysTo(int[] targets, int count) {
+        startWaysTo(targets, count);
+        while (settleNext()) {
+            // the whole search
+        }
+        return cost;
+    }
+
+    /**
+     * Starts the least-cost search of {@link #waysTo(int[], int)} without running it: {@link #wayCost}
+     * runs it only as far as the cells asked for need (exact costs, O(cells) in all). A cost is
+     * {@code guarded x cells + length} with {@code length < cells}, so the search runs level by level of
+     * guarded cells passed, each level a BFS in order of length that merges the ways arriving from the
+     * level below (already in order of length) with its own queue: Dijkstra's order and costs without a
+     * heap.
+     */
+    void startWaysTo(int[] targets, int count) {
         java.util.Arrays.fill(cost, Long.MAX_VALUE);
-        long cells = map.cells();
-        int seeds = 0;
+        settleStamp++;
+        searchBase = 0;
+        searchFrom = 0;
+        searchHead = 0;
+        searchTail = 0;
+        searchAbove = 0;
+        searchSeeds = 0;
         for (int i = 0; i < count; i++) {
             cost[targets[i]] = 0;
-            level = put(level, seeds++, targets[i]); // length 0
+            level = put(level, searchSeeds++, targets[i]); // length 0
         }
-        for (long base = 0; seeds > 0; base += cells) {
-            int from = 0;
-            int head = 0;
-            int tail = 0;
-            int above = 0;
-            while (from < seeds || head < tail) {
-                long entry = head == tail || (from < seeds && level[from] >>> 32 <= queue[head] >>> 32) ? level[from++] : queue[head++];
-                int c = (int) entry;
-                long key = base + (entry >>> 32);
-                if (key != cost[c]) {
-                    continue; // a stale entry
+    }
+
+    /**
+     * The least cost of a way from {@code cell} to the targets of the last {@link #startWaysTo}
+     * ({@code Long.MAX_VALUE} where none), running the search on until that cell is settled. Once it is,
+     * {@link #nextOnWay} is exact from it and from every cell of its way: the cells a way's cost depends
+     * on are cheaper, so settled before it.
+     */
+    long wayCost(int cell) {
+        while (settled[cell] != settleStamp && settleNext()) {
+            // on until the cell is settled or the search is over (then it is out of reach)
+        }
+        return cost[cell];
+    }
+
+    /** Settles the next cell of the search (returns true), or finds the search over (false). */
+    private boolean settleNext() {
+        long cells = map.cells();
+        while (true) {
+            if (searchFrom >= searchSeeds && searchHead >= searchTail) {
+                if (searchAbove == 0) {
+                    searchSeeds = 0;
+                    return false; // no way passes one more guarded cell: over
                 }
-                boolean guard = isGuarded(c);
-                long through = key + 1 + (guard ? cells : 0);
-                long next = ((entry >>> 32) + 1) << 32;
-                int k = map.neighbours(c, nb);
-                for (int i = 0; i < k; i++) {
-                    int n = nb[i];
-                    if (through < cost[n]) {
-                        cost[n] = through;
-                        if (guard) {
-                            nextLevel = put(nextLevel, above++, next | n);
-                        } else {
-                            queue = put(queue, tail++, next | n);
-                        }
+                long[] swap = level;
+                level = nextLevel;
+                nextLevel = swap;
+                searchSeeds = searchAbove;
+                searchAbove = 0;
+                searchFrom = 0;
+                searchHead = 0;
+                searchTail = 0;
+                searchBase += cells;
+            }
+            long entry = searchHead == searchTail
+                    || (searchFrom < searchSeeds && level[searchFrom] >>> 32 <= queue[searchHead] >>> 32)
+                    ? level[searchFrom++] : queue[searchHead++];
+            int c = (int) entry;
+            long key = searchBase + (entry >>> 32);
+            if (key != cost[c]) {
+                continue; // a stale entry
+            }
+            settled[c] = settleStamp;
+            boolean guard = isGuarded(c);
+            long through = key + 1 + (guard ? cells : 0);
+            long next = ((entry >>> 32) + 1) << 32;
+            int k = map.neighbours(c, nb);
+            for (int i = 0; i < k; i++) {
+                int n = nb[i];
+                if (through < cost[n]) {
+                    cost[n] = through;
+                    if (guard) {
+                        nextLevel = put(nextLevel, searchAbove++, next | n);
+                    } else {
+                        queue = put(queue, searchTail++, next | n);
                     }
                 }
             }
-            long[] swap = level;
-            level = nextLevel;
-            nextLevel = swap;
-            seeds = above;
+            return true;
         }
-        return cost;
     }
 
     private static long[] put(long[] a, int at, long v) {
@@ -264,7 +318,11 @@ final class AttackGrid {
         return taint[cell] == yes;
     }
 
-    /** The next cell from {@code c} on a least-cost way to the target of the last {@link #waysTo}. */
+    /**
+     * The next cell from {@code c} on a least-cost way to the targets of the last {@link #waysTo} or
+     * {@link #startWaysTo} (the lowest-numbered on ties), -1 where none; after a {@code startWaysTo},
+     * {@code c} must be settled ({@link #wayCost}).
+     */
     int nextOnWay(int c) {
         int k = map.neighbours(c, nb);
         int best = -1;

@@ -16,11 +16,15 @@ import org.areaprotection.Params;
  * attacker's own target passes a guarded cell: the attacker walks there, then on to its target as usual.
  * An attacker that found no better way looks again only once the defenders have moved. An attacker blocked with a waypoint for {@code detour.every} phases drops it.
  *
- * <p>Cost per look: one multi-source Dijkstra over the map (O(cells log cells)) when some attacker's way
- * is guarded, and per attacker for which the least-guarded way is better a walk along it that asks, cell
- * by cell, whether a shortest way on to its target is guarded ({@link AttackGrid#shortestWayGuarded}:
- * a depth-first walk that stops at the first guard, O(cells) at worst). The static distances are read
- * from the map's cached fields, never copied.
+ * <p>Cost per look: per attacker, its shortest way from {@link StaticWays} (remembered between looks:
+ * only the cells before it joins the last look's way are walked) and a count of its guarded cells; when
+ * some attacker's way is guarded, one multi-source least-guarded search ({@link AttackGrid#startWaysTo}),
+ * run only as far as the attackers asking need (O(cells) at most); and per attacker for which the
+ * least-guarded way is better a walk along it that asks, cell by cell, whether a shortest way on to its
+ * target is guarded ({@link AttackGrid#shortestWayGuarded}: a depth-first walk that stops at the first
+ * guard, O(cells) at worst), given up as soon as the detour would be too long. The static distances are
+ * read from the map's cached fields, never copied. Each of these savings gives the same answers as the
+ * full computation.
  */
 final class DetourAttack implements AttackerStrategy {
     static final String NAME = "detour";
@@ -34,13 +38,15 @@ final class DetourAttack implements AttackerStrategy {
     private final int every;
     private final int maxExtra;
     private AttackGrid grid;
+    private StaticWays ways;
+    /** Per attacker, its target's distance field and that target (-1: none yet), so a look does not ask the map. */
+    private org.areaprotection.grid.DistanceField[] fields;
+    private int[] fieldTarget;
     /** Per attacker, the guard signature at its last look that found no detour (skip while it holds). */
     private long[] noDetourAt;
     private int[] freeTargets;
-    private long[] ways;
     private boolean waysReady;
     private int detours;
-    private final int[] nb = new int[4];
     private final List<String> explanation = new ArrayList<>();
 
     DetourAttack(Params p) {
@@ -60,6 +66,10 @@ final class DetourAttack implements AttackerStrategy {
     @Override
     public void start(AttackerView view, SplittableRandom rng) {
         grid = new AttackGrid(view.map());
+        ways = new StaticWays(view.map(), view.attackers());
+        fields = new org.areaprotection.grid.DistanceField[view.attackers()];
+        fieldTarget = new int[view.attackers()];
+        java.util.Arrays.fill(fieldTarget, -1);
         noDetourAt = new long[view.attackers()];
         freeTargets = new int[view.attackers()];
     }
@@ -92,8 +102,11 @@ final class DetourAttack implements AttackerStrategy {
         }
     }
 
-    /** The least-guarded ways into the free targets, computed at most once per look, when first needed. */
-    private long[] ways(AttackerView view) {
+    /**
+     * The least cost of a way from {@code cell} into the free targets ({@link AttackGrid#wayCost}): the
+     * search starts at most once per look, when first needed, and runs only as far as the cells asked.
+     */
+    private long wayIn(AttackerView view, int cell) {
         if (!waysReady) {
             int k = 0;
             for (int a = 0; a < view.attackers(); a++) {
@@ -101,41 +114,42 @@ final class DetourAttack implements AttackerStrategy {
                     freeTargets[k++] = view.targetOf(a);
                 }
             }
-            ways = grid.waysTo(freeTargets, k);
+            grid.startWaysTo(freeTargets, k);
             waysReady = true;
         }
-        return ways;
+        return grid.wayCost(cell);
     }
 
     /** Sends attacker a by a detour if one is better; returns whether it did. */
     private boolean consider(AttackerView view, Orders orders, int a) {
         int target = view.targetOf(a);
         int from = view.attackerCell(a);
-        org.areaprotection.grid.DistanceField field = view.map().distances().field(target); // read-only, no copy
-        int length = field.at(from);
+        if (grid.isGuarded(target)) {
+            // every shortest way ends on the target, so none from any waypoint is unguarded: the search
+            // below would find no waypoint (its answer, not a rule of its own; its other exits are no too)
+            return false;
+        }
+        if (fieldTarget[a] != target) { // the map's cached field, read-only, no copy; held for the run
+            fields[a] = view.map().distances().field(target);
+            fieldTarget[a] = target;
+        }
+        org.areaprotection.grid.DistanceField field = fields[a];
+        int length = ways.wayFrom(a, from, target, field);
         if (length == Integer.MAX_VALUE || length == 0) {
             return false;
         }
         // guarded cells on the shortest way the field gives (lowest-numbered neighbour on ties)
         int guards = 0;
-        for (int c = from; c != target;) {
-            int k = view.map().neighbours(c, nb);
-            int next = -1;
-            for (int i = 0; i < k; i++) {
-                if (field.at(nb[i]) == field.at(c) - 1 && (next < 0 || nb[i] < next)) {
-                    next = nb[i];
-                }
-            }
-            c = next;
-            if (grid.isGuarded(c)) {
+        for (int d = 0; d < length; d++) {
+            if (grid.isGuarded(ways.cell(a, d))) {
                 guards++;
             }
         }
         if (guards == 0) {
             return false;
         }
-        long[] in = ways(view);
-        if (in[from] == Long.MAX_VALUE || grid.guardsOf(in[from]) >= guards) {
+        long inFrom = wayIn(view, from);
+        if (inFrom == Long.MAX_VALUE || grid.guardsOf(inFrom) >= guards) {
             return false;
         }
         // the waypoint: the first cell of the least-guarded way in from which the rest of that way is
@@ -144,8 +158,16 @@ final class DetourAttack implements AttackerStrategy {
         grid.forgetShortestWays(); // another target than the last attacker's
         int walked = 1;
         int w = grid.nextOnWay(from);
-        while (w >= 0 && !(grid.guardsOf(in[w]) == 0 && field.at(w) != Integer.MAX_VALUE && !grid.shortestWayGuarded(w, field))) {
-            if (in[w] == 0) {
+        while (w >= 0) {
+            // a waypoint here or further on makes the detour at least this long (each step on the way adds
+            // one and takes at most one off the distance on), so past the limit there is none to take
+            if (field.at(w) != Integer.MAX_VALUE && walked + (long) field.at(w) - length > maxExtra) {
+                return false;
+            }
+            if (grid.guardsOf(wayIn(view, w)) == 0 && field.at(w) != Integer.MAX_VALUE && !grid.shortestWayGuarded(w, field)) {
+                break;
+            }
+            if (wayIn(view, w) == 0) {
                 return false; // reached a target of the area without finding one
             }
             w = grid.nextOnWay(w);
@@ -154,7 +176,7 @@ final class DetourAttack implements AttackerStrategy {
         if (w < 0 || w == target || field.at(w) == Integer.MAX_VALUE) {
             return false;
         }
-        long detourGuards = grid.guardsOf(in[from]);
+        long detourGuards = grid.guardsOf(inFrom);
         long detourLength = walked + (long) field.at(w);
         if (detourLength - length > maxExtra) {
             return false;
