@@ -79,16 +79,19 @@ final class AStar {
             boundary[boundaryLen++] = goal;
             return -1;
         }
-        if (nextToBlocked(goal) && goalSealed(start, goal, SEAL_CHECK_MIN)) {
-            return -1; // a goal walled in by agents, told by a few cells' look instead of SEAL_CHECK_MIN expansions
-        }
         int id = nextId();
         int reached = 2 * id;
         int done = reached + 1;
-        open.clear();
+        this.reachedStamp = reached;
         rec[3 * start] = reached;
         rec[3 * start + 1] = 0;
         rec[3 * start + 2] = -1;
+        sealBegun = false;
+        sealMet = false;
+        if (nextToBlocked(goal) && goalSealed(goal, SEAL_CHECK_MIN)) {
+            return -1; // a goal walled in by agents, told by a few cells' look instead of SEAL_CHECK_MIN expansions
+        }
+        open.clear();
         int w = map.width();
         int cells = map.cells();
         push(h0, h0, start);
@@ -101,10 +104,10 @@ final class AStar {
             }
             rec[3 * c] = done;
             if (++expanded - expandedAtStart == nextSealCheck) {
-                if (goalSealed(start, goal, (int) Math.min(nextSealCheck, cells))) {
+                if (goalSealed(goal, (int) Math.min(nextSealCheck, cells))) {
                     return -1;
                 }
-                nextSealCheck *= 2;
+                nextSealCheck = sealMet ? Long.MAX_VALUE : 2 * nextSealCheck; // met: the goal is reachable
             }
             if (c == goal) {
                 return writePath(start, goal, out);
@@ -187,10 +190,14 @@ final class AStar {
      * component, which on a large map is most of the map, while the goal's side may be a handful of cells
      * (a target walled in by agents). So once a search has expanded SEAL_CHECK_FACTOR times its
      * heuristic estimate (plus SEAL_CHECK_MIN), and again each time it doubles that, a breadth-first search
-     * from the goal over the same open cells, limited to as many cells as the forward search has expanded,
-     * checks whether the goal's side is closed off from the start. A failure then costs about twice the
-     * smaller side. The answer is exact (no path exists exactly when the goal's side closes without
-     * touching the start), so the search result is the same as without the check.
+     * from the goal over the same open cells goes on until it holds as many cells as the forward search
+     * has expanded, and tells whether the goal's side is closed off from the start. The breadth-first
+     * search resumes where the last check of the same search stopped (nothing that blocks changes during a
+     * search), and it ends for good once it meets a cell the forward search has reached: the goal is then
+     * reachable, so no later check could find it sealed. A failure then costs about twice the smaller
+     * side, and a search that succeeds pays for the goal's side only until the two searches meet. The
+     * answer is exact (no path exists exactly when the goal's side closes without touching a cell reached
+     * from the start), so the search result is the same as without the check.
      */
     private static final int SEAL_CHECK_FACTOR = 4;
     private static final int SEAL_CHECK_MIN = 64;
@@ -198,46 +205,75 @@ final class AStar {
     private int[] sealQueue;
     private final int[] sealNeighbours = new int[4];
     private int sealStamp;
+    private int reachedStamp; // the current search's stamp of a reached (not yet expanded) record
+    // the current search's breadth-first search from the goal, resumed by each check
+    private boolean sealBegun;
+    private boolean sealMet;   // it met a cell reached from the start: the goal is reachable
+    private int sealHead;
+    private int sealTail;
+    private int sealWallCount;
 
-    /** True when the cells open from {@code goal} close off, within {@code limit} cells, without reaching {@code start}. */
-    private boolean goalSealed(int start, int goal, int limit) {
-        if (sealMark == null) {
-            sealMark = new int[map.cells()];
-            sealQueue = new int[map.cells()];
+    /**
+     * True when the cells open from {@code goal} close off, within {@code limit} cells, without meeting a
+     * cell the current search has reached from its start (the start among them). Resumes the current
+     * search's earlier look; false at once after it has met the forward search.
+     */
+    private boolean goalSealed(int goal, int limit) {
+        if (sealMet) {
+            return false;
         }
-        if (++sealStamp == Integer.MAX_VALUE) {
-            java.util.Arrays.fill(sealMark, 0);
-            sealStamp = 1;
+        if (!sealBegun) {
+            if (sealMark == null) {
+                sealMark = new int[map.cells()];
+                sealQueue = new int[map.cells()];
+            }
+            if (++sealStamp == Integer.MAX_VALUE) {
+                java.util.Arrays.fill(sealMark, 0);
+                sealStamp = 1;
+            }
+            sealBegun = true;
+            sealHead = 0;
+            sealTail = 0;
+            sealWallCount = 0;
+            sealMark[goal] = sealStamp;
+            sealQueue[sealTail++] = goal;
         }
         int stamp = sealStamp;
-        int head = 0;
-        int tail = 0;
-        int walls = 0;
-        sealMark[goal] = stamp;
-        sealQueue[tail++] = goal;
-        while (head < tail) {
-            if (tail > limit) {
-                return false; // the goal's side is not small: let the forward search go on
-            }
-            int c = sealQueue[head++];
-            int k = map.neighbours(c, sealNeighbours); // passable ones; the start always is
-            for (int i = 0; i < k; i++) {
-                int n = sealNeighbours[i];
-                if (n == start) {
-                    return false;
+        int reached = reachedStamp;
+        int head = sealHead;
+        int tail = sealTail;
+        int walls = sealWallCount;
+        try {
+            while (head < tail) {
+                if (tail > limit) {
+                    return false; // the goal's side is not small: let the forward search go on
                 }
-                if (sealMark[n] != stamp) {
-                    sealMark[n] = stamp; // a blocked cell too: each wall cell is listed once
-                    if (!isBlocked(n, occupant, blockLo, blockHi, extra, extraStamp, settled)) {
-                        sealQueue[tail++] = n;
-                    } else {
-                        if (walls < sealWalls.length) {
-                            sealWalls[walls] = n;
+                int c = sealQueue[head++];
+                int k = map.neighbours(c, sealNeighbours); // passable ones
+                for (int i = 0; i < k; i++) {
+                    int n = sealNeighbours[i];
+                    if (sealMark[n] != stamp) {
+                        sealMark[n] = stamp; // a blocked cell too: each wall cell is listed once
+                        int state = rec[3 * n];
+                        if (state == reached || state == reached + 1) {
+                            sealMet = true; // the start, or a cell the search reached from it: the goal is reachable
+                            return false;
                         }
-                        walls++;
+                        if (!isBlocked(n, occupant, blockLo, blockHi, extra, extraStamp, settled)) {
+                            sealQueue[tail++] = n;
+                        } else {
+                            if (walls < sealWalls.length) {
+                                sealWalls[walls] = n;
+                            }
+                            walls++;
+                        }
                     }
                 }
             }
+        } finally {
+            sealHead = head;
+            sealTail = tail;
+            sealWallCount = walls;
         }
         // the pocket's wall of agents is the failure's certificate, in place of the forward search's
         int[] t = boundary;

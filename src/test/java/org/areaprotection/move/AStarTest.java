@@ -120,4 +120,57 @@ class AStarTest {
         // 4 x the estimate + 64 expansions before the check, then the 25-cell pocket: far below the map's 40,000
         assertTrue(astar.expanded() < 2_000, "expanded " + astar.expanded());
     }
+
+    /**
+     * A pocket larger than the first checks' limits: the look from the goal resumes at each check instead of
+     * starting over, so the third check finds the pocket closed, and the certificate is its wall of
+     * opponents, each cell once.
+     */
+    @Test
+    void aLargerPocketIsFoundByResumedChecksWithItsWallAsCertificate() {
+        int side = 200;
+        boolean[] passable = new boolean[side * side];
+        Arrays.fill(passable, true);
+        GridMap map = new GridMap("open", side, side, passable);
+        int[] occupant = new int[map.cells()];
+        Arrays.fill(occupant, -1);
+        int goal = map.cell(100, 100);
+        java.util.Set<Integer> ring = new java.util.TreeSet<>();
+        int id = 5;
+        for (int y = 91; y <= 109; y++) {
+            for (int x = 91; x <= 109; x++) {
+                if (Math.max(Math.abs(x - 100), Math.abs(y - 100)) == 9) {
+                    occupant[map.cell(x, y)] = id++;
+                    if (Math.abs(x - 100) != Math.abs(y - 100)) {
+                        ring.add(map.cell(x, y)); // the corners touch no pocket cell by a side
+                    }
+                }
+            }
+        }
+        AStar astar = new AStar(map);
+        int start = map.cell(100, 111); // 11 moves away: checks after 108, 216 and 432 expansions; the pocket has 289 cells
+        int len = astar.search(new SearchRequest().between(start, goal).field(map.distances().field(goal), false)
+                .blocking(occupant, 5, id), new int[400]);
+        assertEquals(-1, len);
+        assertTrue(astar.expanded() <= 432, "expanded " + astar.expanded());
+        int[] cert = new int[AStar.MAX_BOUNDARY];
+        int k = astar.failureCertificate(cert);
+        assertEquals(ring.size(), k, "the ring but its corners, each cell once");
+        java.util.Set<Integer> got = new java.util.TreeSet<>();
+        for (int i = 0; i < k; i++) {
+            got.add(cert[i]);
+        }
+        assertEquals(ring, got);
+        // the same pocket opened on the far side: the search, past its checks, finds the way round and in
+        occupant[map.cell(91, 100)] = -1;
+        boolean[] blocked = new boolean[map.cells()];
+        for (int c = 0; c < map.cells(); c++) {
+            blocked[c] = occupant[c] >= 0;
+        }
+        long before = astar.expanded();
+        len = astar.search(new SearchRequest().between(start, goal).field(map.distances().field(goal), false)
+                .blocking(occupant, 5, id), new int[400]);
+        assertEquals(bfs(map, start, goal, blocked), len);
+        assertTrue(astar.expanded() - before > 108, "the checks ran: expanded " + (astar.expanded() - before));
+    }
 }
