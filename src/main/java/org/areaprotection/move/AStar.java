@@ -71,6 +71,8 @@ final class AStar {
         this.gx = goal % map.width();
         this.gy = goal / map.width();
         boundaryLen = 0;
+        exploredLen = 0;
+        regionFromSeal = false;
         int h0 = h(start, Math.abs(start % map.width() - gx) + Math.abs(start / map.width() - gy));
         if (h0 == DistanceFields.UNREACHABLE) {
             return -1; // static: no agent's move changes it
@@ -103,6 +105,10 @@ final class AStar {
                 continue;
             }
             rec[3 * c] = done;
+            if (exploredLen < explored.length) {
+                explored[exploredLen] = c;
+            }
+            exploredLen++;
             if (++expanded - expandedAtStart == nextSealCheck) {
                 if (goalSealed(goal, (int) Math.min(nextSealCheck, cells))) {
                     return -1;
@@ -280,6 +286,7 @@ final class AStar {
         boundary = sealWalls;
         sealWalls = t;
         boundaryLen = walls;
+        regionFromSeal = true;
         return true;
     }
 
@@ -305,6 +312,32 @@ final class AStar {
         }
         System.arraycopy(boundary, 0, out, 0, boundaryLen);
         return boundaryLen;
+    }
+
+    /*
+     * The region of the last failed search: the cells of the side it closed off (the start's component, all
+     * of it expanded, or the goal's pocket, all of it in the seal check's queue), of which the certificate
+     * is the wall. A static wall or a certificate cell is next to every region cell's neighbour outside it,
+     * so while the certificate's cells stay blocked no path leaves or enters the region, whoever searches.
+     */
+    static final int MAX_REGION = 4096;
+    private final int[] explored = new int[MAX_REGION];
+    private int exploredLen;
+    private boolean regionFromSeal;
+
+    /**
+     * After a search that returned -1 with a certificate ({@link #failureCertificate} not -1): the cells
+     * of the side it closed off, copied into {@code out} (length at least {@link #MAX_REGION}), or -1 when
+     * there were more than that, or none was explored (the goal blocked, or unreachable on the static map).
+     */
+    int failureRegion(int[] out) {
+        int[] cells = regionFromSeal ? sealQueue : explored;
+        int len = regionFromSeal ? sealTail : exploredLen;
+        if (len == 0 || len > MAX_REGION) {
+            return -1;
+        }
+        System.arraycopy(cells, 0, out, 0, len);
+        return len;
     }
 
     /** Whether a 4-neighbour of {@code c} is blocked by an agent or a mark (a cheap hint that c may be walled in). */

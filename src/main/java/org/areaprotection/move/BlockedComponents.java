@@ -25,6 +25,8 @@ import org.areaprotection.grid.GridMap;
  *     much else moved. This is what keeps crowds shut out by a defended door cheap: the defenders behind
  *     the door move every phase, which voids the version cache, but the door stays shut. A local
  *     repair's failure has its own certificate, checked with the cells the next repair marks blocked.
+ * <li><b>Failed regions.</b> The side a failure closed off, with its certificate, answers any agent's
+ *     search between a cell inside and one outside while the wall holds ({@link FailedRegions}).
  * </ul>
  * Both answer exactly what a search would, so they change no move; {@link LraStarMover} can be built to
  * check that claim by searching anyway. The labels' arrays are borrowed from the map's pool on first use.
@@ -45,6 +47,7 @@ final class BlockedComponents {
     private final long[] certWork; // the expansions the certified search took: what each reuse saves
     private final int[][] certCells;
     private final int[] certBuffer = new int[AStar.MAX_BOUNDARY];
+    private final FailedRegions regions;
     private Team labelledTeam;
     private long labelledVersion = -1;
 
@@ -60,6 +63,7 @@ final class BlockedComponents {
         this.certLen = new int[2 * agents];
         this.certWork = new long[2 * agents];
         this.certCells = new int[2 * agents][];
+        this.regions = new FailedRegions(scratch, map.cells());
     }
 
     /**
@@ -69,6 +73,7 @@ final class BlockedComponents {
      */
     void certify(int agent, boolean repair, int start, int goal, AStar astar, long work) {
         int k = 2 * agent + (repair ? 1 : 0);
+        regions.record(astar, work);
         int len = astar.failureCertificate(certBuffer);
         if (len < 0) {
             certStart[k] = -1;
@@ -95,14 +100,21 @@ final class BlockedComponents {
      * one told only with the repair's marks is not. O(certificates).
      */
     boolean certified(int agent, int start, int goal, Team team, Components.Closed plain, Components.Closed repair) {
-        if (holds(2 * agent, start, goal, plain)) {
+        long work = holds(2 * agent, start, goal, plain) ? certWork[2 * agent] : regions.failing(start, goal, plain);
+        if (work >= 0) {
             failedAtVersion[agent] = blockVersion[team.ordinal()] + 1;
             // counted as wasted, as a labelled failure is, so that the labels stay in use for the searches
             // certificates do not cover while failures go on
-            wastedThisPhase[team.ordinal()] += certWork[2 * agent];
+            wastedThisPhase[team.ordinal()] += work;
             return true;
         }
-        return repair != null && (holds(2 * agent, start, goal, repair) || holds(2 * agent + 1, start, goal, repair));
+        return repair != null && (holds(2 * agent, start, goal, repair) || holds(2 * agent + 1, start, goal, repair)
+                || regions.failing(start, goal, repair) >= 0);
+    }
+
+    /** Clears what this run put into the pooled arrays. */
+    void release() {
+        regions.release();
     }
 
     private boolean holds(int k, int start, int goal, Components.Closed closed) {

@@ -173,6 +173,7 @@ final class LraStarMover implements Mover {
         }
         expansionsAtRelease = expansions(); // the pooled A* goes on counting for the next run
         scratch = null;
+        blocked.release();
         s.giveBack(map, cell, resolver.phaseStamp());
         heuristic.release(map);
     }

@@ -123,6 +123,16 @@ final class MoverCells {
         }
     }
 
+    /** Cell -> bits of {@link FailedRegions}' slots; all zero when idle (the mover clears what it set). Made on first use. */
+    private int[] regionBits;
+
+    int[] regionBits(int cells) {
+        if (regionBits == null) {
+            regionBits = new int[cells];
+        }
+        return regionBits;
+    }
+
     void ensureLabels(int cells) {
         if (component == null) {
             component = new int[cells];

@@ -1,0 +1,127 @@
+package org.areaprotection.move;
+
+import org.areaprotection.grid.Components;
+
+/**
+ * The sides that the run's failed searches closed off, shared by every agent of both teams: a failure's
+ * certificate ({@link AStar#failureCertificate}) with the cells of its side ({@link AStar#failureRegion}).
+ *
+ * <p>Why it is exact: every neighbour of a region cell outside the region is a static wall or a cell of
+ * its wall. While each wall cell is blocked for the agent asking, no path of that agent crosses the
+ * region's border, so a search between a cell inside and a cell outside fails, whoever searches and
+ * wherever the agents inside or outside have gone. The per-agent certificates of {@link BlockedComponents}
+ * need the same start and goal; a region also answers another agent, or the same agent from another cell
+ * of the region, e.g. the next attacker of a queue shut out at a door held by a defender, or a team-mate
+ * of the one whose local repair marked the agent standing in the door.
+ *
+ * <p>At most {@link #SLOTS} regions are kept, the oldest replaced first; a cell's regions are the bits of
+ * one int per cell, borrowed from the mover's pooled arrays and cleared again by {@link #release}. Cost:
+ * recording O(region + wall), asking O(1) plus the wall of each region holding exactly one of the two
+ * cells.
+ */
+final class FailedRegions {
+    static final int SLOTS = 32;
+    private final MoverCells scratch;
+    private final int cells;
+    private int[] bits; // cell -> the slots whose region holds it; null until the first region
+    private final int[][] region = new int[SLOTS][];
+    private final int[] regionLen = new int[SLOTS];
+    private final int[][] wall = new int[SLOTS][];
+    private final int[] wallLen = new int[SLOTS];
+    private final long[] work = new long[SLOTS];
+    private int live; // bit per slot in use
+    private int next; // the slot the next region replaces
+    private final int[] regionBuffer = new int[AStar.MAX_REGION];
+    private final int[] wallBuffer = new int[AStar.MAX_BOUNDARY];
+
+    FailedRegions(MoverCells scratch, int cells) {
+        this.scratch = scratch;
+        this.cells = cells;
+    }
+
+    /** Keeps the region of the search that has just failed (if it has a certificate and a region), with the work it cost. */
+    void record(AStar astar, long cost) {
+        int w = astar.failureCertificate(wallBuffer);
+        if (w < 0) {
+            return;
+        }
+        int r = astar.failureRegion(regionBuffer);
+        if (r < 0) {
+            return;
+        }
+        if (bits == null) {
+            bits = scratch.regionBits(cells);
+        }
+        int slot = next;
+        next = (next + 1) % SLOTS;
+        clear(slot);
+        int[] rc = grown(region[slot], r);
+        region[slot] = rc;
+        System.arraycopy(regionBuffer, 0, rc, 0, r);
+        regionLen[slot] = r;
+        int[] wc = grown(wall[slot], w);
+        wall[slot] = wc;
+        System.arraycopy(wallBuffer, 0, wc, 0, w);
+        wallLen[slot] = w;
+        work[slot] = cost;
+        int bit = 1 << slot;
+        for (int i = 0; i < r; i++) {
+            bits[rc[i]] |= bit;
+        }
+        live |= bit;
+    }
+
+    private static int[] grown(int[] a, int n) {
+        return a != null && a.length >= n ? a : new int[Math.max(16, Integer.highestOneBit(Math.max(1, n)) * 2)];
+    }
+
+    private void clear(int slot) {
+        int bit = 1 << slot;
+        if ((live & bit) == 0) {
+            return;
+        }
+        int[] rc = region[slot];
+        for (int i = regionLen[slot] - 1; i >= 0; i--) {
+            bits[rc[i]] &= ~bit;
+        }
+        live &= ~bit;
+    }
+
+    /**
+     * The work of the search that recorded a region telling that a search from {@code start} to
+     * {@code goal} with {@code closed} cells blocked fails now (one of the two cells in the region, the
+     * other not, its whole wall closed), or -1 when no region tells it.
+     */
+    long failing(int start, int goal, Components.Closed closed) {
+        if (live == 0) {
+            return -1;
+        }
+        int candidates = (bits[start] ^ bits[goal]) & live;
+        while (candidates != 0) {
+            int slot = Integer.numberOfTrailingZeros(candidates);
+            candidates &= candidates - 1;
+            if (walled(slot, start, closed)) {
+                return work[slot];
+            }
+        }
+        return -1;
+    }
+
+    private boolean walled(int slot, int start, Components.Closed closed) {
+        int[] wc = wall[slot];
+        for (int i = wallLen[slot] - 1; i >= 0; i--) {
+            int c = wc[i];
+            if (c == start || !closed.closed(c)) {
+                return false; // the start is never blocked for its own search
+            }
+        }
+        return true;
+    }
+
+    /** Clears this run's regions from the pooled bits. O(the regions kept). */
+    void release() {
+        for (int slot = 0; slot < SLOTS; slot++) {
+            clear(slot);
+        }
+    }
+}

@@ -1,0 +1,80 @@
+package org.areaprotection.move;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.util.Arrays;
+import org.areaprotection.grid.Components;
+import org.areaprotection.grid.GridMap;
+import org.junit.jupiter.api.Test;
+
+/** A failed search's side answers other searches between its inside and outside while its wall holds, and only then. */
+class FailedRegionsTest {
+    private final GridMap map;
+    private final int[] occupant;
+    private final MoverCells scratch;
+    private final AStar astar;
+    private final Components.Closed byOccupant;
+
+    FailedRegionsTest() {
+        boolean[] passable = new boolean[20 * 10];
+        Arrays.fill(passable, true);
+        map = new GridMap("open", 20, 10, passable);
+        scratch = new MoverCells(map);
+        occupant = scratch.occupant;
+        astar = scratch.astar;
+        for (int y = 0; y < 10; y++) {
+            occupant[map.cell(10, y)] = y; // a wall of opponents, ids 0..9, across the map at x = 10
+        }
+        byOccupant = c -> occupant[c] >= 0;
+    }
+
+    private int search(int from, int to) {
+        return astar.search(new SearchRequest().between(from, to).field(map.distances().field(to), false).blocking(occupant, 0, 10),
+                new int[200]);
+    }
+
+    @Test
+    void aRegionAnswersOtherStartsAndGoalsWhileItsWallHolds() {
+        assertEquals(-1, search(map.cell(2, 2), map.cell(15, 5)));
+        int[] region = new int[AStar.MAX_REGION];
+        assertEquals(100, astar.failureRegion(region), "the start's side, all of it expanded");
+        FailedRegions regions = new FailedRegions(scratch, map.cells());
+        regions.record(astar, 100);
+
+        assertEquals(100, regions.failing(map.cell(5, 7), map.cell(18, 1), byOccupant), "another start inside, another goal outside");
+        assertEquals(100, regions.failing(map.cell(18, 1), map.cell(3, 3), byOccupant), "from outside to a goal inside");
+        assertEquals(-1, regions.failing(map.cell(3, 3), map.cell(4, 4), byOccupant), "both inside: a way may exist");
+        assertEquals(-1, regions.failing(map.cell(12, 3), map.cell(18, 4), byOccupant), "both outside");
+        assertEquals(-1, regions.failing(map.cell(5, 7), map.cell(18, 1), c -> false), "the wall does not block this agent");
+
+        occupant[map.cell(10, 9)] = -1; // the wall opens at its end
+        assertEquals(-1, regions.failing(map.cell(5, 7), map.cell(18, 1), byOccupant));
+        assertTrue(search(map.cell(5, 7), map.cell(18, 1)) > 0, "and a search finds the way");
+        occupant[map.cell(10, 9)] = 9;
+
+        regions.release();
+        assertEquals(-1, regions.failing(map.cell(5, 7), map.cell(18, 1), byOccupant), "released: nothing kept");
+        assertEquals(0, Arrays.stream(scratch.regionBits(map.cells())).filter(b -> b != 0).count(), "the pooled bits are idle again");
+    }
+
+    @Test
+    void aGoalsPocketFoundByTheSealCheckIsARegionToo() {
+        // the goal at (15, 5) walled in by opponents 20..23 on its four sides: the look from the goal finds the pocket
+        int goal = map.cell(15, 5);
+        int id = 20;
+        for (int c : new int[] {goal - 20, goal - 1, goal + 1, goal + 20}) {
+            occupant[c] = id++;
+        }
+        int len = astar.search(new SearchRequest().between(map.cell(12, 5), goal).field(map.distances().field(goal), false)
+                .blocking(occupant, 0, 24), new int[200]);
+        assertEquals(-1, len);
+        int[] region = new int[AStar.MAX_REGION];
+        assertEquals(1, astar.failureRegion(region));
+        assertEquals(goal, region[0]);
+        FailedRegions regions = new FailedRegions(scratch, map.cells());
+        regions.record(astar, 1);
+        assertTrue(regions.failing(map.cell(2, 2), goal, c -> occupant[c] >= 0) >= 0, "any start outside fails towards it");
+        regions.release();
+    }
+}
