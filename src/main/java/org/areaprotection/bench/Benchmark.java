@@ -34,7 +34,8 @@ import org.areaprotection.strategy.Strategy;
  *     strategy, on a fresh copy of the map each round so that its fields are computed inside the run,
  *     split into allocation and simulation, and its ratio to the floor;
  * <li><b>mover</b>: simulation cost per agent-step on a large generated map at growing crowd sizes,
- *     distance fields cached by a warm-up run;
+ *     distance fields cached by a warm-up run; wall time, the thread's CPU time (median), and the least
+ *     CPU time of the timed rounds, the steadiest figure on a shared machine;
  * <li><b>memory</b>: peak heap of the largest mover run;
  * <li><b>alloc</b>: bytes one paper-size run allocates per strategy (the thread allocation counter),
  *     after a warm-up run on the same map, so distance fields and pooled scratch arrays are already made.
@@ -212,8 +213,8 @@ public final class Benchmark {
     }
 
     private void moverTable(GridMap big, List<MemoryPoolMXBean> heap, boolean tiled, Params params, int[] sizes) {
-        out.println("| agents | heuristic | simulation | per agent-step | CPU per agent-step | expansions per agent-step | peak heap |");
-        out.println("|---:|---|---:|---:|---:|---:|---:|");
+        out.println("| agents | heuristic | simulation | per agent-step | CPU per agent-step | least CPU per agent-step | expansions per agent-step | peak heap |");
+        out.println("|---:|---|---:|---:|---:|---:|---:|---:|");
         for (int agents : sizes) {
             int m = agents / 2;
             int n = agents - m;
@@ -260,7 +261,7 @@ public final class Benchmark {
                     }
                 }
             } catch (OutOfMemoryError e) {
-                out.printf(Locale.ROOT, "| %d | - | out of memory | - | - | - | - |%n", m + n);
+                out.printf(Locale.ROOT, "| %d | - | out of memory | - | - | - | - | - |%n", m + n);
                 continue;
             }
             long peak = 0;
@@ -270,8 +271,10 @@ public final class Benchmark {
             Timing t = Timing.of(ms);
             Timing cpu = Timing.of(cpuMs);
             double agentSteps = (double) (m + n) * moverSteps;
-            out.printf(Locale.ROOT, "| %d | %s | %s | %.3f us | %.3f us | %.1f | %d MB |%n", m + n, heuristicName(inst, params), t,
-                    t.median() * 1e3 / agentSteps, cpu.median() * 1e3 / agentSteps, expansions / agentSteps, peak >> 20);
+            // the least thread CPU of the timed rounds: on a shared machine the steadiest figure of what a run costs
+            out.printf(Locale.ROOT, "| %d | %s | %s | %.3f us | %.3f us | %.3f us | %.1f | %d MB |%n", m + n, heuristicName(inst, params), t,
+                    t.median() * 1e3 / agentSteps, cpu.median() * 1e3 / agentSteps, cpu.min() * 1e3 / agentSteps, expansions / agentSteps,
+                    peak >> 20);
         }
         out.println();
     }
