@@ -94,14 +94,24 @@ class AStarTest {
         assertTrue(failures > 100, "failures " + failures); // the sealed-goal check is exercised
     }
 
-    @Test
-    void aGoalSealedInByOpponentsFailsWithoutExploringTheMap() {
-        int side = 200;
+    private static final GridMap OPEN = openMap(200);
+
+    private static GridMap openMap(int side) {
         boolean[] passable = new boolean[side * side];
         Arrays.fill(passable, true);
-        GridMap map = new GridMap("open", side, side, passable);
+        return new GridMap("open", side, side, passable);
+    }
+
+    private static int[] noOccupants(GridMap map) {
         int[] occupant = new int[map.cells()];
         Arrays.fill(occupant, -1);
+        return occupant;
+    }
+
+    @Test
+    void aGoalSealedInByOpponentsFailsWithoutExploringTheMap() {
+        GridMap map = OPEN;
+        int[] occupant = noOccupants(map);
         int goal = map.cell(100, 100);
         // a ring of opponents (ids 5..) at Chebyshev distance 3 around the goal
         int id = 5;
@@ -128,12 +138,8 @@ class AStarTest {
      */
     @Test
     void aLargerPocketIsFoundByResumedChecksWithItsWallAsCertificate() {
-        int side = 200;
-        boolean[] passable = new boolean[side * side];
-        Arrays.fill(passable, true);
-        GridMap map = new GridMap("open", side, side, passable);
-        int[] occupant = new int[map.cells()];
-        Arrays.fill(occupant, -1);
+        GridMap map = OPEN;
+        int[] occupant = noOccupants(map);
         int goal = map.cell(100, 100);
         java.util.Set<Integer> ring = new java.util.TreeSet<>();
         int id = 5;
