@@ -93,7 +93,21 @@ public final class Families {
      * @throws InputException for a factor below 1:1 or one that leaves fewer than one cell
      */
     public static GridMap reduced(GridMap source, int hundredths) {
+        return reduced(source, hundredths, MapWindow.HALF_FREE);
+    }
+
+    /**
+     * As {@link #reduced(GridMap, int)}, a block passable when at least {@code freePercent} percent of it is
+     * (50: at least half; 1: any free cell, the most open drawing; 100: all of it). The name gains
+     * {@code -fP} unless the share is {@link MapWindow#HALF_FREE}. Factor 100 returns the source whatever the share.
+     *
+     * @throws InputException as {@link #reduced(GridMap, int)}, and for a share outside 1..100
+     */
+    public static GridMap reduced(GridMap source, int hundredths, int freePercent) {
         Objects.requireNonNull(source, "source");
+        if (freePercent < 1 || freePercent > 100) {
+            throw new InputException("--free " + freePercent + ": must be 1..100 (the percent of a block's cells that must be free)");
+        }
         int w = (int) (source.width() * 100L / Math.max(1, hundredths));
         int h = (int) (source.height() * 100L / Math.max(1, hundredths));
         if (hundredths < 100 || w < 1 || h < 1) {
@@ -102,7 +116,8 @@ public final class Families {
         if (hundredths == 100) {
             return source;
         }
-        return GridMap.fromRows(source.name() + "-s" + scaleText(hundredths), MapWindow.reducedRows(source, hundredths));
+        return GridMap.fromRows(source.name() + "-s" + scaleText(hundredths) + (freePercent == MapWindow.HALF_FREE ? "" : "-f" + freePercent),
+                MapWindow.reducedRows(source, hundredths, freePercent));
     }
 
     /** A factor in hundredths as typed: {@code 4}, {@code 5.12}, {@code 4.5}. */

@@ -37,7 +37,7 @@ final class CalibrateCommand implements Command {
     public String help() {
         return """
                 usage: calibrate SCENARIO --map NAME --out DIR (--windows FILE[,FILE2] [--scale K[,K2]] [--size N] [--stride N]
-                                 [--region X0,Y0,X1,Y1] [--orientations 1|8|r0,m1,...] | --files A.map,B.map,...
+                                 [--region X0,Y0,X1,Y1] [--orientations 1|8|r0,m1,...] [--free P] | --files A.map,B.map,...
                                  | --house W1,W2 [--damage none|ruins|holes|both|all] [--rooms B,C,...]) [--target CSV] [--fit RND,GRD]
                                  [--held-out SIM] [--seeds 1..5] [--coarse 2] [--test 6..10] [--keep 8] [--threads N]
                                  [--resume] [--close-pockets] [--semantics prototype]
@@ -57,8 +57,10 @@ final class CalibrateCommand implements Command {
                                      m0-m3: the same after a left-right mirror) or those named, e.g. r2,m1;
                                      --scale K[,K2] first reduces the map K:1 (K whole or with two decimals, e.g.
                                      5.12 brings 512 cells to 100; a block is free when at least half of it is;
-                                     labels NAME-sK-...), each factor in turn; defaults: size of the
-                                     scenario's map, stride 32, the whole map, 8 orientations, scale 1
+                                     labels NAME-sK-...), each factor in turn; --free P[,P2] with a scale
+                                     above 1: a block is free when at least P percent of it is (1-100;
+                                     default 50; labels NAME-sK-fP-...), each share in turn; defaults: size
+                                     of the scenario's map, stride 32, the whole map, 8 orientations, scale 1
                   --files A,B        these map files (they must be the scenario map's size for its rectangles)
                   --house W1,W2      MapMaker's house (orthogonal rooms, 71 x 61) with doors of these widths
                                      (1-7; the committed maps have 3), intact (house-dW), ruined (ruins-dW) or
@@ -89,7 +91,7 @@ final class CalibrateCommand implements Command {
     @Override
     public int run(List<String> argList, PrintStream out, PrintStream err) throws Exception {
         Args args = new Args("calibrate").option("--map").option("--out").option("--windows").option("--size").option("--stride")
-                .option("--region").option("--orientations").option("--files").option("--house").option("--damage").option("--rooms").option("--scale").option("--target").option("--fit").option("--held-out")
+                .option("--region").option("--orientations").option("--files").option("--house").option("--damage").option("--rooms").option("--scale").option("--free").option("--target").option("--fit").option("--held-out")
                 .option("--seeds").option("--coarse").option("--test").option("--keep").option("--threads").flag("--resume").flag("--close-pockets")
                 .option(SemanticsFlag.FLAG).parse(argList);
         if (args.positional().size() != 1) {
@@ -104,7 +106,7 @@ final class CalibrateCommand implements Command {
             }
         }
         if (!args.has("--windows")) {
-            for (String f : List.of("--size", "--stride", "--region", "--orientations", "--scale")) {
+            for (String f : List.of("--size", "--stride", "--region", "--orientations", "--scale", "--free")) {
                 if (args.has(f)) {
                     throw new InputException(f + " belongs to --windows");
                 }
@@ -160,6 +162,22 @@ final class CalibrateCommand implements Command {
             for (String k : args.get("--scale", "1").split(",", -1)) {
                 scales.add(Families.scale(k));
             }
+            List<Integer> frees = new ArrayList<>();
+            for (String p : args.get("--free", Integer.toString(org.areaprotection.scenario.MapWindow.HALF_FREE)).split(",", -1)) {
+                int free;
+                try {
+                    free = Integer.parseInt(p.trim());
+                } catch (NumberFormatException e) {
+                    throw new InputException("--free " + args.get("--free", null) + ": expected percents such as 25,50 (1..100)");
+                }
+                if (frees.contains(free)) {
+                    throw new InputException("--free " + args.get("--free", null) + ": percent " + free + " twice");
+                }
+                frees.add(free);
+            }
+            if (args.has("--free") && scales.contains(100)) {
+                throw new InputException("--free belongs to a --scale above 1 (a block of one cell is free or not whatever the share)");
+            }
             GridMap current = scenario.map(mapName);
             int size = args.getInt("--size", Math.max(current.width(), current.height()), 1);
             int stride = args.getInt("--stride", 32, 1);
@@ -172,10 +190,14 @@ final class CalibrateCommand implements Command {
                 GridMap whole = GridMap.load(file);
                 String base = file.getFileName().toString().replaceFirst("\\.map$", "").replaceAll("[^A-Za-z0-9._+-]", "_");
                 for (int scale : scales) {
-                    GridMap source = Families.reduced(whole, scale);
-                    String name = base + (scale == 100 ? "" : "-s" + Families.scaleText(scale));
-                    String what = scale == 100 ? base : file.getFileName() + " reduced " + Families.scaleText(scale) + ":1";
-                    family.addAll(Families.windows(source, name, what, size, stride, region(args.get("--region", null)), orientations));
+                    for (int free : frees) {
+                        GridMap source = Families.reduced(whole, scale, free);
+                        boolean half = free == org.areaprotection.scenario.MapWindow.HALF_FREE;
+                        String name = base + (scale == 100 ? "" : "-s" + Families.scaleText(scale)) + (half ? "" : "-f" + free);
+                        String what = scale == 100 ? base : file.getFileName() + " reduced " + Families.scaleText(scale) + ":1"
+                                + (half ? "" : " (a block free when " + free + "% of it is)");
+                        family.addAll(Families.windows(source, name, what, size, stride, region(args.get("--region", null)), orientations));
+                    }
                 }
             }
         } else if (args.has("--house")) {

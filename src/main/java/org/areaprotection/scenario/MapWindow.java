@@ -38,20 +38,37 @@ public final class MapWindow {
         return v * size + u;
     }
 
+    /** The share of a block's cells, in percent, that must be passable for the reduced cell to be ({@link #reducedRows}). */
+    public static final int HALF_FREE = 50;
+
     /**
-     * The rows of {@code source} reduced {@code hundredths}/100 : 1: cell (x, y) stands for the block of
-     * columns {@code floor(x * f) .. floor((x + 1) * f) - 1} (f the factor) and the rows likewise; it is {@code .}
-     * when at least half of the block is passable, else the block's commonest blocked character (ties: the
-     * lowest). The result has {@code floor(width / f)} columns and {@code floor(height / f)} rows; a factor of
-     * 100 hundredths copies the map. Exact integer blocks, O(source cells).
+     * The rows of {@code source} reduced {@code hundredths}/100 : 1, a block free when at least half of it is:
+     * {@link #reducedRows(org.areaprotection.grid.GridMap, int, int)} with {@link #HALF_FREE}.
      *
      * @throws IllegalArgumentException for a factor below 100 or one that leaves no cell
      */
     public static String[] reducedRows(org.areaprotection.grid.GridMap source, int hundredths) {
+        return reducedRows(source, hundredths, HALF_FREE);
+    }
+
+    /**
+     * The rows of {@code source} reduced {@code hundredths}/100 : 1: cell (x, y) stands for the block of
+     * columns {@code floor(x * f) .. floor((x + 1) * f) - 1} (f the factor) and the rows likewise; it is {@code .}
+     * when at least {@code freePercent} percent of the block is passable, else the block's commonest blocked
+     * character (ties: the lowest). The result has {@code floor(width / f)} columns and {@code floor(height / f)}
+     * rows; a factor of 100 hundredths copies the map (any share of a 1-cell block is the cell itself). Exact
+     * integer blocks, O(source cells).
+     *
+     * @throws IllegalArgumentException for a factor below 100, one that leaves no cell, or a share outside 1..100
+     */
+    public static String[] reducedRows(org.areaprotection.grid.GridMap source, int hundredths, int freePercent) {
         int w = (int) (source.width() * 100L / Math.max(1, hundredths));
         int h = (int) (source.height() * 100L / Math.max(1, hundredths));
         if (hundredths < 100 || w < 1 || h < 1) {
             throw new IllegalArgumentException("factor " + hundredths + "/100 for a " + source.width() + "x" + source.height() + " map");
+        }
+        if (freePercent < 1 || freePercent > 100) {
+            throw new IllegalArgumentException("free share " + freePercent + "%: must be 1..100");
         }
         String[] rows = new String[h];
         int[] count = new int[Character.MAX_VALUE + 1];
@@ -84,7 +101,7 @@ public final class MapWindow {
                         count[source.terrain(source.cell(sx, sy))] = 0;
                     }
                 }
-                row.append(2 * free >= (sx1 - sx0) * (sy1 - sy0) ? '.' : common);
+                row.append(100L * free >= (long) freePercent * (sx1 - sx0) * (sy1 - sy0) ? '.' : common);
             }
             rows[y] = row.toString();
         }

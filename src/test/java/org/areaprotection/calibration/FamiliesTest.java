@@ -94,7 +94,7 @@ class FamiliesTest {
         assertEquals(List.of("."), rows(Families.reduced(GridMap.fromRows("n", "...@@", "..@@@", "@@@@@", "@@@@@", "@@@@@"), 300)),
                 "5 of 9 free; the cells past the last whole block are left out");
         assertEquals(rows(m), rows(Families.reduced(m, 100)));
-        // 4 columns to 3 (factor 1.33): blocks of columns 0, 1, 2-3; rows likewise
+        // 4 columns to 3 (factor 1.33): blocks of columns 0, 1 and 2 (column 3 fills no block); rows likewise
         assertEquals(List.of("..@", "..@", ".@@"), rows(Families.reduced(m, 133)));
         assertEquals(List.of("m-s1.33"), List.of(Families.reduced(m, 133).name()));
         assertThrows(InputException.class, () -> Families.reduced(m, 99));
@@ -106,6 +106,25 @@ class FamiliesTest {
                 + Families.scaleText(405));
         assertThrows(InputException.class, () -> Families.scale("5.123"));
         assertThrows(InputException.class, () -> Families.scale("x"));
+    }
+
+    @Test
+    void theFreeShareDecidesWhichBlocksOfAReducedMapAreFree() {
+        // 2 x 2 blocks with 4, 2 (top row), 1 and 0 (bottom row) free cells
+        GridMap m = GridMap.fromRows("m", "..@.", "..@.", ".@@@", "@@@@");
+        assertEquals(rows(Families.reduced(m, 200)), rows(Families.reduced(m, 200, 50)), "50% is the default");
+        assertEquals(List.of("..", ".@"), rows(Families.reduced(m, 200, 25)), "a quarter: 1 of 4 is enough");
+        assertEquals(List.of("..", ".@"), rows(Families.reduced(m, 200, 1)), "any free cell");
+        assertEquals(List.of(".@", "@@"), rows(Families.reduced(m, 200, 51)), "more than half: 2 of 4 is not enough");
+        assertEquals(List.of(".@", "@@"), rows(Families.reduced(m, 200, 100)), "all of it");
+        assertEquals(List.of("m-s2-f25", "m-s2"), List.of(Families.reduced(m, 200, 25).name(), Families.reduced(m, 200, 50).name()));
+        // blocks of unequal size (factor 1.5: columns 0 and 1-2, rows likewise): 1 of 1, 1 of 2 (top row), 2 of 2, 1 of 4
+        assertEquals(List.of("..", ".@"), rows(Families.reduced(m, 150, 26)));
+        assertEquals(List.of("..", ".."), rows(Families.reduced(m, 150, 25)));
+        assertEquals(List.of(".@", ".@"), rows(Families.reduced(m, 150, 51)));
+        assertEquals(rows(m), rows(Families.reduced(m, 100, 90)), "1:1 copies the map whatever the share");
+        assertThrows(InputException.class, () -> Families.reduced(m, 200, 0));
+        assertThrows(InputException.class, () -> Families.reduced(m, 200, 101));
     }
 
     @Test

@@ -174,6 +174,11 @@ class CalibrateCommandTest {
         cases.put(new String[] {"--windows", dir.resolve("open.map").toString(), "--scale", "2,x"}, "--scale x: expected factors such as 4 or 5.12");
         cases.put(new String[] {"--windows", dir.resolve("open.map").toString(), "--scale", "20"}, "--scale 20: must be 1 or more and leave a cell");
         cases.put(new String[] {"--windows", dir.resolve("open.map") + ",", "--size", "5"}, "an empty file name");
+        cases.put(new String[] {files, "--free", "25"}, "--free belongs to --windows");
+        cases.put(new String[] {"--windows", dir.resolve("open.map").toString(), "--scale", "2", "--free", "25,x"}, "--free 25,x: expected percents");
+        cases.put(new String[] {"--windows", dir.resolve("open.map").toString(), "--scale", "2", "--free", "25,25"}, "--free 25,25: percent 25 twice");
+        cases.put(new String[] {"--windows", dir.resolve("open.map").toString(), "--scale", "2", "--free", "0"}, "--free 0: must be 1..100");
+        cases.put(new String[] {"--windows", dir.resolve("open.map").toString(), "--scale", "1,2", "--free", "25"}, "--free belongs to a --scale above 1");
         cases.put(new String[] {files, "--seeds", "1..3", "--test", "3..4"}, "--seeds and --test share seed 3");
         cases.put(new String[] {files, "--coarse", "9"}, "--coarse 9: more than the 5 fitting seeds");
         cases.put(new String[] {files, "--fit", "RND,XYZ"}, "no column XYZ");
