@@ -21,8 +21,9 @@ import org.areaprotection.grid.GridMap;
  * is maximum for the sinks added so far along residual paths found by a search backwards from the new
  * sink, best first by grid distance to the sources, which stays local to the sink's surroundings; a
  * sink that would push the cut over the budget is undone exactly. Searches that fail mark what they
- * saw as dead until the flow changes, so targets inside an already sealed area cost nothing. (Dinic
- * was measured first: on a 512 x 512 map its global BFS phases made it three to five times slower.)
+ * saw as dead until the capacities change (pushes only shrink what the sources reach), so targets
+ * inside an already sealed area cost nothing. (Dinic was measured first: on a 512 x 512 map its
+ * global BFS phases made it three to five times slower.)
  * {@link #cutCells()} then returns the minimum cut nearest the sinks (the sink side of every maximum
  * flow is the same). Not thread-safe; one instance serves one planner, {@link #reset} between cuts.
  */
@@ -49,7 +50,12 @@ final class VertexCut {
     private final byte[] viaArc;
     private final int[] bucketHead;
     private final int[] nextInBucket;
-    /** Nodes known to have no residual path from a source, valid while {@code dead[x] == version}. */
+    /**
+     * Nodes known to have no residual path from a source, valid while {@code dead[x] == version}. A push
+     * keeps them dead (see {@link #push}); only a change of capacities (a reset, the narrow-cell
+     * weights) starts a new version. Skipping them changes no search's outcome: every predecessor of a
+     * dead node is dead too, so the live nodes are found from live nodes in the same order.
+     */
     private final int[] dead;
     private int version;
     private int versions;
@@ -230,7 +236,6 @@ final class VertexCut {
         }
         net.sink[t] = true;
         undoSize = 0;
-        int before = version;
         long limit = overBudget();
         long gained = 0;
         while (flow + gained < limit) {
@@ -249,7 +254,8 @@ final class VertexCut {
         for (int i = undoSize - 3; i >= 0; i -= 3) {
             net.apply(undo[i], undo[i + 1], -undo[i + 2]);
         }
-        version = before; // the network is as it was, so what was known dead then is dead again
+        // the network is as it was, and so are the dead marks: a rejected sink's searches all succeeded,
+        // so they marked nothing
         net.sink[t] = false;
         return false;
     }
@@ -305,7 +311,7 @@ final class VertexCut {
      * first by the grid distance to the sources (any augmenting path keeps Ford-Fulkerson exact; the
      * guide keeps the search close to a straight line on open ground), and augments along the first one
      * found by its bottleneck (at most {@code limit}), logging it for undoing. A search that fails has
-     * seen every node from which a start is reachable; those are marked dead until the flow changes.
+     * seen every node from which a start is reachable; those are marked dead until the capacities change.
      *
      * @return the amount pushed, 0 if no path exists
      */
@@ -401,7 +407,9 @@ final class VertexCut {
             undo[undoSize++] = viaArc[p];
             undo[undoSize++] = a;
         }
-        version = ++versions;
+        // no new version: the nodes known dead stay dead. Before the push, the set A of nodes a source
+        // reaches has no residual arc leaving it; the path lies in A, so the reverse arcs it creates join
+        // nodes of A and the push only removes arcs elsewhere: A can only shrink
         return a;
     }
 }
