@@ -193,11 +193,14 @@ final class CutPlanner {
         int[] open = sinks.clone();
         if (sinks.length > 0 && budget > 0) {
             vc.reset(source, budget);
+            // the narrow-cell weights from the start: a sink fits the budget under them exactly when it
+            // does by cells (VertexCut), and the final flow is as maximum as after a second stage, so the
+            // cut nearest the sinks is the same; found in a third fewer augmenting paths (the paper matrix)
+            vc.preferNarrowCells();
             boolean all = true;
             for (int t : sinks) {
                 all &= vc.tryAddSink(t);
             }
-            vc.preferNarrowCells();
             cut = vc.cutCells();
             if (cut.length != vc.cutSize()) {
                 throw new IllegalStateException("cut of " + cut.length + " cells for a flow worth " + vc.cutSize());

@@ -16,6 +16,11 @@ import org.areaprotection.grid.GridMap;
  * a cell cost {@code unit + p(c)}, p(c) its number of passable neighbours (0..4), and augments on: with
  * {@code unit > 4 * budget} a cut with fewer cells still always costs less, and among the smallest cuts
  * the cheapest goes through the narrowest cells (the door itself rather than the room cell beside it).
+ * The weights may as well be set before the first sink (as {@link CutPlanner} does): a cut of
+ * {@code k <= budget} cells then costs less than {@code unit * (k + 1) <= unit * (budget + 1)} and one
+ * of more cells at least that, so {@link #tryAddSink} keeps the same sinks, and the flow it ends with
+ * is as maximum as the second stage's, so {@link #cutCells()} is the same; the weighted paths carry
+ * whole cells, where a second stage pushes the weights' small remainders one path at a time.
  *
  * <p>The network is filled sink by sink ({@link #tryAddSink}): Ford-Fulkerson, augmenting a flow that
  * is maximum for the sinks added so far along residual paths found by a search backwards from the new
