@@ -44,6 +44,7 @@ final class MultiStageStrategy implements Strategy {
     private int[] targets;
     private boolean[] isTarget;
     private TargetDistances targetDistances;
+    private TargetRows targetRows; // null: learn reads targetDistances directly
     private int[] prevAttackers;
     private int[] prevDefenders;
     private int[] misses;
@@ -91,6 +92,9 @@ final class MultiStageStrategy implements Strategy {
             isTarget[t] = true;
         }
         targetDistances = TargetDistances.of(map, targets, fieldBudget);
+        // the fields are a cache line per target and cell; Manhattan distances cost no memory access
+        targetRows = targetDistances.exact() && targets.length > 0 && TargetRows.fits(map)
+                ? new TargetRows(map, targetDistances, targets.length) : null;
         prevAttackers = view.attackerStarts();
         prevDefenders = view.defenderStarts();
         misses = new int[view.attackers() * targets.length];
@@ -192,11 +196,23 @@ final class MultiStageStrategy implements Strategy {
                 moved[m++] = a; // attackers standing still (arrived, blocked) learn nothing
             }
         }
-        for (int j = 0; j < k; j++) {
-            for (int i = 0; i < m; i++) {
-                int a = moved[i];
-                if (dist.at(j, attackers[a]) >= dist.at(j, prevAttackers[a])) {
-                    misses[a * k + j]++;
+        for (int i = 0; i < m; i++) {
+            int a = moved[i];
+            int base = a * k;
+            int from = targetRows == null ? -1 : targetRows.row(prevAttackers[a]);
+            int to = from < 0 ? -1 : targetRows.row(attackers[a]);
+            if (to >= 0) {
+                char[] rows = targetRows.rows();
+                for (int j = 0; j < k; j++) {
+                    if (rows[to + j] >= rows[from + j]) {
+                        misses[base + j]++;
+                    }
+                }
+            } else {
+                for (int j = 0; j < k; j++) {
+                    if (dist.at(j, attackers[a]) >= dist.at(j, prevAttackers[a])) {
+                        misses[base + j]++;
+                    }
                 }
             }
         }
