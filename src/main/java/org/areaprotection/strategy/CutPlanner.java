@@ -192,11 +192,10 @@ final class CutPlanner {
         int[] sealed = new int[0];
         int[] open = sinks.clone();
         if (sinks.length > 0 && budget > 0) {
-            vc.reset(source, budget);
             // the narrow-cell weights from the start: a sink fits the budget under them exactly when it
             // does by cells (VertexCut), and the final flow is as maximum as after a second stage, so the
             // cut nearest the sinks is the same; found in a third fewer augmenting paths (the paper matrix)
-            vc.preferNarrowCells();
+            vc.reset(source, budget, true);
             boolean all = true;
             for (int t : sinks) {
                 all &= vc.tryAddSink(t);

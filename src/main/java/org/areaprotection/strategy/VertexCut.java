@@ -109,6 +109,14 @@ final class VertexCut {
      * @throws IllegalArgumentException on a negative or too large budget or a source array of the wrong length
      */
     void reset(boolean[] sources, int budget) {
+        reset(sources, budget, false);
+    }
+
+    /**
+     * {@link #reset(boolean[], int)}, and with {@code narrowCells} the network is as after a following
+     * {@link #preferNarrowCells()}, its weights set in the same pass over the cells.
+     */
+    void reset(boolean[] sources, int budget, boolean narrowCells) {
         if (budget < 0) {
             throw new IllegalArgumentException("budget must not be negative, got " + budget);
         }
@@ -120,7 +128,7 @@ final class VertexCut {
         }
         this.budget = budget;
         this.unit = 5 * (budget + 2);
-        this.weighted = false;
+        this.weighted = narrowCells;
         this.flow = 0;
         this.undoSize = 0;
         for (int i = 0; i < sinkCount; i++) {
@@ -141,7 +149,7 @@ final class VertexCut {
         for (int c = 0; c < cells; c++) {
             boolean s = sources[c] && map.isPassable(c);
             net.source[c] = s;
-            net.cellCap[c] = !map.isPassable(c) ? 0 : s ? INF : 1;
+            net.cellCap[c] = !map.isPassable(c) ? 0 : s ? INF : narrowCells ? unit + net.narrow[c] : 1;
             if (s) {
                 toSource[c] = 0;
                 queue[tail++] = c;

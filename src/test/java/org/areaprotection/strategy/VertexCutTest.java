@@ -207,6 +207,36 @@ class VertexCutTest {
     }
 
     @Test
+    void weightsFromTheStartKeepTheSinksAndTheCutOfTwoStages() {
+        // CutPlanner's order (narrow-cell weights set by the reset, one network reused) against the two
+        // stages (sinks by cells, then the weights): the same sinks kept, the same cut
+        SplittableRandom rng = new SplittableRandom(23);
+        int rejected = 0;
+        for (int round = 0; round < 200; round++) {
+            Case c = randomCase(rng);
+            int budget = 1 + rng.nextInt(3);
+            VertexCut twoStages = new VertexCut(c.map(), c.source(), budget);
+            VertexCut reused = new VertexCut(c.map());
+            reused.reset(c.source(), budget, true);
+            for (int t : c.sinks()) {
+                boolean kept = twoStages.tryAddSink(t);
+                assertEquals(kept, reused.tryAddSink(t), "round " + round + " sink " + t);
+                rejected += kept ? 0 : 1;
+            }
+            twoStages.preferNarrowCells();
+            assertEquals(twoStages.flow(), reused.flow(), "round " + round);
+            assertArrayEquals(twoStages.cutCells(), reused.cutCells(), "round " + round);
+            // and a second cut on the reused network is as on a new one
+            reused.reset(c.source(), budget, true);
+            for (int t : c.sinks()) {
+                reused.tryAddSink(t);
+            }
+            assertArrayEquals(twoStages.cutCells(), reused.cutCells(), "round " + round + " again");
+        }
+        assertTrue(rejected > 10, "too few rejections: " + rejected);
+    }
+
+    @Test
     void theCutGoesThroughTheDoorNotTheCellsBesideIt() {
         // Source at (1,1), target at (6,2). The door (4,1) and its in-line neighbours (3,1), (5,1) each cut
         // the rooms apart on their own; the door, with two passable neighbours, is the narrowest.
