@@ -16,13 +16,19 @@ import org.areaprotection.grid.GridMap;
  * a cell cost {@code unit + p(c)}, p(c) its number of passable neighbours (0..4), and augments on: with
  * {@code unit > 4 * budget} a cut with fewer cells still always costs less, and among the smallest cuts
  * the cheapest goes through the narrowest cells (the door itself rather than the room cell beside it).
+ * The weights may as well be set before the first sink (as {@link CutPlanner} does): a cut of
+ * {@code k <= budget} cells then costs less than {@code unit * (k + 1) <= unit * (budget + 1)} and one
+ * of more cells at least that, so {@link #tryAddSink} keeps the same sinks, and the flow it ends with
+ * is as maximum as the second stage's, so {@link #cutCells()} is the same; the weighted paths carry
+ * whole cells, where a second stage pushes the weights' small remainders one path at a time.
  *
  * <p>The network is filled sink by sink ({@link #tryAddSink}): Ford-Fulkerson, augmenting a flow that
  * is maximum for the sinks added so far along residual paths found by a search backwards from the new
  * sink, best first by grid distance to the sources, which stays local to the sink's surroundings; a
  * sink that would push the cut over the budget is undone exactly. Searches that fail mark what they
- * saw as dead until the flow changes, so targets inside an already sealed area cost nothing. (Dinic
- * was measured first: on a 512 x 512 map its global BFS phases made it three to five times slower.)
+ * saw as dead until the capacities change (pushes only shrink what the sources reach), so targets
+ * inside an already sealed area cost nothing. (Dinic was measured first: on a 512 x 512 map its
+ * global BFS phases made it three to five times slower.)
  * {@link #cutCells()} then returns the minimum cut nearest the sinks (the sink side of every maximum
  * flow is the same). Not thread-safe; one instance serves one planner, {@link #reset} between cuts.
  */
@@ -49,7 +55,12 @@ final class VertexCut {
     private final byte[] viaArc;
     private final int[] bucketHead;
     private final int[] nextInBucket;
-    /** Nodes known to have no residual path from a source, valid while {@code dead[x] == version}. */
+    /**
+     * Nodes known to have no residual path from a source, valid while {@code dead[x] == version}. A push
+     * keeps them dead (see {@link #push}); only a change of capacities (a reset, the narrow-cell
+     * weights) starts a new version. Skipping them changes no search's outcome: every predecessor of a
+     * dead node is dead too, so the live nodes are found from live nodes in the same order.
+     */
     private final int[] dead;
     private int version;
     private int versions;
@@ -98,6 +109,14 @@ final class VertexCut {
      * @throws IllegalArgumentException on a negative or too large budget or a source array of the wrong length
      */
     void reset(boolean[] sources, int budget) {
+        reset(sources, budget, false);
+    }
+
+    /**
+     * {@link #reset(boolean[], int)}, and with {@code narrowCells} the network is as after a following
+     * {@link #preferNarrowCells()}, its weights set in the same pass over the cells.
+     */
+    void reset(boolean[] sources, int budget, boolean narrowCells) {
         if (budget < 0) {
             throw new IllegalArgumentException("budget must not be negative, got " + budget);
         }
@@ -109,7 +128,7 @@ final class VertexCut {
         }
         this.budget = budget;
         this.unit = 5 * (budget + 2);
-        this.weighted = false;
+        this.weighted = narrowCells;
         this.flow = 0;
         this.undoSize = 0;
         for (int i = 0; i < sinkCount; i++) {
@@ -130,7 +149,7 @@ final class VertexCut {
         for (int c = 0; c < cells; c++) {
             boolean s = sources[c] && map.isPassable(c);
             net.source[c] = s;
-            net.cellCap[c] = !map.isPassable(c) ? 0 : s ? INF : 1;
+            net.cellCap[c] = !map.isPassable(c) ? 0 : s ? INF : narrowCells ? unit + net.narrow[c] : 1;
             if (s) {
                 toSource[c] = 0;
                 queue[tail++] = c;
@@ -230,7 +249,6 @@ final class VertexCut {
         }
         net.sink[t] = true;
         undoSize = 0;
-        int before = version;
         long limit = overBudget();
         long gained = 0;
         while (flow + gained < limit) {
@@ -249,7 +267,8 @@ final class VertexCut {
         for (int i = undoSize - 3; i >= 0; i -= 3) {
             net.apply(undo[i], undo[i + 1], -undo[i + 2]);
         }
-        version = before; // the network is as it was, so what was known dead then is dead again
+        // the network is as it was, and so are the dead marks: a rejected sink's searches all succeeded,
+        // so they marked nothing
         net.sink[t] = false;
         return false;
     }
@@ -305,7 +324,7 @@ final class VertexCut {
      * first by the grid distance to the sources (any augmenting path keeps Ford-Fulkerson exact; the
      * guide keeps the search close to a straight line on open ground), and augments along the first one
      * found by its bottleneck (at most {@code limit}), logging it for undoing. A search that fails has
-     * seen every node from which a start is reachable; those are marked dead until the flow changes.
+     * seen every node from which a start is reachable; those are marked dead until the capacities change.
      *
      * @return the amount pushed, 0 if no path exists
      */
@@ -401,7 +420,9 @@ final class VertexCut {
             undo[undoSize++] = viaArc[p];
             undo[undoSize++] = a;
         }
-        version = ++versions;
+        // no new version: the nodes known dead stay dead. Before the push, the set A of nodes a source
+        // reaches has no residual arc leaving it; the path lies in A, so the reverse arcs it creates join
+        // nodes of A and the push only removes arcs elsewhere: A can only shrink
         return a;
     }
 }
