@@ -21,9 +21,12 @@ final class WaveDistances {
     private final int rows;
     private long[][] now = new long[0][];  // per word: the sources (bits) that have reached each padded cell
     private long[][] next = new long[0][];
-    // per word, per row of the bordered grid: whether the row changed at the last level, and at this one
-    private boolean[][] changed = new boolean[0][];
-    private boolean[][] changing = new boolean[0][];
+    // per word, per row of the bordered grid: the columns between which the row changed at the last level
+    // (first and last changed column; first > last when nothing changed), and at this one
+    private int[][] changedFirst = new int[0][];
+    private int[][] changedLast = new int[0][];
+    private int[][] changingFirst = new int[0][];
+    private int[][] changingLast = new int[0][];
     private long[] waiting = new long[0];  // sought x words: the bits that are still to arrive there
     private int[] soughtPad = new int[0];
     private int[] wordWaiting = new int[0]; // per word: sought cells still waiting for one of its bits
@@ -51,13 +54,17 @@ final class WaveDistances {
         for (int w = 0; w < words; w++) {
             java.util.Arrays.fill(now[w], 0L);
             java.util.Arrays.fill(next[w], 0L);
-            java.util.Arrays.fill(changed[w], false);
+            java.util.Arrays.fill(changedFirst[w], Integer.MAX_VALUE);
+            java.util.Arrays.fill(changedLast[w], -1);
             wordWaiting[w] = 0;
         }
         for (int j = 0; j < sourceCount; j++) {
             int p = grid.pad(openCell(sources[j]));
             now[j >>> 6][p] |= 1L << j;
-            changed[j >>> 6][p / stride] = true;
+            int r = p / stride;
+            int column = p - r * stride;
+            changedFirst[j >>> 6][r] = Math.min(changedFirst[j >>> 6][r], column);
+            changedLast[j >>> 6][r] = Math.max(changedLast[j >>> 6][r], column);
         }
         java.util.Arrays.fill(out, 0, sourceCount * soughtCount, AttackGrid.UNREACHABLE);
         for (int i = 0; i < soughtCount; i++) {
@@ -83,13 +90,16 @@ final class WaveDistances {
             }
             for (int w = 0; w < words; w++) {
                 if (wordWaiting[w] > 0) {
-                    sweep(now[w], next[w], open, changed[w], changing[w]);
+                    sweep(now[w], next[w], open, changedFirst[w], changedLast[w], changingFirst[w], changingLast[w]);
                     long[] swap = now[w];
                     now[w] = next[w];
                     next[w] = swap;
-                    boolean[] flip = changed[w];
-                    changed[w] = changing[w];
-                    changing[w] = flip;
+                    int[] flip = changedFirst[w];
+                    changedFirst[w] = changingFirst[w];
+                    changingFirst[w] = flip;
+                    flip = changedLast[w];
+                    changedLast[w] = changingLast[w];
+                    changingLast[w] = flip;
                 }
             }
             left = record(level, words, soughtCount, sourceCount, out);
@@ -98,25 +108,47 @@ final class WaveDistances {
 
     /**
      * One BFS level for 64 sources: a cell holds what it held and, when open, what its neighbours held.
-     * A row none of whose three rows (it and its neighbours) changed at the last level is the same as at
-     * the last level, which {@code to} (the level before that) already holds for it: it is skipped, so
-     * the rows the waves have passed and those they have not reached cost nothing.
+     * A cell none of whose five cells (it and its four neighbours) changed at the last level is the same
+     * as at the last level, which {@code to} (the level before that) already holds for it: it is skipped.
+     * Per row only the columns from one left of the first to one right of the last column changed at the
+     * last level in it or the rows above and below are swept, so the rows the waves have passed or not
+     * reached, and the parts of a row on either side of the fronts, cost nothing; then the row's changed
+     * span is found from both ends of the swept one. The border columns are walls, never set, never swept.
      */
-    private void sweep(long[] from, long[] to, long[] open, boolean[] changed, boolean[] changing) {
+    private void sweep(long[] from, long[] to, long[] open, int[] changedFirst, int[] changedLast,
+            int[] changingFirst, int[] changingLast) {
         int s = stride;
         for (int r = 1; r < rows - 1; r++) {
-            boolean moved = false;
-            if (changed[r - 1] || changed[r] || changed[r + 1]) {
+            int first = Math.min(changedFirst[r - 1], Math.min(changedFirst[r], changedFirst[r + 1])) - 1;
+            int last = Math.max(changedLast[r - 1], Math.max(changedLast[r], changedLast[r + 1])) + 1;
+            first = Math.max(first, 1);
+            last = Math.min(last, s - 2);
+            int movedFirst = Integer.MAX_VALUE;
+            int movedLast = -1;
+            if (first <= last) {
                 long diff = 0;
-                for (int c = r * s, end = c + s; c < end; c++) {
+                int row = r * s;
+                for (int c = row + first, end = row + last; c <= end; c++) {
                     long was = from[c];
                     long v = was | ((from[c - 1] | from[c + 1] | from[c - s] | from[c + s]) & open[c]);
                     to[c] = v;
                     diff |= v ^ was;
                 }
-                moved = diff != 0;
+                if (diff != 0) {
+                    int a = row + first;
+                    while (to[a] == from[a]) {
+                        a++;
+                    }
+                    int b = row + last;
+                    while (to[b] == from[b]) {
+                        b--;
+                    }
+                    movedFirst = a - row;
+                    movedLast = b - row;
+                }
             }
-            changing[r] = moved;
+            changingFirst[r] = movedFirst;
+            changingLast[r] = movedLast;
         }
     }
 
@@ -163,8 +195,10 @@ final class WaveDistances {
             }
             now = n;
             next = x;
-            changed = new boolean[words][rows];
-            changing = new boolean[words][rows];
+            changedFirst = new int[words][rows];
+            changedLast = new int[words][rows];
+            changingFirst = new int[words][rows];
+            changingLast = new int[words][rows];
             wordWaiting = new int[words];
         }
         if (waiting.length < (long) soughtCount * words) {
