@@ -128,7 +128,7 @@ final class WaveDistances {
             if (first <= last) {
                 long diff = 0;
                 int row = r * s;
-                for (int c = row + first, end = row + last; c <= end; c++) {
+                for (int c = row + first, end = row + last + 1; c < end; c++) {
                     long was = from[c];
                     long v = was | ((from[c - 1] | from[c + 1] | from[c - s] | from[c + s]) & open[c]);
                     to[c] = v;
