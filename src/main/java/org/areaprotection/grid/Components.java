@@ -33,46 +33,65 @@ public final class Components {
             throw new IllegalArgumentException("arrays shorter than the map's " + cells + " cells");
         }
         Arrays.fill(component, 0, cells, -1);
-        int w = map.width();
         int next = 0;
         for (int s = 0; s < cells; s++) {
             if (component[s] >= 0 || !open(map, closed, s)) {
                 continue;
             }
             int id = next++;
-            int head = 0;
-            int tail = 0;
-            component[s] = id;
-            queue[tail++] = s;
-            while (head < tail) {
-                int c = queue[head++];
-                int x = c % w;
-                if (c >= w) {
-                    tail = visit(map, closed, component, queue, c - w, id, tail);
-                }
-                if (x > 0) {
-                    tail = visit(map, closed, component, queue, c - 1, id, tail);
-                }
-                if (x < w - 1) {
-                    tail = visit(map, closed, component, queue, c + 1, id, tail);
-                }
-                if (c + w < cells) {
-                    tail = visit(map, closed, component, queue, c + w, id, tail);
-                }
-            }
+            int n = labelFrom(map, closed, s, id, 0, component, queue);
             if (size != null) {
-                size[id] = tail;
+                size[id] = n;
             }
         }
         return next;
     }
 
-    private static boolean open(GridMap map, Closed closed, int c) {
+    /**
+     * Labels one component: the open cells (passable, not {@code closed}) connected to {@code seed} get
+     * {@code id}. A cell counts as labelled already when its entry is at least {@code labelledFrom}, so
+     * a caller labelling on demand can keep entries of earlier labellings (all below {@code labelledFrom})
+     * instead of clearing the array; entries in the component must be below it. O(the component's cells
+     * and their neighbours); nothing allocated.
+     *
+     * @param seed  an open cell (not checked)
+     * @param queue scratch of at least the component's size
+     * @return the component's number of cells
+     */
+    public static int labelFrom(GridMap map, Closed closed, int seed, int id, int labelledFrom, int[] component, int[] queue) {
+        int cells = map.cells();
+        int w = map.width();
+        int head = 0;
+        int tail = 0;
+        component[seed] = id;
+        queue[tail++] = seed;
+        while (head < tail) {
+            int c = queue[head++];
+            int x = c % w;
+            if (c >= w) {
+                tail = visit(map, closed, component, queue, c - w, id, labelledFrom, tail);
+            }
+            if (x > 0) {
+                tail = visit(map, closed, component, queue, c - 1, id, labelledFrom, tail);
+            }
+            if (x < w - 1) {
+                tail = visit(map, closed, component, queue, c + 1, id, labelledFrom, tail);
+            }
+            if (c + w < cells) {
+                tail = visit(map, closed, component, queue, c + w, id, labelledFrom, tail);
+            }
+        }
+        return tail;
+    }
+
+    /** Whether {@code c} is passable and not {@code closed} (null: none closed). */
+    public static boolean open(GridMap map, Closed closed, int c) {
         return map.isPassable(c) && (closed == null || !closed.closed(c));
     }
 
-    private static int visit(GridMap map, Closed closed, int[] component, int[] queue, int c, int id, int tail) {
-        if (component[c] < 0 && open(map, closed, c)) {
+    private static int visit(GridMap map, Closed closed, int[] component, int[] queue, int c, int id, int labelledFrom,
+            int tail) {
+        if (component[c] < labelledFrom && open(map, closed, c)) {
             component[c] = id;
             queue[tail++] = c;
         }

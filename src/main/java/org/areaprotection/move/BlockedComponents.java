@@ -15,7 +15,8 @@ import org.areaprotection.grid.GridMap;
  * <li><b>Component labels.</b> A failed search explores the start's whole component in vain. The wasted
  *     work is added up per team (this phase and the team's last); once it reaches the cost of one
  *     labelling (the map's cells), start and goal are first compared by the labels of the map with what
- *     blocks the team closed, recomputed only when the version changes. A failure the labels catch
+ *     blocks the team closed, valid while the version holds and made on demand (the start's component,
+ *     when a question first needs it). A failure the labels catch
  *     counts as the size of the start's component, the work it saved, so labels stay in use while
  *     failures go on and are dropped when they stop.
  * <li><b>Certificates.</b> A failed search leaves the cells that blocked it around the side it closed
@@ -50,6 +51,9 @@ final class BlockedComponents {
     private final FailedRegions regions;
     private Team labelledTeam;
     private long labelledVersion = -1;
+    /** The first label of the current version's labelling; entries of {@link #component} below it are stale. */
+    private int labelBase;
+    private int nextLabel;
 
     BlockedComponents(GridMap map, MoverCells scratch, int attackers, int agents) {
         this.map = map;
@@ -174,8 +178,15 @@ final class BlockedComponents {
 
     /**
      * True when failures have wasted a labelling's worth of work lately and the labels (of the map with
-     * {@code closed} cells blocked, made or reused for the team's current version) put start and goal
-     * apart; such a failure is recorded for the agent.
+     * {@code closed} cells blocked, for the team's current version) put start and goal apart; such a
+     * failure is recorded for the agent.
+     *
+     * <p>The labels are made on demand: only the start's component is labelled, when a question first
+     * needs it in this version, so one labelling costs the components asked about, not the map (the
+     * paper's matrix under bottleneck: about 2,600 of the 5,300 open cells for the first question of a
+     * version). A goal not labelled with the start's label once the start's component is complete lies
+     * outside it: the same answer as a labelling of the whole map. Labels of earlier versions stay in the
+     * array below {@link #labelBase}, so nothing is cleared per version.
      */
     boolean apart(int agent, int start, int goal, Team team, Components.Closed closed) {
         int t = team.ordinal();
@@ -183,22 +194,32 @@ final class BlockedComponents {
             return false;
         }
         long version = blockVersion[t];
+        if (component == null) {
+            scratch.ensureLabels(map.cells());
+            component = scratch.component;
+            componentSize = scratch.componentSize;
+            java.util.Arrays.fill(component, 0, map.cells(), -1); // the pool's array holds an earlier run's labels
+            nextLabel = 0;
+        }
         if (labelledTeam != team || labelledVersion != version) {
-            if (component == null) {
-                scratch.ensureLabels(map.cells());
-                component = scratch.component;
-                componentSize = scratch.componentSize;
+            if (nextLabel > Integer.MAX_VALUE - map.cells()) {
+                java.util.Arrays.fill(component, 0, map.cells(), -1);
+                nextLabel = 0;
             }
-            Components.label(map, closed, component, componentSize, scratch.bfsQueue);
+            labelBase = nextLabel; // every label below it is stale
             labelledTeam = team;
             labelledVersion = version;
         }
-        int cg = component[goal];
-        if (cg >= 0 && component[start] == cg) {
+        int cs = component[start];
+        if (cs < labelBase && Components.open(map, closed, start)) {
+            cs = nextLabel++;
+            componentSize[cs - labelBase] = Components.labelFrom(map, closed, start, cs, labelBase, component, scratch.bfsQueue);
+        }
+        if (cs >= labelBase && component[goal] == cs) {
             return false;
         }
         failedAtVersion[agent] = version + 1;
-        wastedThisPhase[t] += component[start] >= 0 ? componentSize[component[start]] : 1;
+        wastedThisPhase[t] += cs >= labelBase ? componentSize[cs - labelBase] : 1;
         return true;
     }
 }
