@@ -5,6 +5,7 @@ import java.util.Arrays;
 import java.util.List;
 import java.util.Objects;
 import java.util.SplittableRandom;
+import java.util.function.IntConsumer;
 import org.areaprotection.InputException;
 import org.areaprotection.Params;
 import org.areaprotection.grid.DistanceFields;
@@ -42,7 +43,17 @@ public final class PrototypeRun {
      * @throws InputException for a parameter the prototype model cannot honour
      */
     public static RunResult play(Instance instance, Strategy strategy, Params params, long seed, boolean recording) {
-        return play(instance, strategy, params, seed, recording, true);
+        return play(instance, strategy, params, seed, recording, null);
+    }
+
+    /**
+     * As {@link #play(Instance, Strategy, Params, long, boolean)}, calling {@code afterStep} (if not null)
+     * with t after each round t that is played, for progress reports; it sees nothing of the run. A run
+     * that ends early (every attacker arrived) makes no calls for the rounds it skips.
+     */
+    public static RunResult play(Instance instance, Strategy strategy, Params params, long seed, boolean recording,
+            IntConsumer afterStep) {
+        return play(instance, strategy, params, seed, recording, true, PathFrequency.FIRST_REACHED, new ArrayList<>(), afterStep);
     }
 
     /** As {@link #play(Instance, Strategy, Params, long, boolean)}; without shortcuts every draw is played. */
@@ -56,6 +67,11 @@ public final class PrototypeRun {
      */
     static RunResult play(Instance instance, Strategy strategy, Params params, long seed, boolean recording, boolean shortcuts,
             PathFrequency.TieBreak tieBreak, List<Integer> tieSizes) {
+        return play(instance, strategy, params, seed, recording, shortcuts, tieBreak, tieSizes, null);
+    }
+
+    private static RunResult play(Instance instance, Strategy strategy, Params params, long seed, boolean recording, boolean shortcuts,
+            PathFrequency.TieBreak tieBreak, List<Integer> tieSizes, IntConsumer afterStep) {
         Objects.requireNonNull(instance, "instance");
         Objects.requireNonNull(strategy, "strategy");
         Objects.requireNonNull(params, "params");
@@ -100,6 +116,9 @@ public final class PrototypeRun {
             match.moveAll(match.defenderOrder);
             if (trajectory != null) {
                 trajectory.add(match.cell.clone());
+            }
+            if (afterStep != null) {
+                afterStep.accept(t);
             }
         }
         if (trajectory != null) {

@@ -74,7 +74,8 @@ public final class Simulation {
 
     /**
      * Calls {@code listener} with t after every step t = 1..T, on the thread that runs; for progress
-     * reports. It sees nothing of the run and cannot change it. Null: no calls (the default).
+     * reports. It sees nothing of the run and cannot change it. Null: no calls (the default). Under
+     * {@link Semantics#PROTOTYPE} the run ends once every attacker has arrived, so the calls stop there.
      */
     public Simulation afterEachStep(IntConsumer listener) {
         this.afterStep = listener;
@@ -100,7 +101,7 @@ public final class Simulation {
                 throw new org.areaprotection.InputException("--semantics prototype plays the paper's fixed attackers only; attacker strategy "
                         + attack.name() + " is refused");
             }
-            return org.areaprotection.prototype.PrototypeRun.play(instance, strategy, params, seed, recording);
+            return org.areaprotection.prototype.PrototypeRun.play(instance, strategy, params, seed, recording, afterStep);
         }
         GridMap map = instance.map();
         int m = instance.attackers();

@@ -116,6 +116,21 @@ class CrossCheckTest {
     }
 
     @Test
+    void aProgressListenerHearsEachRoundPlayedUnderThePrototypesModelAndChangesNothing() {
+        for (String name : List.of("ruins-overlap-10-s1", "empty-32-32-overlap-10-s1")) {
+            Instance inst = instance(name);
+            List<Integer> heard = new ArrayList<>();
+            RunResult r = new Simulation(inst, Strategies.create("greedy", Params.empty()), 3)
+                    .semantics(Semantics.PROTOTYPE).afterEachStep(heard::add).run();
+            // rounds 1..k in order: k is T, or the round after which the last attacker arrived
+            int rounds = r.arrived() == inst.attackers() ? java.util.Arrays.stream(r.arrivalStep()).max().orElse(0) : inst.steps();
+            assertEquals(java.util.stream.IntStream.rangeClosed(1, rounds).boxed().toList(), heard, name);
+            RunResult silent = PrototypeRun.play(inst, Strategies.create("greedy", Params.empty()), Params.empty(), 3, false);
+            assertArrayEquals(silent.arrivalStep(), r.arrivalStep(), name);
+        }
+    }
+
+    @Test
     void settingsThePrototypeHasNotAreRefused() {
         Instance inst = instance("empty-32-32-overlap-10-s1");
         InputException e = org.junit.jupiter.api.Assertions.assertThrows(InputException.class, () -> new Simulation(inst,
