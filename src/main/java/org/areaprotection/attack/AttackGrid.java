@@ -148,17 +148,9 @@ final class AttackGrid {
     }
 
     /**
-     * The least cost of a way from every cell to {@code target}, counting the weights of the cells
-     * entered (target included, the start not), into the returned buffer (valid until the next call;
-     * {@code Long.MAX_VALUE} where none). O(cells log cells).
-     */
-    long[] waysTo(int target) {
-        return waysTo(new int[] {target}, 1);
-    }
-
-    /**
-     * As {@link #waysTo(int)}, to the nearest of {@code targets[0..count)} (a multi-source search), run to
-     * the end. O(cells).
+     * The least cost of a way from every cell to the nearest of {@code targets[0..count)} (a multi-source
+     * search run to the end), counting the weights of the cells entered (target included, the start not),
+     * into the returned buffer (valid until the next call; {@code Long.MAX_VALUE} where none). O(cells).
      */
     long[] waysTo(int[] targets, int count) {
         startWaysTo(targets, count);

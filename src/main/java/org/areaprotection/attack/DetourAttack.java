@@ -126,7 +126,7 @@ final class DetourAttack implements AttackerStrategy {
         int from = view.attackerCell(a);
         if (grid.isGuarded(target)) {
             // every shortest way ends on the target, so none from any waypoint is unguarded: the search
-            // below would find no waypoint (its answer, not a rule of its own; its other exits are no too)
+            // below would find no waypoint (its own answer, not a new rule: it would answer no as well)
             return false;
         }
         if (fieldTarget[a] != target) { // the map's cached field, read-only, no copy; held for the run
@@ -164,10 +164,11 @@ final class DetourAttack implements AttackerStrategy {
             if (field.at(w) != Integer.MAX_VALUE && walked + (long) field.at(w) - length > maxExtra) {
                 return false;
             }
-            if (grid.guardsOf(wayIn(view, w)) == 0 && field.at(w) != Integer.MAX_VALUE && !grid.shortestWayGuarded(w, field)) {
+            long inW = wayIn(view, w);
+            if (grid.guardsOf(inW) == 0 && field.at(w) != Integer.MAX_VALUE && !grid.shortestWayGuarded(w, field)) {
                 break;
             }
-            if (wayIn(view, w) == 0) {
+            if (inW == 0) {
                 return false; // reached a target of the area without finding one
             }
             w = grid.nextOnWay(w);
