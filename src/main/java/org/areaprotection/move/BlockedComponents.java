@@ -77,12 +77,12 @@ final class BlockedComponents {
      */
     void certify(int agent, boolean repair, int start, int goal, AStar astar, long work) {
         int k = 2 * agent + (repair ? 1 : 0);
-        regions.record(astar, work);
         int len = astar.failureCertificate(certBuffer);
         if (len < 0) {
             certStart[k] = -1;
             return;
         }
+        regions.record(certBuffer, len, astar, work);
         int[] mine = certCells[k];
         if (mine == null || mine.length < len) {
             mine = new int[Math.max(8, Integer.highestOneBit(Math.max(1, len)) * 2)];

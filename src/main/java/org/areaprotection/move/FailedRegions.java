@@ -32,19 +32,17 @@ final class FailedRegions {
     private int live; // bit per slot in use
     private int next; // the slot the next region replaces
     private final int[] regionBuffer = new int[AStar.MAX_REGION];
-    private final int[] wallBuffer = new int[AStar.MAX_BOUNDARY];
 
     FailedRegions(MoverCells scratch, int cells) {
         this.scratch = scratch;
         this.cells = cells;
     }
 
-    /** Keeps the region of the search that has just failed (if it has a certificate and a region), with the work it cost. */
-    void record(AStar astar, long cost) {
-        int w = astar.failureCertificate(wallBuffer);
-        if (w < 0) {
-            return;
-        }
+    /**
+     * Keeps the region of the search that has just failed (if it has one), with the work it cost: its
+     * certificate, {@code certificate[0..w)} as {@link AStar#failureCertificate} gave it, is the wall.
+     */
+    void record(int[] certificate, int w, AStar astar, long cost) {
         int r = astar.failureRegion(regionBuffer);
         if (r < 0) {
             return;
@@ -61,7 +59,7 @@ final class FailedRegions {
         regionLen[slot] = r;
         int[] wc = grown(wall[slot], w);
         wall[slot] = wc;
-        System.arraycopy(wallBuffer, 0, wc, 0, w);
+        System.arraycopy(certificate, 0, wc, 0, w);
         wallLen[slot] = w;
         work[slot] = cost;
         int bit = 1 << slot;

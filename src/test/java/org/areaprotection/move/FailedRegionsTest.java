@@ -34,13 +34,21 @@ class FailedRegionsTest {
                 new int[200]);
     }
 
+    /** Records the last failed search's region with its certificate, as the mover does. */
+    private void record(FailedRegions regions, long cost) {
+        int[] wall = new int[AStar.MAX_BOUNDARY];
+        int w = astar.failureCertificate(wall);
+        assertTrue(w >= 0, "the failure has a certificate");
+        regions.record(wall, w, astar, cost);
+    }
+
     @Test
     void aRegionAnswersOtherStartsAndGoalsWhileItsWallHolds() {
         assertEquals(-1, search(map.cell(2, 2), map.cell(15, 5)));
         int[] region = new int[AStar.MAX_REGION];
         assertEquals(100, astar.failureRegion(region), "the start's side, all of it expanded");
         FailedRegions regions = new FailedRegions(scratch, map.cells());
-        regions.record(astar, 100);
+        record(regions, 100);
 
         assertEquals(100, regions.failing(map.cell(5, 7), map.cell(18, 1), byOccupant), "another start inside, another goal outside");
         assertEquals(100, regions.failing(map.cell(18, 1), map.cell(3, 3), byOccupant), "from outside to a goal inside");
@@ -73,7 +81,7 @@ class FailedRegionsTest {
         assertEquals(1, astar.failureRegion(region));
         assertEquals(goal, region[0]);
         FailedRegions regions = new FailedRegions(scratch, map.cells());
-        regions.record(astar, 1);
+        record(regions, 1);
         assertTrue(regions.failing(map.cell(2, 2), goal, c -> occupant[c] >= 0) >= 0, "any start outside fails towards it");
         regions.release();
     }
