@@ -149,7 +149,7 @@ final class VertexCut {
         for (int c = 0; c < cells; c++) {
             boolean s = sources[c] && map.isPassable(c);
             net.source[c] = s;
-            net.cellCap[c] = !map.isPassable(c) ? 0 : s ? INF : narrowCells ? unit + net.narrow[c] : 1;
+            net.cellCap[c] = !map.isPassable(c) ? 0 : s ? INF : narrowCells ? narrowCapacity(c) : 1;
             if (s) {
                 toSource[c] = 0;
                 queue[tail++] = c;
@@ -184,6 +184,11 @@ final class VertexCut {
         return weighted ? (long) unit * (budget + 1) : budget + 1;
     }
 
+    /** A plain cell's capacity under the narrow-cell weights: {@code unit} plus its passable neighbours. */
+    private int narrowCapacity(int c) {
+        return unit + net.narrow[c];
+    }
+
     /**
      * Switches to the capacities that prefer narrow cells (scaling the current flow, which stays
      * feasible) and augments to a maximum flow again. The sinks and the cut size stay; the cut may move
@@ -196,7 +201,7 @@ final class VertexCut {
         weighted = true;
         for (int c = 0; c < cells; c++) {
             if (net.cellCap[c] == 1) {
-                net.cellCap[c] = unit + net.narrow[c];
+                net.cellCap[c] = narrowCapacity(c);
             }
         }
         net.scaleFlows(unit);
