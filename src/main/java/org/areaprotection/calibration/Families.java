@@ -116,8 +116,19 @@ public final class Families {
         if (hundredths == 100) {
             return source;
         }
-        return GridMap.fromRows(source.name() + "-s" + scaleText(hundredths) + (freePercent == MapWindow.HALF_FREE ? "" : "-f" + freePercent),
-                MapWindow.reducedRows(source, hundredths, freePercent));
+        return GridMap.fromRows(source.name() + reducedSuffix(hundredths, freePercent), MapWindow.reducedRows(source, hundredths, freePercent));
+    }
+
+    /**
+     * What a map's name gains when it is reduced ({@link #reduced(GridMap, int, int)}) and so what the
+     * candidates' labels carry: {@code -sK}, and {@code -fP} unless the share is {@link MapWindow#HALF_FREE};
+     * nothing at factor 100, which leaves the map as it is.
+     */
+    public static String reducedSuffix(int hundredths, int freePercent) {
+        if (hundredths == 100) {
+            return "";
+        }
+        return "-s" + scaleText(hundredths) + (freePercent == MapWindow.HALF_FREE ? "" : "-f" + freePercent);
     }
 
     /** A factor in hundredths as typed: {@code 4}, {@code 5.12}, {@code 4.5}. */

@@ -193,7 +193,7 @@ final class CalibrateCommand implements Command {
                     for (int free : frees) {
                         GridMap source = Families.reduced(whole, scale, free);
                         boolean half = free == org.areaprotection.scenario.MapWindow.HALF_FREE;
-                        String name = base + (scale == 100 ? "" : "-s" + Families.scaleText(scale)) + (half ? "" : "-f" + free);
+                        String name = base + Families.reducedSuffix(scale, free);
                         String what = scale == 100 ? base : file.getFileName() + " reduced " + Families.scaleText(scale) + ":1"
                                 + (half ? "" : " (a block free when " + free + "% of it is)");
                         family.addAll(Families.windows(source, name, what, size, stride, region(args.get("--region", null)), orientations));
