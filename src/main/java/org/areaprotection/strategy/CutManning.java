@@ -4,7 +4,7 @@ import java.util.Arrays;
 import java.util.List;
 import java.util.stream.IntStream;
 import org.areaprotection.grid.BoundedBfs;
-import org.areaprotection.grid.DistanceFields;
+import org.areaprotection.grid.DistanceField;
 import org.areaprotection.grid.GridMap;
 
 /**
@@ -20,7 +20,7 @@ final class CutManning {
      * recur from plan to plan and seed to seed, and a field costs one such BFS once. On larger maps a
      * field costs more than the bounded searches it would spare, and memory besides. Same distances.
      */
-    private static final int FIELD_CELLS = 1 << 16;
+    static final int FIELD_CELLS = 1 << 16;
     /*
      * Above this many cells visited by unbounded searches in all (searches x cells), distances are found
      * in rounds of doubling radius, stopping at the first round that provably decides as all distances
@@ -32,17 +32,8 @@ final class CutManning {
     private final GridMap map;
     private final BoundedBfs bfs;
     private final boolean fields;
-    /*
-     * A planner that may not use the map's cache (multi-stage's, one per run) keeps fields of its own on
-     * maps of at most FIELD_CELLS cells: the cut cells and targets a run measures from recur from replan
-     * to replan. At most RUN_FIELD_INTS ints (16 MB) in all, the oldest replaced first; same distances.
-     */
-    private static final int RUN_FIELD_INTS = 1 << 22;
-    private final int[][] runFields; // slot -> field, null when this planner keeps none
-    private final int[] runFieldCell; // slot -> its cell, or -1
-    private final int[] runFieldSlot; // cell -> its slot, or -1
-    private int[] runQueue;
-    private int nextSlot;
+    /** Fields of the planner's own (multi-stage's, {@link OwnFields}), or null when it keeps none. */
+    private final OwnFields own;
     /** Whether distances come from fields, whatever the radius (no search is ever cut short). */
     private final boolean exact;
     private final long roundCells;
@@ -71,17 +62,25 @@ final class CutManning {
         this.bfs = new BoundedBfs(map);
         boolean small = map.cells() <= FIELD_CELLS;
         this.fields = distances == Distances.MAP_FIELDS && small;
-        boolean own = distances == Distances.OWN_FIELDS && small;
-        int slots = own ? RUN_FIELD_INTS / Math.max(1, map.cells()) : 0;
-        this.runFields = own ? new int[slots][] : null;
-        this.runFieldCell = own ? new int[slots] : null;
-        this.runFieldSlot = own ? new int[map.cells()] : null;
-        if (own) {
-            Arrays.fill(runFieldCell, -1);
-            Arrays.fill(runFieldSlot, -1);
-        }
-        this.exact = fields || own;
+        boolean ownFields = distances == Distances.OWN_FIELDS && small;
+        this.own = ownFields ? new OwnFields(map) : null;
+        this.exact = fields || ownFields;
         this.roundCells = roundCells;
+    }
+
+    /**
+     * Lends exact distance fields the caller already holds for these cells (multi-stage's of its targets,
+     * made for learning), read instead of fields of this planner's own: the same distances without a
+     * second BFS per target. Only for a planner keeping fields of its own; the fields are kept, not copied.
+     *
+     * @throws IllegalArgumentException on arrays of different lengths, a cell off the map, a field of
+     *                                  another size, or a planner that keeps no fields of its own
+     */
+    void lendFields(int[] cells, DistanceField[] fields) {
+        if (own == null) {
+            throw new IllegalArgumentException("this planner keeps no fields of its own");
+        }
+        own.lend(cells, fields);
     }
 
     /** Makes {@code cells} the members that {@link #distancesToMembers} measures to. */
@@ -307,29 +306,6 @@ final class CutManning {
         return !exact && bfs.capped();
     }
 
-    /** This planner's own field of {@code cell}: kept, or computed into the oldest slot. */
-    private int[] runField(int cell) {
-        int slot = runFieldSlot[cell];
-        if (slot >= 0) {
-            return runFields[slot];
-        }
-        slot = nextSlot;
-        nextSlot = (nextSlot + 1) % runFields.length;
-        if (runFieldCell[slot] >= 0) {
-            runFieldSlot[runFieldCell[slot]] = -1;
-        }
-        if (runFields[slot] == null) {
-            runFields[slot] = new int[map.cells()];
-        }
-        if (runQueue == null) {
-            runQueue = new int[map.cells()];
-        }
-        DistanceFields.bfs(map, cell, runFields[slot], runQueue);
-        runFieldCell[slot] = cell;
-        runFieldSlot[cell] = slot;
-        return runFields[slot];
-    }
-
     private static String moves(int n) {
         return n == 1 ? "1 move" : n + " moves";
     }
@@ -364,19 +340,15 @@ final class CutManning {
     private int[] distancesToMembers(int start, int radius) {
         int[] out = new int[bfs.memberCount()];
         if (fields) {
-            org.areaprotection.grid.DistanceField f = map.distances().field(start);
+            DistanceField f = map.distances().field(start);
             for (int j = 0; j < out.length; j++) {
                 int d = f.at(memberCells[j]);
                 out[j] = radius >= 0 && d <= radius ? d : BottleneckMatching.NONE;
             }
             return out;
         }
-        if (runFields != null) {
-            int[] f = runField(start);
-            for (int j = 0; j < out.length; j++) {
-                int d = f[memberCells[j]];
-                out[j] = radius >= 0 && d <= radius ? d : BottleneckMatching.NONE;
-            }
+        if (own != null) {
+            own.distances(start, memberCells, radius, out);
             return out;
         }
         Arrays.fill(out, BottleneckMatching.NONE);

@@ -5,6 +5,7 @@ import java.util.Arrays;
 import java.util.List;
 import java.util.Objects;
 import org.areaprotection.grid.CellPieces;
+import org.areaprotection.grid.DistanceField;
 import org.areaprotection.grid.DistanceFields;
 import org.areaprotection.grid.GridMap;
 
@@ -128,6 +129,11 @@ final class CutPlanner {
         vc = new VertexCut(map);
         nearest = new Goals.Nearest(map);
         groups = new CellPieces(map);
+    }
+
+    /** See {@link CutManning#lendFields}: exact fields the caller holds, read instead of the planner's own. */
+    void lendFields(int[] cells, DistanceField[] fields) {
+        manning.lendFields(cells, fields);
     }
 
     /**

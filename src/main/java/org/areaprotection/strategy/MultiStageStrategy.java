@@ -4,6 +4,7 @@ import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
 import java.util.SplittableRandom;
+import org.areaprotection.grid.DistanceField;
 import org.areaprotection.grid.GridMap;
 
 /**
@@ -111,6 +112,14 @@ final class MultiStageStrategy implements Strategy {
         // multi-stage's fields are budgeted (multi-stage.fieldBudget: one per target at most), so its planner
         // adds none of its own to the map's cache: it keeps a few of its own for the run, bounded in memory
         planner = new CutPlanner(map, CutManning.Distances.OWN_FIELDS);
+        if (targetDistances.exact() && map.cells() <= CutManning.FIELD_CELLS) {
+            // the targets' fields are already made for learning: the manning reads them, not fields of its own
+            DistanceField[] fields = new DistanceField[targets.length];
+            for (int j = 0; j < targets.length; j++) {
+                fields[j] = targetDistances.field(j);
+            }
+            planner.lendFields(targets, fields);
+        }
         adoptQueue = new int[map.cells()];
         seen = new boolean[map.cells()];
         CutPlanner.Plan plan = planner.plan(new CutPlanner.Situation(map, view.attackerStarts(), targets,

@@ -21,6 +21,11 @@ interface TargetDistances {
     /** Whether every distance is an exact BFS distance (the field per target). */
     boolean exact();
 
+    /** The exact field of target number {@code j} when {@link #exact()}, else null. */
+    default DistanceField field(int j) {
+        return null;
+    }
+
     /**
      * Distances to {@code targets} on {@code map}: exact fields when {@code targets.length * cells <= budget},
      * else Manhattan. O(targets x cells) time and memory for the fields, O(targets) otherwise.
@@ -45,6 +50,11 @@ interface TargetDistances {
                 @Override
                 public boolean exact() {
                     return true;
+                }
+
+                @Override
+                public DistanceField field(int j) {
+                    return fields[j];
                 }
             };
         }
