@@ -13,8 +13,9 @@ import org.areaprotection.grid.GridMap;
  * {@link GridMap#neighbours} (up, left, right, down), a cell keeps the parent that reached it first and
  * the sides alternate by a fixed rule, so a path is a deterministic function of (map, F, start, goal). It reads no cached distance field: an allocation costs no per-target field of
  * the size of the map, and its paths do not depend on what another run happened to cache. Every
- * per-cell record is a primitive array sized once; a search-id stamp tells current records from stale
- * ones. When a search fails, the components of the map without F are labelled (once until F changes), so
+ * per-cell record is a primitive array sized once: the BFS marks what each side has seen in a bit set per
+ * side and clears the words it touched afterwards (O(cells reached)), A* tells current records from stale
+ * ones by a search-id stamp. When a search fails, the components of the map without F are labelled (once until F changes), so
  * the many searches that fail after a door is closed cost O(1) each.
  *
  * <p>Constructed {@code guided}, it finds another shortest path instead, by A* with the Manhattan
@@ -38,12 +39,21 @@ final class PathEstimator {
     private final int[] queueB;
     private final int[] columnF; // column of each queueF entry: no division per cell
     private final int[] columnB;
-    // Per cell, side by side so that one cache line answers both sides: state[2c] for the start side,
-    // state[2c + 1] for the goal side, each (search id << 2) | the direction it was reached by (0 up,
-    // 1 left, 2 right, 3 down: the parent is the cell one step back), so one int holds "seen" and "parent".
+    // A* only (guided, or distance): per cell, state[2c] (search id << 2) | the direction it was reached by
+    // (0 up, 1 left, 2 right, 3 down: the parent is the cell one step back), state[2c + 1] the search id
+    // once expanded.
     private final int[] state;
-    // bit per cell: impassable or in F; the inner loop reads this (cells / 8 bytes) instead of two arrays
+    // bit per cell: impassable or in F
     private final long[] closed;
+    // The bidirectional BFS's marks: per side, a bit per cell set when it is closed or seen by that side
+    // (closedF for the start side, closedB for the goal side), equal to closed between searches, so that
+    // the inner loop reads two bit sets of cells / 8 bytes each (cache-sized) instead of a per-cell int
+    // array; the direction that reached a cell goes to a byte per cell and side (written, read back only
+    // along the path). A search resets the words of the cells it queued to closed's.
+    private final long[] closedF;
+    private final long[] closedB;
+    private final byte[] dirF;
+    private final byte[] dirB;
     private static final int[] DX = {0, -1, 1, 0}; // column change per direction
     private final int[] back; // cell offset from a cell to its parent, per direction
     private int meetU;
@@ -72,6 +82,10 @@ final class PathEstimator {
                 closed[c >>> 6] |= 1L << c;
             }
         }
+        closedF = closed.clone();
+        closedB = closed.clone();
+        dirF = new byte[cells];
+        dirB = new byte[cells];
         int w = map.width();
         back = new int[] {w, 1, -1, -w};
     }
@@ -94,6 +108,8 @@ final class PathEstimator {
             } else {
                 closed[c >>> 6] &= ~(1L << c);
             }
+            closedF[c >>> 6] = closed[c >>> 6];
+            closedB[c >>> 6] = closed[c >>> 6];
         }
         version++;
     }
@@ -131,26 +147,26 @@ final class PathEstimator {
         }
         // meetU was reached from the start side, meetV from the goal side, and they are adjacent
         int len = 1;
-        for (int c = meetU; c != start; c = parent(c, 0)) {
+        for (int c = meetU; c != start; c = parentF(c)) {
             len++;
         }
-        for (int c = meetV; c != goal; c = parent(c, 1)) {
+        for (int c = meetV; c != goal; c = parentB(c)) {
             len++;
         }
         int[] out = new int[len + 1];
         int i = 0;
-        for (int c = meetU; c != start; c = parent(c, 0)) {
+        for (int c = meetU; c != start; c = parentF(c)) {
             i++;
         }
         int j = i;
-        for (int c = meetU; ; c = parent(c, 0)) {
+        for (int c = meetU; ; c = parentF(c)) {
             out[j--] = c;
             if (c == start) {
                 break;
             }
         }
         j = i + 1;
-        for (int c = meetV; ; c = parent(c, 1)) {
+        for (int c = meetV; ; c = parentB(c)) {
             out[j++] = c;
             if (c == goal) {
                 break;
@@ -188,9 +204,19 @@ final class PathEstimator {
         return g[goal];
     }
 
-    /** The cell that reached {@code c} in the current search, on side 0 (start) or 1 (goal). */
+    /** The cell that reached {@code c} in the current A* search. */
     private int parent(int c, int side) {
         return c + back[state[2 * c + side] & 3];
+    }
+
+    /** The cell that reached {@code c} from the start side in the last bidirectional BFS. */
+    private int parentF(int c) {
+        return c + back[dirF[c]];
+    }
+
+    /** The cell that reached {@code c} from the goal side in the last bidirectional BFS. */
+    private int parentB(int c) {
+        return c + back[dirB[c]];
     }
 
     /**
@@ -200,51 +226,57 @@ final class PathEstimator {
      * and the new edge gives exactly a + b + 1. Sets meetU (start side) and meetV (goal side).
      */
     private boolean search(int start, int goal) {
-        int id = nextId() << 2;
         int fHead = 0;
         int fTail = 0;
         int bHead = 0;
         int bTail = 0;
         int w = map.width();
         int cells = map.cells();
-        state[2 * start] = id;
+        closedF[start >>> 6] |= 1L << start;
         columnF[fTail] = start % w;
         queueF[fTail++] = start;
-        state[2 * goal + 1] = id;
+        closedB[goal >>> 6] |= 1L << goal;
         columnB[bTail] = goal % w;
         queueB[bTail++] = goal;
+        boolean met = false;
         while (fHead < fTail && bHead < bTail) {
             boolean forward = fTail - fHead <= bTail - bHead;
-            // the same loop for either side: own = 0 (start side) or 1, other = 1 - own
-            int own = forward ? 0 : 1;
+            // the same loop for either side. A cell the other side has seen is open (not a wall, not in F: no
+            // side sees such a cell but its own root) and never seen by this side (it would have met), so
+            // "not in own, in other's" is "seen by the other side" as the order of the checks had it
+            long[] own = forward ? closedF : closedB;
+            long[] other = forward ? closedB : closedF;
+            byte[] dir = forward ? dirF : dirB;
             int[] q = forward ? queueF : queueB;
             int[] col = forward ? columnF : columnB;
             int head = forward ? fHead : bHead;
             int tail = forward ? fTail : bTail;
             int end = tail;
+            search:
             for (; head < end; head++) {
                 int c = q[head];
                 int x = col[head];
                 // neighbours in the fixed order up, left, right, down, as GridMap.neighbours gives them
-                for (int dir = 0; dir < 4; dir++) {
-                    int v = step(c, x, dir, w, cells);
+                for (int d = 0; d < 4; d++) {
+                    int v = step(c, x, d, w, cells);
                     if (v < 0) {
                         continue;
                     }
-                    int vx = x + DX[dir];
-                    if ((closed[v >>> 6] & (1L << v)) != 0) {
-                        continue; // blocked or forbidden
+                    long bit = 1L << v;
+                    int word = v >>> 6;
+                    if ((own[word] & bit) != 0) {
+                        continue; // blocked, forbidden or seen by this side
                     }
-                    if ((state[2 * v + 1 - own] & ~3) == id) {
+                    if ((other[word] & bit) != 0) {
                         meetU = forward ? c : v;
                         meetV = forward ? v : c;
-                        return true;
+                        met = true;
+                        break search;
                     }
-                    if ((state[2 * v + own] & ~3) != id) {
-                        state[2 * v + own] = id | dir;
-                        col[tail] = vx;
-                        q[tail++] = v;
-                    }
+                    own[word] |= bit;
+                    dir[v] = (byte) d;
+                    col[tail] = x + DX[d];
+                    q[tail++] = v;
                 }
             }
             if (forward) {
@@ -254,8 +286,20 @@ final class PathEstimator {
                 bHead = head;
                 bTail = tail;
             }
+            if (met) {
+                break;
+            }
         }
-        return false;
+        // back to closed: every queued cell's word (this restores a forbidden start's bit too)
+        for (int i = 0; i < fTail; i++) {
+            int word = queueF[i] >>> 6;
+            closedF[word] = closed[word];
+        }
+        for (int i = 0; i < bTail; i++) {
+            int word = queueB[i] >>> 6;
+            closedB[word] = closed[word];
+        }
+        return met;
     }
 
     /**
