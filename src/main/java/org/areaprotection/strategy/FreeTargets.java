@@ -42,6 +42,18 @@ final class FreeTargets {
         return (freeHere[cell >>> 6] & (1L << cell)) != 0;
     }
 
+    /** The cells holding a free target, in increasing order, each once. O(targets). */
+    int[] freeCells() {
+        int[] out = new int[free];
+        int k = 0;
+        for (int i = 0; i < targets.length; i++) {
+            if (!taken[i] && (k == 0 || out[k - 1] != targets[i])) {
+                out[k++] = targets[i];
+            }
+        }
+        return java.util.Arrays.copyOf(out, k);
+    }
+
     /** The free target of lowest cell index, or -1 when none is left. */
     int lowestFree() {
         while (lowest < targets.length && taken[lowest]) {
@@ -83,6 +95,17 @@ final class FreeTargets {
     void markDry(LayeredBfs bfs) {
         for (int i = 0; i < bfs.reachedCount(); i++) {
             int c = bfs.reachedCell(i);
+            dry[c >>> 6] |= 1L << c;
+        }
+    }
+
+    /**
+     * Records that {@code search}'s last search expanded its start's component without meeting a free
+     * target ({@link NearestTargets#exhausted}): the component holds none. O(cells reached).
+     */
+    void markDry(NearestTargets search) {
+        for (int i = 0; i < search.reachedCount(); i++) {
+            int c = search.reachedCell(i);
             dry[c >>> 6] |= 1L << c;
         }
     }

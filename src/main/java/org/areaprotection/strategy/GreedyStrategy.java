@@ -13,11 +13,14 @@ import org.areaprotection.grid.LayeredBfs;
  * free target of lowest cell index. Defenders beyond the number of targets go to the free cells nearest
  * the target area.
  *
- * <p>Each defender searches outwards from its start ({@link LayeredBfs}) and stops at the first distance
- * layer holding a free target, so the cost is the cells within that distance, not a distance field per
- * target: memory is two int arrays of the map's size (the search's queue and columns, reused through the
- * map's scratch pool) and three bit sets, whatever the number of targets. A search that runs out of cells marks its component as holding no free target, so the
- * defenders after it there do not search again.
+ * <p>Each defender searches from its start towards the targets ({@link NearestTargets}: A* guided by the
+ * distance to the nearest target of all, one multi-source BFS per allocation) and stops once it has every
+ * free target of the nearest distance, so the cost is the cells on near-shortest paths to the targets, not
+ * a distance field per target nor the whole ball within that distance (what the layer-by-layer search it
+ * replaced cost; the answers are the same, see OutwardSearchEquivalenceTest): memory is four int arrays of
+ * the map's size (the search's and the BFS's, reused through the map's scratch pool) and four bit sets,
+ * whatever the number of targets. A search that runs out of cells marks its component as holding no free
+ * target, so the defenders after it there do not search again.
  */
 final class GreedyStrategy implements Strategy {
     static final String NAME = "greedy";
@@ -36,26 +39,23 @@ final class GreedyStrategy implements Strategy {
         List<String> notes = new ArrayList<>();
         int assigned = Math.min(n, m);
         FreeTargets free = new FreeTargets(map, view.targets());
+        NearestTargets search = map.scratch().take(NearestTargets.class, () -> new NearestTargets(map));
         LayeredBfs bfs = map.scratch().take(LayeredBfs.class, () -> new LayeredBfs(map));
         try {
+            if (assigned > 0) {
+                search.aim(view.targets(), bfs);
+            }
             for (int d = 0; d < assigned; d++) {
                 int start = view.defenderStart(d);
                 int best = -1;
                 int bestDist = DistanceFields.UNREACHABLE;
                 if (!free.knownDry(start)) {
-                    bfs.start(start);
-                    do {
-                        for (int i = 0; i < bfs.layerSize(); i++) {
-                            int c = bfs.layerCell(i);
-                            if (free.freeAt(c) && (best < 0 || c < best)) {
-                                best = c; // the layer is not sorted: keep the lowest cell of the nearest layer
-                            }
-                        }
-                    } while (best < 0 && bfs.nextLayer());
-                    if (best < 0) {
-                        free.markDry(bfs);
-                    } else {
-                        bestDist = bfs.distance();
+                    search.reaimIfWide(free, bfs);
+                    best = search.nearest(start, free);
+                    if (best >= 0) {
+                        bestDist = search.distance();
+                    } else if (search.exhausted()) {
+                        free.markDry(search);
                     }
                 }
                 if (best < 0) {
@@ -67,6 +67,8 @@ final class GreedyStrategy implements Strategy {
                         + " " + Goals.distanceNote(bestDist));
             }
         } finally {
+            search.reset(); // idle: no search's marks left
+            map.scratch().give(search);
             map.scratch().give(bfs); // idle between searches by construction
         }
         if (n > m) {

@@ -2,6 +2,7 @@ package org.areaprotection.strategy;
 
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.util.Arrays;
 import java.util.SplittableRandom;
@@ -20,6 +21,11 @@ import org.junit.jupiter.api.Test;
 class OutwardSearchEquivalenceTest {
     /** The rule of SPEC §5 with exact fields: each defender in turn, nearest free target, lower cell on ties. */
     private static int[] referenceGreedy(DefenderView v) {
+        return referenceGreedy(v, new int[Math.min(v.defenders(), v.targetCount())]);
+    }
+
+    /** As {@link #referenceGreedy(DefenderView)}, with each defender's distance to its target put in {@code dists}. */
+    private static int[] referenceGreedy(DefenderView v, int[] dists) {
         int n = v.defenders();
         int m = v.targetCount();
         int[] goals = new int[Math.min(n, m)];
@@ -39,6 +45,7 @@ class OutwardSearchEquivalenceTest {
             }
             taken[best] = true;
             goals[d] = v.target(best);
+            dists[d] = bestDist;
         }
         return goals;
     }
@@ -101,8 +108,66 @@ class OutwardSearchEquivalenceTest {
         for (int round = 0; round < 400; round++) {
             DefenderView v = randomView(rng);
             Allocation g = Strategies.create("greedy", Params.empty()).allocate(v, new SplittableRandom(1));
-            int[] ref = referenceGreedy(v);
+            int[] dists = new int[Math.min(v.defenders(), v.targetCount())];
+            int[] ref = referenceGreedy(v, dists);
             assertArrayEquals(ref, Arrays.copyOf(g.goals(), ref.length), "greedy, round " + round);
+            for (int d = 0; d < ref.length; d++) {
+                String note = g.explanation().get(d);
+                assertTrue(note.startsWith("defender " + d + " ") && note.endsWith(" " + Goals.distanceNote(dists[d])),
+                        "greedy, round " + round + ": " + note);
+            }
+            Allocation s = Strategies.create("strict-greedy", Params.empty()).allocate(v, new SplittableRandom(1));
+            int[] refS = referenceStrict(v);
+            for (int d = 0; d < v.defenders(); d++) {
+                if (refS[d] >= 0) {
+                    assertEquals(refS[d], s.goals()[d], "strict-greedy, round " + round + ", defender " + d);
+                }
+            }
+        }
+    }
+
+    @Test
+    void sameGoalsWithTargetsInOneAreaAndManyDefenders() {
+        // as the paper's instances: targets packed in a rectangle, defenders elsewhere, so that the nearest
+        // free target recedes with every target taken and the searches aim again at the free ones
+        SplittableRandom rng = new SplittableRandom(23);
+        for (int round = 0; round < 60; round++) {
+            int w = 20 + rng.nextInt(50);
+            int h = 20 + rng.nextInt(50);
+            double walls = rng.nextDouble() * 0.3;
+            boolean[] passable = new boolean[w * h];
+            for (int c = 0; c < passable.length; c++) {
+                passable[c] = rng.nextDouble() >= walls;
+            }
+            GridMap map = new GridMap("random", w, h, passable);
+            int x0 = rng.nextInt(w - 8);
+            int y0 = rng.nextInt(h - 8);
+            int[] inside = new int[64];
+            int[] outside = new int[map.cells()];
+            int ki = 0;
+            int ko = 0;
+            for (int c = 0; c < map.cells(); c++) {
+                if (!map.isPassable(c)) {
+                    continue;
+                }
+                if (map.x(c) >= x0 && map.x(c) < x0 + 8 && map.y(c) >= y0 && map.y(c) < y0 + 8) {
+                    inside[ki++] = c;
+                } else {
+                    outside[ko++] = c;
+                }
+            }
+            Goals.shuffle(inside, ki, rng);
+            Goals.shuffle(outside, ko, rng);
+            int m = Math.max(1, ki - rng.nextInt(8));
+            int n = Math.min(ko, m + rng.nextInt(5) - 2);
+            DefenderView v = new DefenderView(map, Arrays.copyOf(outside, Math.max(0, n)), new int[0], Arrays.copyOf(inside, m));
+            Allocation g = Strategies.create("greedy", Params.empty()).allocate(v, new SplittableRandom(1));
+            int[] dists = new int[Math.min(v.defenders(), m)];
+            int[] ref = referenceGreedy(v, dists);
+            assertArrayEquals(ref, Arrays.copyOf(g.goals(), ref.length), "greedy, round " + round);
+            for (int d = 0; d < ref.length; d++) {
+                assertTrue(g.explanation().get(d).endsWith(" " + Goals.distanceNote(dists[d])), "greedy, round " + round);
+            }
             Allocation s = Strategies.create("strict-greedy", Params.empty()).allocate(v, new SplittableRandom(1));
             int[] refS = referenceStrict(v);
             for (int d = 0; d < v.defenders(); d++) {
