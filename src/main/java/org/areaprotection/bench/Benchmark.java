@@ -2,9 +2,6 @@ package org.areaprotection.bench;
 
 import java.io.PrintStream;
 import java.lang.management.ManagementFactory;
-import java.lang.management.MemoryPoolMXBean;
-import java.lang.management.MemoryType;
-import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
 import java.util.Locale;
@@ -35,8 +32,8 @@ import org.areaprotection.strategy.Strategy;
  *     split into allocation and simulation, and its ratio to the floor;
  * <li><b>mover</b>: simulation cost per agent-step on a large generated map at growing crowd sizes,
  *     distance fields cached by a warm-up run; wall time, the thread's CPU time (median), and the least
- *     CPU time of the timed rounds, the steadiest figure on a shared machine;
- * <li><b>memory</b>: peak heap of the largest mover run;
+ *     CPU time of the timed rounds, the steadiest figure on a shared machine; and the heap over each
+ *     size's rounds ({@link HeapPeak}: its peak in use, and the most kept after a collection);
  * <li><b>alloc</b>: bytes one paper-size run allocates per strategy (the thread allocation counter),
  *     after a warm-up run on the same map, so distance fields and pooled scratch arrays are already made.
  * </ul>
@@ -185,12 +182,6 @@ public final class Benchmark {
 
     private void mover() {
         GridMap big = BenchLayouts.largeRandomMap(1024, 0.10, 42);
-        List<MemoryPoolMXBean> heap = new ArrayList<>();
-        for (MemoryPoolMXBean pool : ManagementFactory.getMemoryPoolMXBeans()) {
-            if (pool.getType() == MemoryType.HEAP) {
-                heap.add(pool);
-            }
-        }
         out.println("## mover (" + big + ", " + moverSteps + " steps)");
         out.println();
         out.println("Tiled: the crowd of 200 (100 attackers and 100 defenders in a square, the attackers' targets in a"
@@ -198,22 +189,22 @@ public final class Benchmark {
                 + " tiles of 100 x 100 cells, so trips stay as long as the crowd grows: the cost per agent-step"
                 + " should stay flat.");
         out.println();
-        moverTable(big, heap, true, Params.empty(), crowdSizes);
+        moverTable(big, true, Params.empty(), crowdSizes);
         if (!quick) {
             out.println("Tiled again with `move.lazyExact=true`: the exact distance, computed lazily, instead of the team"
                     + " field and Manhattan distance (the runs' moves then equal those with a BFS field per goal).");
             out.println();
-            moverTable(big, heap, true, Params.of(java.util.Map.of(MoverParameters.LAZY_EXACT.key(), "true")), crowdSizes);
+            moverTable(big, true, Params.of(java.util.Map.of(MoverParameters.LAZY_EXACT.key(), "true")), crowdSizes);
         }
         out.println("One crowd: all agents in one square, targets in one square beside it, defenders sent to random"
                 + " targets (the `random` strategy); squares and trips grow with the square root of the crowd."
                 + (quick ? " Up to 2,000 agents with `--quick`." : ""));
         out.println();
-        moverTable(big, heap, false, Params.empty(), quick ? Arrays.stream(crowdSizes).filter(a -> a <= 2_000).toArray() : crowdSizes);
+        moverTable(big, false, Params.empty(), quick ? Arrays.stream(crowdSizes).filter(a -> a <= 2_000).toArray() : crowdSizes);
     }
 
-    private void moverTable(GridMap big, List<MemoryPoolMXBean> heap, boolean tiled, Params params, int[] sizes) {
-        out.println("| agents | heuristic | simulation | per agent-step | CPU per agent-step | least CPU per agent-step | expansions per agent-step | peak heap |");
+    private void moverTable(GridMap big, boolean tiled, Params params, int[] sizes) {
+        out.println("| agents | heuristic | simulation | per agent-step | CPU per agent-step | least CPU per agent-step | expansions per agent-step | " + HeapPeak.HEADER + " |");
         out.println("|---:|---|---:|---:|---:|---:|---:|---:|");
         for (int agents : sizes) {
             int m = agents / 2;
@@ -246,9 +237,8 @@ public final class Benchmark {
             java.lang.management.ThreadMXBean threads = ManagementFactory.getThreadMXBean();
             long expansions = 0;
             boolean exact = false;
-            System.gc();
-            heap.forEach(MemoryPoolMXBean::resetPeakUsage);
-            try {
+            String peak;
+            try (HeapPeak heap = HeapPeak.start()) {
                 // a warm-up run first (it also fills the map's distance caches), then the timed rounds
                 for (int r = -warmRuns; r < moverRounds; r++) {
                     long c0 = threads.getCurrentThreadCpuTime();
@@ -260,21 +250,18 @@ public final class Benchmark {
                         expansions = res.expansions();
                     }
                 }
+                peak = heap.column();
             } catch (OutOfMemoryError e) {
                 out.printf(Locale.ROOT, "| %d | - | out of memory | - | - | - | - | - |%n", m + n);
                 continue;
-            }
-            long peak = 0;
-            for (MemoryPoolMXBean pool : heap) {
-                peak += pool.getPeakUsage().getUsed();
             }
             Timing t = Timing.of(ms);
             Timing cpu = Timing.of(cpuMs);
             double agentSteps = (double) (m + n) * moverSteps;
             // the least thread CPU of the timed rounds: on a shared machine the steadiest figure of what a run costs
-            out.printf(Locale.ROOT, "| %d | %s | %s | %.3f us | %.3f us | %.3f us | %.1f | %d MB |%n", m + n, heuristicName(inst, params), t,
+            out.printf(Locale.ROOT, "| %d | %s | %s | %.3f us | %.3f us | %.3f us | %.1f | %s |%n", m + n, heuristicName(inst, params), t,
                     t.median() * 1e3 / agentSteps, cpu.median() * 1e3 / agentSteps, cpu.min() * 1e3 / agentSteps, expansions / agentSteps,
-                    peak >> 20);
+                    peak);
         }
         out.println();
     }

@@ -2,8 +2,6 @@ package org.areaprotection.bench;
 
 import java.io.PrintStream;
 import java.lang.management.ManagementFactory;
-import java.lang.management.MemoryPoolMXBean;
-import java.lang.management.MemoryType;
 import java.lang.management.ThreadMXBean;
 import java.util.Arrays;
 import java.util.List;
@@ -93,21 +91,22 @@ public final class ScaleBench {
         Instance inst = InstanceGenerator.generate(map, new Placement(whole, whole, whole), AGENTS, AGENTS, STEPS, 1);
         out.printf(Locale.ROOT, "## scale (%d x %d empty map, %d + %d agents over the whole map, %d steps, seed 1; max heap %d MB)%n%n",
                 SIDE, SIDE, AGENTS, AGENTS, STEPS, Runtime.getRuntime().maxMemory() >> 20);
-        out.println("| strategy | allocation | allocation CPU | simulation | CPU of the run | peak heap | result |");
+        out.println("| strategy | allocation | allocation CPU | simulation | CPU of the run | " + HeapPeak.HEADER + " | result |");
         out.println("|---|---:|---:|---:|---:|---:|---|");
         ThreadMXBean threads = ManagementFactory.getThreadMXBean();
         for (String s : strategies) {
-            System.gc();
-            List<MemoryPoolMXBean> heap = ManagementFactory.getMemoryPoolMXBeans().stream()
-                    .filter(p -> p.getType() == MemoryType.HEAP).toList();
-            heap.forEach(MemoryPoolMXBean::resetPeakUsage);
-            long cpu0 = threads.getCurrentThreadCpuTime();
             CpuTimed timed = new CpuTimed(Strategies.create(s, Params.empty()), threads);
-            RunResult r = new Simulation(inst, timed, 1).run(); // on this thread
-            double cpu = (threads.getCurrentThreadCpuTime() - cpu0) / 1e9;
-            long peak = heap.stream().mapToLong(p -> p.getPeakUsage().getUsed()).sum();
-            out.printf(Locale.ROOT, "| %s | %.1f s | %.1f s | %.1f s | %.1f s | %d MB | %s |%n", s, r.allocationNanos() / 1e9,
-                    timed.allocationCpu / 1e9, r.simulationNanos() / 1e9, cpu, peak >> 20, r.summaryLine());
+            RunResult r;
+            double cpu;
+            String peak;
+            try (HeapPeak heap = HeapPeak.start()) {
+                long cpu0 = threads.getCurrentThreadCpuTime();
+                r = new Simulation(inst, timed, 1).run(); // on this thread
+                cpu = (threads.getCurrentThreadCpuTime() - cpu0) / 1e9;
+                peak = heap.column();
+            }
+            out.printf(Locale.ROOT, "| %s | %.1f s | %.1f s | %.1f s | %.1f s | %s | %s |%n", s, r.allocationNanos() / 1e9,
+                    timed.allocationCpu / 1e9, r.simulationNanos() / 1e9, cpu, peak, r.summaryLine());
             out.flush();
         }
         out.println();

@@ -43,8 +43,9 @@ final class BenchCommand implements Command {
                 Prints Markdown: the floor (one BFS distance field times the distinct goals of a run), one
                 paper-size run per placement and strategy on the whole 512 x 512 dark forest split into
                 allocation and simulation with its ratio to the floor, the mover's cost per agent-step at
-                200, 2,000 and 20,000 agents on a generated 1024 x 1024 map (10% random obstacles), and the
-                peak heap, and the bytes one paper-size run allocates per strategy (thread allocation counter).
+                200, 2,000 and 20,000 agents on a generated 1024 x 1024 map (10% random obstacles) with the
+                heap it takes (peak in use, most kept after a collection), and the bytes one paper-size run
+                allocates per strategy (thread allocation counter).
                 Warm-up rounds first, then timed rounds; median and min-max.
 
                   --quick      fewer rounds; leaves out the lazy-exact tiles and the one crowd of 20,000
@@ -58,7 +59,7 @@ final class BenchCommand implements Command {
                                two-cell door, 10 seeds (about 10 s)
                                scale: one run per strategy (--strategy A,B: these) on an empty 2000 x 2000
                                map with 2,000 attackers, 2,000 defenders and 50 steps: allocation time, CPU
-                               time and peak heap; run it under java -Xmx1g to check that each fits in 1 GB
+                               time and heap (peak in use / kept); run it under java -Xmx1g to check that each fits in 1 GB
                                (minutes)
                                prototype: --semantics prototype: every run of the cross-check set beside
                                the prototype's own seconds, and RND, GRD and SIM with 100 + 100 agents for
