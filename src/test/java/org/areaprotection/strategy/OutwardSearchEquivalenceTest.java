@@ -102,27 +102,32 @@ class OutwardSearchEquivalenceTest {
         return new DefenderView(map, Arrays.copyOfRange(free, m, m + n), new int[0], Arrays.copyOfRange(free, 0, m));
     }
 
+    /** Greedy's goals and distances and strict greedy's goals are those of the field-per-target rules. */
+    private static void assertLikeTheReferences(DefenderView v, String what) {
+        Allocation g = Strategies.create("greedy", Params.empty()).allocate(v, new SplittableRandom(1));
+        int[] dists = new int[Math.min(v.defenders(), v.targetCount())];
+        int[] ref = referenceGreedy(v, dists);
+        assertArrayEquals(ref, Arrays.copyOf(g.goals(), ref.length), "greedy, " + what);
+        for (int d = 0; d < ref.length; d++) {
+            String note = g.explanation().get(d);
+            assertTrue(note.startsWith("defender " + d + " ") && note.endsWith(" " + Goals.distanceNote(dists[d])),
+                    "greedy, " + what + ": " + note);
+        }
+        Allocation s = Strategies.create("strict-greedy", Params.empty()).allocate(v, new SplittableRandom(1));
+        int[] refS = referenceStrict(v);
+        for (int d = 0; d < v.defenders(); d++) {
+            if (refS[d] >= 0) {
+                assertEquals(refS[d], s.goals()[d], "strict-greedy, " + what + ", defender " + d);
+            }
+        }
+    }
+
     @Test
     void sameGoalsAsTheFieldPerTargetRules() {
         SplittableRandom rng = new SplittableRandom(19);
         for (int round = 0; round < 400; round++) {
             DefenderView v = randomView(rng);
-            Allocation g = Strategies.create("greedy", Params.empty()).allocate(v, new SplittableRandom(1));
-            int[] dists = new int[Math.min(v.defenders(), v.targetCount())];
-            int[] ref = referenceGreedy(v, dists);
-            assertArrayEquals(ref, Arrays.copyOf(g.goals(), ref.length), "greedy, round " + round);
-            for (int d = 0; d < ref.length; d++) {
-                String note = g.explanation().get(d);
-                assertTrue(note.startsWith("defender " + d + " ") && note.endsWith(" " + Goals.distanceNote(dists[d])),
-                        "greedy, round " + round + ": " + note);
-            }
-            Allocation s = Strategies.create("strict-greedy", Params.empty()).allocate(v, new SplittableRandom(1));
-            int[] refS = referenceStrict(v);
-            for (int d = 0; d < v.defenders(); d++) {
-                if (refS[d] >= 0) {
-                    assertEquals(refS[d], s.goals()[d], "strict-greedy, round " + round + ", defender " + d);
-                }
-            }
+            assertLikeTheReferences(v, "round " + round);
         }
     }
 
@@ -161,20 +166,7 @@ class OutwardSearchEquivalenceTest {
             int m = Math.max(1, ki - rng.nextInt(8));
             int n = Math.min(ko, m + rng.nextInt(5) - 2);
             DefenderView v = new DefenderView(map, Arrays.copyOf(outside, Math.max(0, n)), new int[0], Arrays.copyOf(inside, m));
-            Allocation g = Strategies.create("greedy", Params.empty()).allocate(v, new SplittableRandom(1));
-            int[] dists = new int[Math.min(v.defenders(), m)];
-            int[] ref = referenceGreedy(v, dists);
-            assertArrayEquals(ref, Arrays.copyOf(g.goals(), ref.length), "greedy, round " + round);
-            for (int d = 0; d < ref.length; d++) {
-                assertTrue(g.explanation().get(d).endsWith(" " + Goals.distanceNote(dists[d])), "greedy, round " + round);
-            }
-            Allocation s = Strategies.create("strict-greedy", Params.empty()).allocate(v, new SplittableRandom(1));
-            int[] refS = referenceStrict(v);
-            for (int d = 0; d < v.defenders(); d++) {
-                if (refS[d] >= 0) {
-                    assertEquals(refS[d], s.goals()[d], "strict-greedy, round " + round + ", defender " + d);
-                }
-            }
+            assertLikeTheReferences(v, "round " + round);
         }
     }
 
