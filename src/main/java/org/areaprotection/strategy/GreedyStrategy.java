@@ -14,13 +14,14 @@ import org.areaprotection.grid.LayeredBfs;
  * the target area.
  *
  * <p>Each defender searches from its start towards the targets ({@link NearestTargets}: A* guided by the
- * distance to the nearest target of all, one multi-source BFS per allocation) and stops once it has every
- * free target of the nearest distance, so the cost is the cells on near-shortest paths to the targets, not
- * a distance field per target nor the whole ball within that distance (what the layer-by-layer search it
- * replaced cost; the answers are the same, see OutwardSearchEquivalenceTest): memory is four int arrays of
- * the map's size (the search's and the BFS's, reused through the map's scratch pool) and four bit sets,
- * whatever the number of targets. A search that runs out of cells marks its component as holding no free
- * target, so the defenders after it there do not search again.
+ * distance to the nearest target of a set holding every free one, one multi-source BFS per allocation and
+ * again when the searches grow wide) and stops once it has every free target of the nearest distance, so
+ * the cost is the cells on near-shortest paths to the targets, not a distance field per target nor the
+ * whole ball within that distance (what the layer-by-layer search it replaced cost; the answers are the
+ * same, see OutwardSearchEquivalenceTest): memory is four int arrays of the map's size (the search's and
+ * the BFS's, reused through the map's scratch pool), four bit sets and the search's stacks, whatever the
+ * number of targets. A search that runs out of cells marks its component as holding no free target, so
+ * the defenders after it there do not search again.
  */
 final class GreedyStrategy implements Strategy {
     static final String NAME = "greedy";
