@@ -32,7 +32,7 @@ class CutRoundsTest {
     }
 
     /** {@code n} distinct passable cells not in {@code taken} (fewer if the map has no more), marked taken. */
-    private static int[] pick(SplittableRandom rng, GridMap map, boolean[] taken, int n) {
+    static int[] pick(SplittableRandom rng, GridMap map, boolean[] taken, int n) {
         int[] out = new int[n];
         int k = 0;
         for (int tries = 0; k < n && tries < 50 * map.cells(); tries++) {

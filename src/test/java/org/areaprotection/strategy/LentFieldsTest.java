@@ -5,7 +5,6 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
-import java.util.Arrays;
 import java.util.SplittableRandom;
 import org.areaprotection.grid.DistanceField;
 import org.areaprotection.grid.GridMap;
@@ -36,9 +35,9 @@ class LentFieldsTest {
         for (int trial = 0; trial < 40; trial++) {
             GridMap map = randomMap(rng, 10 + rng.nextInt(25), 8 + rng.nextInt(20));
             boolean[] taken = new boolean[map.cells()];
-            int[] attackers = pick(rng, map, taken, 1 + rng.nextInt(10));
-            int[] targets = pick(rng, map, taken, 1 + rng.nextInt(12));
-            int[] defenders = pick(rng, map, taken, rng.nextInt(20));
+            int[] attackers = CutRoundsTest.pick(rng, map, taken, 1 + rng.nextInt(10));
+            int[] targets = CutRoundsTest.pick(rng, map, taken, 1 + rng.nextInt(12));
+            int[] defenders = CutRoundsTest.pick(rng, map, taken, rng.nextInt(20));
             if (attackers.length == 0 || targets.length == 0) {
                 continue;
             }
@@ -101,18 +100,5 @@ class LentFieldsTest {
             }
         }
         return out;
-    }
-
-    private static int[] pick(SplittableRandom rng, GridMap map, boolean[] taken, int n) {
-        int[] out = new int[n];
-        int k = 0;
-        for (int tries = 0; k < n && tries < 50 * map.cells(); tries++) {
-            int c = rng.nextInt(map.cells());
-            if (map.isPassable(c) && !taken[c]) {
-                taken[c] = true;
-                out[k++] = c;
-            }
-        }
-        return Arrays.copyOf(out, k);
     }
 }
