@@ -91,7 +91,7 @@ final class AStar {
         sealBegun = false;
         sealMet = false;
         if (nextToBlocked(goal) && goalSealed(goal, SEAL_CHECK_MIN)) {
-            return -1; // a goal walled in by agents, told by a few cells' look instead of SEAL_CHECK_MIN expansions
+            return failed(start, goal); // a goal walled in by agents, told by a few cells' look instead of SEAL_CHECK_MIN expansions
         }
         open.clear();
         int w = map.width();
@@ -111,7 +111,7 @@ final class AStar {
             exploredLen++;
             if (++expanded - expandedAtStart == nextSealCheck) {
                 if (goalSealed(goal, (int) Math.min(nextSealCheck, cells))) {
-                    return -1;
+                    return failed(start, goal);
                 }
                 nextSealCheck = sealMet ? Long.MAX_VALUE : 2 * nextSealCheck; // met: the goal is reachable
             }
@@ -139,7 +139,7 @@ final class AStar {
                 relax(c + w, c, gc, reached, dx + Math.abs(y + 1 - gy));
             }
         }
-        return -1;
+        return failed(start, goal);
     }
 
     // the current search's inputs, so that relax needs few arguments
@@ -292,9 +292,10 @@ final class AStar {
 
     /*
      * The certificate of the last failed search: the cells that blocked it other than static obstacles,
-     * those next to the side it closed off (the start's component explored, or the goal's pocket). While
-     * each stays blocked, and start and goal stay, the same search fails again: that side can only shrink.
-     * MAX_BOUNDARY bounds it; a failure with more has none.
+     * those next to the side it closed off (the start's component explored, or the goal's pocket), each
+     * once, less those the side encloses (see failed). While each stays blocked, and start and goal stay,
+     * the same search fails again: that side can only shrink. MAX_BOUNDARY bounds it (counted before
+     * duplicates are dropped); a failure with more has none.
      */
     static final int MAX_BOUNDARY = 512;
     private int[] boundary = new int[MAX_BOUNDARY];
@@ -316,8 +317,8 @@ final class AStar {
 
     /*
      * The region of the last failed search: the cells of the side it closed off (the start's component, all
-     * of it expanded, or the goal's pocket, all of it in the seal check's queue), of which the certificate
-     * is the wall. A static wall or a certificate cell is next to every region cell's neighbour outside it,
+     * of it expanded, or the goal's pocket, all of it in the seal check's queue) with the blocked cells it
+     * encloses (see failed), of which the certificate is the wall. A static wall or a certificate cell is next to every region cell's neighbour outside it,
      * so while the certificate's cells stay blocked no path leaves or enters the region, whoever searches.
      */
     static final int MAX_REGION = 4096;
@@ -338,6 +339,84 @@ final class AStar {
         }
         System.arraycopy(cells, 0, out, 0, len);
         return len;
+    }
+
+    /*
+     * The wall of a failed search, tightened: a wall cell whose every passable neighbour lies in the side
+     * closed off or in the wall (the team-mate a local repair marked beside the agent, with the agent's side
+     * all round it) is moved into the side, and each wall cell is listed once. The side with those cells
+     * added is still closed off by the rest of the wall: each of its cells' neighbours outside it is a
+     * static wall or a remaining wall cell. So the certificate and the region say what they said before
+     * while the remaining wall holds, whatever the moved cells do, and answer more searches: those of
+     * agents for whom the moved cells are not blocked (the plain search after a failed repair, a
+     * team-mate's repair in the same room). The start and the goal stay where they are.
+     */
+    private int[] wallMark;
+    private int wallStamp;
+
+    /** Tightens the failed search's wall (above); returns -1, the search's result. O(wall). */
+    private int failed(int start, int goal) {
+        if (boundaryLen > boundary.length) {
+            return -1; // no certificate
+        }
+        int[] mark;
+        int stamp;
+        if (regionFromSeal) {
+            mark = sealMark; // the pocket and its wall carry the look's stamp, each wall cell listed once
+            stamp = sealStamp;
+        } else {
+            if (wallMark == null) {
+                wallMark = new int[map.cells()];
+            }
+            if (++wallStamp == Integer.MAX_VALUE) {
+                java.util.Arrays.fill(wallMark, 0);
+                wallStamp = 1;
+            }
+            mark = wallMark;
+            stamp = wallStamp;
+            int k = 0;
+            for (int i = 0; i < boundaryLen; i++) {
+                int c = boundary[i];
+                if (wallMark[c] != stamp) {
+                    wallMark[c] = stamp;
+                    boundary[k++] = c;
+                }
+            }
+            boundaryLen = k;
+        }
+        // the side explored from the start is its cells expanded; a goal's pocket is only the look's marks (the
+        // forward search's expanded cells lie on the other side)
+        int done = regionFromSeal ? -1 : reachedStamp + 1;
+        int kept = 0;
+        for (int i = 0; i < boundaryLen; i++) {
+            int c = boundary[i];
+            if (c != start && c != goal && enclosed(c, mark, stamp, done)) {
+                if (regionFromSeal) {
+                    sealQueue[sealTail++] = c;
+                } else {
+                    if (exploredLen < explored.length) {
+                        explored[exploredLen] = c;
+                    }
+                    exploredLen++;
+                }
+            } else {
+                boundary[kept++] = c;
+            }
+        }
+        boundaryLen = kept;
+        return -1;
+    }
+
+    /** Whether every passable neighbour of {@code c} is in the closed-off side (its record {@code done}, or marked) or the wall (marked). */
+    private boolean enclosed(int c, int[] mark, int stamp, int done) {
+        int k = map.neighbours(c, sealNeighbours);
+        for (int i = 0; i < k; i++) {
+            int n = sealNeighbours[i];
+            if (mark[n] != stamp && rec[3 * n] != done) {
+                return false;
+            }
+        }
+        return true;
     }
 
     /** Whether a 4-neighbour of {@code c} is blocked by an agent or a mark (a cheap hint that c may be walled in). */

@@ -85,4 +85,53 @@ class FailedRegionsTest {
         assertTrue(regions.failing(map.cell(2, 2), goal, c -> occupant[c] >= 0) >= 0, "any start outside fails towards it");
         regions.release();
     }
+
+    /** A local repair's search from {@code from}, with {@code marked} blocked too (its team-mate, not an opponent). */
+    private int repairSearch(int from, int to, int marked) {
+        int[] marks = new int[map.cells()];
+        marks[marked] = 1;
+        return astar.search(new SearchRequest().between(from, to).field(map.distances().field(to), false).blocking(occupant, 0, 10)
+                .alsoMarked(marks, 1), new int[200]);
+    }
+
+    @Test
+    void aMarkedTeamMateTheSideEnclosesJoinsItSoThePlainSearchIsAnsweredToo() {
+        int start = map.cell(3, 3);
+        int goal = map.cell(15, 5);
+        assertEquals(-1, repairSearch(start, goal, map.cell(4, 3)));
+        int[] wall = new int[AStar.MAX_BOUNDARY];
+        int w = astar.failureCertificate(wall);
+        assertEquals(10, w, "the opponents at x = 10, each once, without the team-mate");
+        for (int i = 0; i < w; i++) {
+            assertEquals(10, wall[i] % 20);
+        }
+        int[] region = new int[AStar.MAX_REGION];
+        int r = astar.failureRegion(region);
+        assertEquals(100, r, "99 cells expanded and the team-mate's");
+        assertTrue(Arrays.stream(region, 0, r).anyMatch(c -> c == map.cell(4, 3)));
+        FailedRegions regions = new FailedRegions(scratch, map.cells());
+        regions.record(wall, w, astar, 99);
+        assertEquals(99, regions.failing(start, goal, byOccupant), "the plain search, the team-mate not blocking it");
+        assertEquals(99, regions.failing(map.cell(4, 3), goal, byOccupant), "and the team-mate's own");
+        assertEquals(-1, search(start, goal), "as a search says");
+        regions.release();
+    }
+
+    @Test
+    void aMarkedTeamMateInTheDoorStaysInTheWall() {
+        occupant[map.cell(10, 9)] = -1; // the door, where the team-mate stands
+        int start = map.cell(9, 8);
+        int goal = map.cell(15, 5);
+        assertEquals(-1, repairSearch(start, goal, map.cell(10, 9)));
+        int[] wall = new int[AStar.MAX_BOUNDARY];
+        int w = astar.failureCertificate(wall);
+        assertEquals(10, w, "nine opponents and the team-mate");
+        assertTrue(Arrays.stream(wall, 0, w).anyMatch(c -> c == map.cell(10, 9)));
+        FailedRegions regions = new FailedRegions(scratch, map.cells());
+        regions.record(wall, w, astar, 100);
+        assertEquals(-1, regions.failing(start, goal, byOccupant), "the door is open to the plain search");
+        assertTrue(search(start, goal) > 0, "which finds the way");
+        regions.release();
+        occupant[map.cell(10, 9)] = 9;
+    }
 }
