@@ -27,7 +27,10 @@ import org.areaprotection.grid.GridMap;
  *     the door move every phase, which voids the version cache, but the door stays shut. A local
  *     repair's failure has its own certificate, checked with the cells the next repair marks blocked.
  * <li><b>Failed regions.</b> The side a failure closed off, with its certificate, answers any agent's
- *     search between a cell inside and one outside while the wall holds ({@link FailedRegions}).
+ *     search between a cell inside and one outside while the wall holds ({@link FailedRegions}). When
+ *     part of an agent's own certificate has opened, the side may still be cut off by the cells behind
+ *     (a crowd shuffling outside the door): a few cells' look from the opened ones tells
+ *     ({@link FailedRegions#closedAgain}).
  * </ul>
  * Both answer exactly what a search would, so they change no move; {@link LraStarMover} can be built to
  * check that claim by searching anyway. The labels' arrays are borrowed from the map's pool on first use.
@@ -45,6 +48,7 @@ final class BlockedComponents {
     private final int[] certStart; // certificate -> the start of its failed search, or -1
     private final int[] certGoal;
     private final int[] certLen;
+    private final long[] certTicket; // the failed region recorded with the certificate ({@link FailedRegions#closedAgain})
     private final long[] certWork; // the expansions the certified search took: what each reuse saves
     private final int[][] certCells;
     private final int[] certBuffer = new int[AStar.MAX_BOUNDARY];
@@ -66,8 +70,9 @@ final class BlockedComponents {
         this.certGoal = new int[2 * agents];
         this.certLen = new int[2 * agents];
         this.certWork = new long[2 * agents];
+        this.certTicket = new long[2 * agents];
         this.certCells = new int[2 * agents][];
-        this.regions = new FailedRegions(scratch, map.cells());
+        this.regions = new FailedRegions(scratch, map);
     }
 
     /**
@@ -82,7 +87,7 @@ final class BlockedComponents {
             certStart[k] = -1;
             return;
         }
-        regions.record(certBuffer, len, astar, work);
+        certTicket[k] = regions.record(certBuffer, len, astar, work);
         int[] mine = certCells[k];
         if (mine == null || mine.length < len) {
             mine = new int[Math.max(8, Integer.highestOneBit(Math.max(1, len)) * 2)];
@@ -99,12 +104,17 @@ final class BlockedComponents {
      * True when a certificate says that the agent's search from {@code start} to {@code goal} fails now:
      * its plain one with {@code plain} (what blocks its plain searches: opponents, settled cells) closed,
      * or in a local repair ({@code repair} non-null: {@code plain} and the cells the repair marks) its plain
-     * or its repair one with {@code repair} closed. A failure the plain certificate tells under
+     * or its repair one with {@code repair} closed; a certificate whose wall has opened in part also tells
+     * it while its region still cuts start from goal ({@link FailedRegions#closedAgain}). A failure the
+     * plain certificate tells under
      * {@code plain} is recorded for the agent, as a labelled one is, since the plain search fails too;
      * one told only with the repair's marks is not. O(certificates).
      */
     boolean certified(int agent, int start, int goal, Team team, Components.Closed plain, Components.Closed repair) {
         long work = holds(2 * agent, start, goal, plain) ? certWork[2 * agent] : regions.failing(start, goal, plain);
+        if (work < 0 && reopened(2 * agent, start, goal, plain)) {
+            work = certWork[2 * agent];
+        }
         if (work >= 0) {
             failedAtVersion[agent] = blockVersion[team.ordinal()] + 1;
             // counted as wasted, as a labelled failure is, so that the labels stay in use for the searches
@@ -113,7 +123,13 @@ final class BlockedComponents {
             return true;
         }
         return repair != null && (holds(2 * agent, start, goal, repair) || holds(2 * agent + 1, start, goal, repair)
-                || regions.failing(start, goal, repair) >= 0);
+                || regions.failing(start, goal, repair) >= 0 || reopened(2 * agent, start, goal, repair)
+                || reopened(2 * agent + 1, start, goal, repair));
+    }
+
+    /** Certificate {@code k}'s search, from the same start to the same goal, still cut off by its region though its wall opened. */
+    private boolean reopened(int k, int start, int goal, Components.Closed closed) {
+        return certStart[k] == start && certGoal[k] == goal && regions.closedAgain(certTicket[k], start, goal, closed);
     }
 
     /** Clears what this run put into the pooled arrays. */

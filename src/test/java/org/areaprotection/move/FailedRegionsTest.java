@@ -1,6 +1,7 @@
 package org.areaprotection.move;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.util.Arrays;
@@ -47,7 +48,7 @@ class FailedRegionsTest {
         assertEquals(-1, search(map.cell(2, 2), map.cell(15, 5)));
         int[] region = new int[AStar.MAX_REGION];
         assertEquals(100, astar.failureRegion(region), "the start's side, all of it expanded");
-        FailedRegions regions = new FailedRegions(scratch, map.cells());
+        FailedRegions regions = new FailedRegions(scratch, map);
         record(regions, 100);
 
         assertEquals(100, regions.failing(map.cell(5, 7), map.cell(18, 1), byOccupant), "another start inside, another goal outside");
@@ -80,7 +81,7 @@ class FailedRegionsTest {
         int[] region = new int[AStar.MAX_REGION];
         assertEquals(1, astar.failureRegion(region));
         assertEquals(goal, region[0]);
-        FailedRegions regions = new FailedRegions(scratch, map.cells());
+        FailedRegions regions = new FailedRegions(scratch, map);
         record(regions, 1);
         assertTrue(regions.failing(map.cell(2, 2), goal, c -> occupant[c] >= 0) >= 0, "any start outside fails towards it");
         regions.release();
@@ -109,7 +110,7 @@ class FailedRegionsTest {
         int r = astar.failureRegion(region);
         assertEquals(100, r, "99 cells expanded and the team-mate's");
         assertTrue(Arrays.stream(region, 0, r).anyMatch(c -> c == map.cell(4, 3)));
-        FailedRegions regions = new FailedRegions(scratch, map.cells());
+        FailedRegions regions = new FailedRegions(scratch, map);
         regions.record(wall, w, astar, 99);
         assertEquals(99, regions.failing(start, goal, byOccupant), "the plain search, the team-mate not blocking it");
         assertEquals(99, regions.failing(map.cell(4, 3), goal, byOccupant), "and the team-mate's own");
@@ -127,11 +128,73 @@ class FailedRegionsTest {
         int w = astar.failureCertificate(wall);
         assertEquals(10, w, "nine opponents and the team-mate");
         assertTrue(Arrays.stream(wall, 0, w).anyMatch(c -> c == map.cell(10, 9)));
-        FailedRegions regions = new FailedRegions(scratch, map.cells());
+        FailedRegions regions = new FailedRegions(scratch, map);
         regions.record(wall, w, astar, 100);
         assertEquals(-1, regions.failing(start, goal, byOccupant), "the door is open to the plain search");
         assertTrue(search(start, goal) > 0, "which finds the way");
         regions.release();
         occupant[map.cell(10, 9)] = 9;
+    }
+
+    @Test
+    void anOpenedWallCellWithTheCrowdBehindItStillClosesTheSide() {
+        for (int y = 0; y < 10; y++) {
+            occupant[map.cell(11, y)] = 20 + y; // a second row of opponents behind the wall
+        }
+        Components.Closed opponents = c -> occupant[c] >= 0;
+        int start = map.cell(3, 3);
+        int goal = map.cell(15, 5);
+        assertEquals(-1, search(start, goal));
+        int[] wall = new int[AStar.MAX_BOUNDARY];
+        int w = astar.failureCertificate(wall);
+        FailedRegions regions = new FailedRegions(scratch, map);
+        long ticket = regions.record(wall, w, astar, 100);
+        assertTrue(ticket >= 0);
+
+        occupant[map.cell(10, 4)] = -1; // the wall opens, the row behind holds
+        assertEquals(-1, regions.failing(start, goal, opponents), "the wall itself no longer holds");
+        assertTrue(regions.closedAgain(ticket, start, goal, opponents), "but the opened cell leads nowhere");
+        assertTrue(regions.closedAgain(ticket, goal, start, opponents), "from outside in as well");
+        assertEquals(-1, astar.search(new SearchRequest().between(start, goal).field(map.distances().field(goal), false)
+                .blocking(occupant, 0, 30), new int[200]), "as a search says");
+
+        occupant[map.cell(11, 4)] = -1; // the row behind opens too: a way through
+        assertFalse(regions.closedAgain(ticket, start, goal, opponents));
+        assertTrue(astar.search(new SearchRequest().between(start, goal).field(map.distances().field(goal), false)
+                .blocking(occupant, 0, 30), new int[200]) > 0);
+        occupant[map.cell(12, 4)] = 40; // a third opponent: the two opened cells are a pocket
+        assertTrue(regions.closedAgain(ticket, start, goal, opponents));
+        assertEquals(-1, astar.search(new SearchRequest().between(start, goal).field(map.distances().field(goal), false)
+                .blocking(occupant, 0, 41), new int[200]));
+        occupant[map.cell(12, 4)] = -1;
+        occupant[map.cell(11, 4)] = 24;
+        assertFalse(regions.closedAgain(ticket, start, goal, c -> false), "nothing blocks this agent: the way is open");
+        assertFalse(regions.closedAgain(ticket, start, map.cell(4, 4), opponents), "both inside: not this region's question");
+        assertEquals(0, Arrays.stream(scratch.regionBits(map.cells())).filter(b -> (b & ~((1 << FailedRegions.SLOTS) - 1)) != 0).count(),
+                "no visit marks left behind");
+
+        for (int i = 0; i < FailedRegions.SLOTS; i++) {
+            occupant[map.cell(10, 4)] = 4;
+            assertEquals(-1, search(map.cell(3, 3 + i % 2), goal));
+            regions.record(wall, astar.failureCertificate(wall), astar, 1);
+        }
+        occupant[map.cell(10, 4)] = -1;
+        assertFalse(regions.closedAgain(ticket, start, goal, opponents), "the region has been replaced");
+        regions.release();
+    }
+
+    @Test
+    void anOpenedWallCellFarFromTheCrowdBehindIsLeftToTheSearch() {
+        int start = map.cell(3, 3);
+        int goal = map.cell(15, 5);
+        assertEquals(-1, search(start, goal));
+        int[] wall = new int[AStar.MAX_BOUNDARY];
+        FailedRegions regions = new FailedRegions(scratch, map);
+        long ticket = regions.record(wall, astar.failureCertificate(wall), astar, 100);
+        occupant[map.cell(10, 4)] = -1;
+        // the far side is open: the look runs out of its budget (or meets the goal) and does not claim a failure
+        assertFalse(regions.closedAgain(ticket, start, goal, c -> occupant[c] >= 0));
+        occupant[map.cell(10, 4)] = 4;
+        regions.release();
     }
 }
