@@ -68,6 +68,8 @@ final class AStar {
         this.extra = r.extra;
         this.extraStamp = r.extraStamp;
         this.settled = r.settled;
+        this.codes = r.codes;
+        this.codeMask = r.codeMask;
         this.gx = goal % map.width();
         this.gy = goal / map.width();
         boundaryLen = 0;
@@ -77,7 +79,7 @@ final class AStar {
         if (h0 == DistanceFields.UNREACHABLE) {
             return -1; // static: no agent's move changes it
         }
-        if (isBlocked(goal, occupant, blockLo, blockHi, extra, extraStamp, settled)) {
+        if (blocked(goal)) {
             boundary[boundaryLen++] = goal;
             return -1;
         }
@@ -155,6 +157,8 @@ final class AStar {
     private int[] extra;
     private int extraStamp;
     private boolean[] settled;
+    private byte[] codes;
+    private int codeMask;
 
     /** The heuristic of cell {@code v}, whose Manhattan distance to the goal is {@code manhattan}. */
     private int h(int v, int manhattan) {
@@ -174,7 +178,7 @@ final class AStar {
         if (state == reached + 1 || (state == reached && rec[r + 1] <= gc)) {
             return;
         }
-        if (isBlocked(v, occupant, blockLo, blockHi, extra, extraStamp, settled)) {
+        if (blocked(v)) {
             if (boundaryLen < boundary.length) {
                 boundary[boundaryLen] = v;
             }
@@ -265,7 +269,7 @@ final class AStar {
                             sealMet = true; // the start, or a cell the search reached from it: the goal is reachable
                             return false;
                         }
-                        if (!isBlocked(n, occupant, blockLo, blockHi, extra, extraStamp, settled)) {
+                        if (!blocked(n)) {
                             sealQueue[tail++] = n;
                         } else {
                             if (walls < sealWalls.length) {
@@ -423,10 +427,19 @@ final class AStar {
     private boolean nextToBlocked(int c) {
         int w = map.width();
         int x = c % w;
-        return (c >= w && isBlocked(c - w, occupant, blockLo, blockHi, extra, extraStamp, settled))
-                || (x > 0 && isBlocked(c - 1, occupant, blockLo, blockHi, extra, extraStamp, settled))
-                || (x < w - 1 && isBlocked(c + 1, occupant, blockLo, blockHi, extra, extraStamp, settled))
-                || (c + w < map.cells() && isBlocked(c + w, occupant, blockLo, blockHi, extra, extraStamp, settled));
+        return (c >= w && blocked(c - w))
+                || (x > 0 && blocked(c - 1))
+                || (x < w - 1 && blocked(c + 1))
+                || (c + w < map.cells() && blocked(c + w));
+    }
+
+    /** Whether the request blocks {@code c}: one byte read when it gives the mover's codes, else the three arrays. */
+    private boolean blocked(int c) {
+        byte[] k = codes;
+        if (k != null) {
+            return (k[c] & codeMask) != 0;
+        }
+        return isBlocked(c, occupant, blockLo, blockHi, extra, extraStamp, settled);
     }
 
     private static boolean isBlocked(int c, int[] occupant, int lo, int hi, int[] extra, int stamp, boolean[] settled) {

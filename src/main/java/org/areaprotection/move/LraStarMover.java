@@ -51,6 +51,7 @@ final class LraStarMover implements Mover {
     private final int[] cell;
     private final int[] occupant;  // cell -> agent standing there, or NO_CELL
     private final boolean[] settled; // cell -> holds an agent on its own goal
+    private final byte[] planBlock; // cell -> what it blocks in A*: see MoverCells.planBlock
     private final int[] goal;
     private final boolean[] frozen;
     private final int[][] path;    // reversed: path[a][pathLen[a] - 1] is the next cell
@@ -102,6 +103,10 @@ final class LraStarMover implements Mover {
         this.scratch = s;
         this.occupant = s.occupant;
         this.settled = s.settled;
+        this.planBlock = s.planBlock;
+        for (int c : cell) {
+            recode(c);
+        }
         this.astar = s.astar;
         this.expandedBefore = astar.expanded();
         this.resolver = new ConflictResolver(agents, s.claim, s.phaseStamp);
@@ -270,11 +275,8 @@ final class LraStarMover implements Mover {
 
     /** Searches for the agent's path into its buffer (grown when too short); its length, or -1. */
     private int search(int a, boolean repair) {
-        request.between(cell[a], goal[a]).blocking(occupant, opponents.lo, opponents.hi);
-        if (repair) {
-            request.alsoMarked(scratch.repairMark, scratch.repairStamp);
-        }
-        request.alsoSettled(avoidSettled ? settled : null);
+        int mask = (a < attackers ? MoverCells.BLOCKS_ATTACKERS : MoverCells.BLOCKS_DEFENDERS) | (repair ? MoverCells.MARKED : 0);
+        request.between(cell[a], goal[a]).blockingCoded(planBlock, mask); // the opponents, settled cells, the repair's marks
         heuristic.aim(request, a);
         int len = astar.search(request, path[a]);
         if (len > path[a].length) {
@@ -304,6 +306,7 @@ final class LraStarMover implements Mover {
         }
         path[a] = spare;
         plan(a, team, true);
+        scratch.clearMarks();
         if (pathLen[a] == 0) {
             spare = path[a];
             path[a] = saved;
@@ -317,8 +320,26 @@ final class LraStarMover implements Mover {
     private void setSettled(int c, boolean on, int agent) {
         if (settled[c] != on) {
             settled[c] = on;
+            recode(c);
             blocked.changedForTeamOf(agent);
         }
+    }
+
+    /**
+     * Sets cell {@code c}'s code for A* from its occupant and settled flag (what {@link Opponents} says,
+     * per team), keeping a repair's mark: a team's opponent there blocks it, a settled cell (with
+     * avoidSettled) blocks both.
+     */
+    private void recode(int c) {
+        int o = occupant[c];
+        int code = planBlock[c] & MoverCells.MARKED;
+        if (o != NO_CELL) {
+            code |= o < attackers ? MoverCells.BLOCKS_DEFENDERS : MoverCells.BLOCKS_ATTACKERS;
+        }
+        if (avoidSettled && settled[c]) {
+            code |= MoverCells.BLOCKS_ATTACKERS | MoverCells.BLOCKS_DEFENDERS;
+        }
+        planBlock[c] = (byte) code;
     }
 
     /** Resolves the phase's proposals and moves the agents that may. */
@@ -332,6 +353,7 @@ final class LraStarMover implements Mover {
             if (resolver.moves(a)) {
                 occupant[cell[a]] = NO_CELL;
                 setSettled(cell[a], false, a);
+                recode(cell[a]);
             }
         }
         int moved = 0;
@@ -341,6 +363,7 @@ final class LraStarMover implements Mover {
                 cell[a] = resolver.wanted(a);
                 occupant[cell[a]] = a;
                 setSettled(cell[a], cell[a] == goal[a], a);
+                recode(cell[a]);
                 pathLen[a]--;
                 stuck[a] = 0;
                 moved++;

@@ -23,6 +23,18 @@ final class MoverCells {
     final boolean[] settled;   // cell -> holds an agent on its own goal
     final int[] claim;         // cell -> phase stamp of its claim
     final int[] repairMark;    // cell -> repair stamp: the cells a local repair blocks
+    /**
+     * Cell -> what it blocks in A*, kept by the mover from the occupants, the settled cells and the current
+     * repair's marks, so that a search reads one byte per cell instead of three arrays: {@link #BLOCKS_ATTACKERS}
+     * (a defender there, or with avoidSettled a settled agent), {@link #BLOCKS_DEFENDERS}, {@link #MARKED}.
+     * All zero when idle.
+     */
+    final byte[] planBlock;
+    static final int BLOCKS_ATTACKERS = 1;
+    static final int BLOCKS_DEFENDERS = 2;
+    static final int MARKED = 4;
+    private final int[] marked = new int[4];
+    private int markedCount;
     int phaseStamp;
     int repairStamp;
     // component labels, made on first use (only runs where searches keep failing need them)
@@ -38,6 +50,7 @@ final class MoverCells {
         settled = new boolean[cells];
         claim = new int[cells];
         repairMark = new int[cells];
+        planBlock = new byte[cells];
     }
 
     /**
@@ -81,13 +94,15 @@ final class MoverCells {
         for (int c : cell) {
             occupant[c] = NO_CELL;
             settled[c] = false; // only agents' cells are ever settled
+            planBlock[c] = 0; // and only they have codes once the last repair's marks are cleared
         }
         phaseStamp = lastPhaseStamp;
         map.scratch().give(this);
     }
 
     /**
-     * Local repair: marks, with a new {@link #repairStamp}, the occupied 4-neighbours of {@code c}. A run
+     * Local repair: marks, with a new {@link #repairStamp} and the {@link #MARKED} bit (until
+     * {@link #clearMarks}), the occupied 4-neighbours of {@code c}. A run
      * may repair more than 2^20 times (once per waiting agent and phase), so the stamp restarts here
      * when it would overflow, not only between runs.
      */
@@ -108,7 +123,17 @@ final class MoverCells {
     private void markIfOccupied(int c, boolean inside) {
         if (inside && occupant[c] != NO_CELL) {
             repairMark[c] = repairStamp;
+            planBlock[c] |= MARKED;
+            marked[markedCount++] = c;
         }
+    }
+
+    /** Takes the {@link #MARKED} bit off the last repair's cells (their stamps stay: the next repair's are new). */
+    void clearMarks() {
+        for (int i = 0; i < markedCount; i++) {
+            planBlock[marked[i]] &= ~MARKED;
+        }
+        markedCount = 0;
     }
 
     /** Makes sure the next run's stamps cannot overflow (a run has at most {@link #MAX_PHASES} phases). */

@@ -8,7 +8,8 @@ import org.areaprotection.grid.DistanceField;
  *
  * <p>A cell is blocked when statically blocked, when {@code occupant[c]} lies in
  * {@code [blockLo, blockHi)}, when {@code extra != null && extra[c] == extraStamp} (local repair), or when
- * {@code settled != null && settled[c]}. The heuristic is {@code field} (with {@code withManhattan} when
+ * {@code settled != null && settled[c]}; or, when {@code codes} is set, when {@code (codes[c] & codeMask) != 0}
+ * (the mover's per-cell codes, {@link MoverCells#planBlock}: one array read per cell instead of three). The heuristic is {@code field} (with {@code withManhattan} when
  * it is a set's field) or, when {@code field} is null, {@code lazy} at {@code slot}.
  */
 final class SearchRequest {
@@ -24,6 +25,8 @@ final class SearchRequest {
     int[] extra;
     int extraStamp;
     boolean[] settled;
+    byte[] codes;
+    int codeMask;
 
     SearchRequest between(int from, int to) {
         this.start = from;
@@ -57,6 +60,15 @@ final class SearchRequest {
         this.extra = null;
         this.extraStamp = 0;
         this.settled = null;
+        this.codes = null;
+        return this;
+    }
+
+    /** The cells whose code has a bit of {@code mask} block, and nothing else beyond the map. */
+    SearchRequest blockingCoded(byte[] codesOfCell, int mask) {
+        blocking(null, 0, 0);
+        this.codes = codesOfCell;
+        this.codeMask = mask;
         return this;
     }
 
