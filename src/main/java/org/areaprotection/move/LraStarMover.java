@@ -61,8 +61,8 @@ final class LraStarMover implements Mover {
     private int phasesPlayed;
     private final SearchRequest request = new SearchRequest();
     private final Opponents opponents = new Opponents();
-    /** What blocks a local repair: the opponents' cells (and settled ones) and the cells the repair marked. */
-    private final Components.Closed repairBlocked = c -> opponents.closed(c) || scratch.repairMark[c] == scratch.repairStamp;
+    /** What blocks a local repair: the opponents' cells (and settled ones) and the cells the repair marked (their codes' bit while it plans). */
+    private final Components.Closed repairBlocked = c -> (scratch.planBlock[c] & (opponents.mask | MoverCells.MARKED)) != 0;
 
     private long searches;
     private long failedSearches;
@@ -378,23 +378,20 @@ final class LraStarMover implements Mover {
     }
 
     /**
-     * What blocks the moving team's planning besides the map: the opponents' cells (agents
-     * {@code [lo, hi)}) and, with avoidSettled, settled team-mates. One instance, retargeted per phase,
+     * What blocks the moving team's planning besides the map: the opponents' cells and, with avoidSettled,
+     * settled cells, read from the cells' codes. One instance, retargeted per phase,
      * so the labelling's filter costs no allocation.
      */
     private final class Opponents implements Components.Closed {
-        int lo;
-        int hi;
+        int mask; // the moving team's bit of the cells' codes
 
         void of(Team team) {
-            lo = team == Team.ATTACKERS ? attackers : 0;
-            hi = team == Team.ATTACKERS ? agents : attackers;
+            mask = team == Team.ATTACKERS ? MoverCells.BLOCKS_ATTACKERS : MoverCells.BLOCKS_DEFENDERS;
         }
 
         @Override
         public boolean closed(int c) {
-            int o = occupant[c];
-            return (o >= lo && o < hi) || (avoidSettled && settled[c]);
+            return (planBlock[c] & mask) != 0; // recode keeps it: an opponent there, or (avoidSettled) a settled cell
         }
     }
 }
