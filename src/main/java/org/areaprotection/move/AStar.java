@@ -233,14 +233,7 @@ final class AStar {
             return false;
         }
         if (!sealBegun) {
-            if (sealMark == null) {
-                sealMark = new int[map.cells()];
-                sealQueue = new int[map.cells()];
-            }
-            if (++sealStamp == Integer.MAX_VALUE) {
-                java.util.Arrays.fill(sealMark, 0);
-                sealStamp = 1;
-            }
+            newSealStamp();
             sealBegun = true;
             sealHead = 0;
             sealTail = 0;
@@ -297,7 +290,7 @@ final class AStar {
     /*
      * The certificate of the last failed search: the cells that blocked it other than static obstacles,
      * those next to the side it closed off (the start's component explored, or the goal's pocket), each
-     * once, less those the side encloses (see failed). While each stays blocked, and start and goal stay,
+     * once, less those the side encloses ({@link WallTightening}). While each stays blocked, and start and goal stay,
      * the same search fails again: that side can only shrink. MAX_BOUNDARY bounds it (counted before
      * duplicates are dropped); a failure with more has none.
      */
@@ -322,7 +315,7 @@ final class AStar {
     /*
      * The region of the last failed search: the cells of the side it closed off (the start's component, all
      * of it expanded, or the goal's pocket, all of it in the seal check's queue) with the blocked cells it
-     * encloses (see failed), of which the certificate is the wall. A static wall or a certificate cell is next to every region cell's neighbour outside it,
+     * encloses ({@link WallTightening}), of which the certificate is the wall. A static wall or a certificate cell is next to every region cell's neighbour outside it,
      * so while the certificate's cells stay blocked no path leaves or enters the region, whoever searches.
      */
     static final int MAX_REGION = 4096;
@@ -345,82 +338,39 @@ final class AStar {
         return len;
     }
 
-    /*
-     * The wall of a failed search, tightened: a wall cell whose every passable neighbour lies in the side
-     * closed off or in the wall (the team-mate a local repair marked beside the agent, with the agent's side
-     * all round it) is moved into the side, and each wall cell is listed once. The side with those cells
-     * added is still closed off by the rest of the wall: each of its cells' neighbours outside it is a
-     * static wall or a remaining wall cell. So the certificate and the region say what they said before
-     * while the remaining wall holds, whatever the moved cells do, and answer more searches: those of
-     * agents for whom the moved cells are not blocked (the plain search after a failed repair, a
-     * team-mate's repair in the same room). The start and the goal stay where they are.
-     */
-    private int[] wallMark;
-    private int wallStamp;
-
-    /** Tightens the failed search's wall (above); returns -1, the search's result. O(wall). */
+    /** Tightens the failed search's wall ({@link WallTightening}); returns -1, the search's result. O(wall). */
     private int failed(int start, int goal) {
         if (boundaryLen > boundary.length) {
             return -1; // no certificate
         }
-        int[] mark;
-        int stamp;
+        long lengths;
         if (regionFromSeal) {
-            mark = sealMark; // the pocket and its wall carry the look's stamp, each wall cell listed once
-            stamp = sealStamp;
+            // the goal's pocket and its wall carry the look's stamp, each wall cell listed once
+            lengths = WallTightening.tighten(map, boundary, boundaryLen, true, sealMark, sealStamp, rec, -1, sealQueue, sealTail,
+                    start, goal, sealNeighbours);
+            sealTail = (int) lengths;
         } else {
-            if (wallMark == null) {
-                wallMark = new int[map.cells()];
-            }
-            if (++wallStamp == Integer.MAX_VALUE) {
-                java.util.Arrays.fill(wallMark, 0);
-                wallStamp = 1;
-            }
-            mark = wallMark;
-            stamp = wallStamp;
-            int k = 0;
-            for (int i = 0; i < boundaryLen; i++) {
-                int c = boundary[i];
-                if (wallMark[c] != stamp) {
-                    wallMark[c] = stamp;
-                    boundary[k++] = c;
-                }
-            }
-            boundaryLen = k;
+            // the start's side is its cells expanded; the wall is marked with a fresh stamp of the look's array
+            int stamp = newSealStamp(); // first: it makes the array
+            lengths = WallTightening.tighten(map, boundary, boundaryLen, false, sealMark, stamp, rec, reachedStamp + 1,
+                    explored, exploredLen, start, goal, sealNeighbours);
+            exploredLen = (int) lengths;
         }
-        // the side explored from the start is its cells expanded; a goal's pocket is only the look's marks (the
-        // forward search's expanded cells lie on the other side)
-        int done = regionFromSeal ? -1 : reachedStamp + 1;
-        int kept = 0;
-        for (int i = 0; i < boundaryLen; i++) {
-            int c = boundary[i];
-            if (c != start && c != goal && enclosed(c, mark, stamp, done)) {
-                if (regionFromSeal) {
-                    sealQueue[sealTail++] = c;
-                } else {
-                    if (exploredLen < explored.length) {
-                        explored[exploredLen] = c;
-                    }
-                    exploredLen++;
-                }
-            } else {
-                boundary[kept++] = c;
-            }
-        }
-        boundaryLen = kept;
+        boundaryLen = (int) (lengths >>> 32);
         return -1;
     }
 
-    /** Whether every passable neighbour of {@code c} is in the closed-off side (its record {@code done}, or marked) or the wall (marked). */
-    private boolean enclosed(int c, int[] mark, int stamp, int done) {
-        int k = map.neighbours(c, sealNeighbours);
-        for (int i = 0; i < k; i++) {
-            int n = sealNeighbours[i];
-            if (mark[n] != stamp && rec[3 * n] != done) {
-                return false;
-            }
+    /** A stamp no cell of {@code sealMark} carries (the arrays made on first use). */
+    private int newSealStamp() {
+        if (sealMark == null) {
+            sealMark = new int[map.cells()];
+            sealQueue = new int[map.cells()];
         }
-        return true;
+        if (++sealStamp == Integer.MAX_VALUE) {
+            java.util.Arrays.fill(sealMark, 0);
+            sealStamp = 1;
+        }
+        return sealStamp;
     }
 
     /** Whether a 4-neighbour of {@code c} is blocked by an agent or a mark (a cheap hint that c may be walled in). */

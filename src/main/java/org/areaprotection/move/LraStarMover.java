@@ -24,7 +24,7 @@ import org.areaprotection.grid.GridMap;
  * them back and forth (on an open map with no defenders about a fifth of the attackers never arrive).
  *
  * <p>Cost: per phase O(agents) plus the searches. The per-cell arrays (occupants, settled cells, claims,
- * repair marks, A*'s records) are borrowed from the map's scratch pool and given back by
+ * repair marks, the codes A* reads, A*'s records) are borrowed from the map's scratch pool and given back by
  * {@link #release}; nothing is allocated per step except when a path outgrows its buffer.
  *
  * <p>Not thread-safe: one mover per run.
