@@ -223,9 +223,11 @@ public final class Benchmark {
                 strategy = Strategies.create("random", Params.empty());
             }
             // warm-up runs fill the map's distance caches and let the JIT settle; small crowds need more, and
-            // being cheap they get more timed rounds too, so that the median holds on a shared machine
-            int moverRounds = agents >= 20_000 ? (quick ? 1 : 3) : agents >= 2_000 ? rounds : 5 * rounds;
-            int warmRuns = agents >= 20_000 ? (tiled ? 1 : 0) : agents >= 2_000 ? 2 : 10;
+            // being cheap they get more timed rounds too, so that the median holds on a shared machine. A run
+            // of 200 agents takes about 13 ms: ten warm-up runs left it to the JIT (0.44-0.61 us per
+            // agent-step for the same jar), forty leave the timed rounds to compiled code
+            int moverRounds = agents >= 20_000 ? (quick ? 1 : 3) : agents >= 2_000 ? rounds : 15 * rounds;
+            int warmRuns = agents >= 20_000 ? (tiled ? 1 : 0) : agents >= 2_000 ? 2 : 40;
             if (!tiled && agents >= 20_000) {
                 moverRounds = 1; // minutes per run: long trips through a dense crowd; its team fields are cheap
             } else if (!tiled && agents >= 2_000 && quick) {
