@@ -68,6 +68,8 @@ final class AStar {
         this.extra = r.extra;
         this.extraStamp = r.extraStamp;
         this.settled = r.settled;
+        this.codes = r.codes;
+        this.codeMask = r.codeMask;
         this.gx = goal % map.width();
         this.gy = goal / map.width();
         boundaryLen = 0;
@@ -77,7 +79,7 @@ final class AStar {
         if (h0 == DistanceFields.UNREACHABLE) {
             return -1; // static: no agent's move changes it
         }
-        if (isBlocked(goal, occupant, blockLo, blockHi, extra, extraStamp, settled)) {
+        if (blocked(goal)) {
             boundary[boundaryLen++] = goal;
             return -1;
         }
@@ -91,7 +93,7 @@ final class AStar {
         sealBegun = false;
         sealMet = false;
         if (nextToBlocked(goal) && goalSealed(goal, SEAL_CHECK_MIN)) {
-            return -1; // a goal walled in by agents, told by a few cells' look instead of SEAL_CHECK_MIN expansions
+            return failed(start, goal); // a goal walled in by agents, told by a few cells' look instead of SEAL_CHECK_MIN expansions
         }
         open.clear();
         int w = map.width();
@@ -111,7 +113,7 @@ final class AStar {
             exploredLen++;
             if (++expanded - expandedAtStart == nextSealCheck) {
                 if (goalSealed(goal, (int) Math.min(nextSealCheck, cells))) {
-                    return -1;
+                    return failed(start, goal);
                 }
                 nextSealCheck = sealMet ? Long.MAX_VALUE : 2 * nextSealCheck; // met: the goal is reachable
             }
@@ -139,7 +141,7 @@ final class AStar {
                 relax(c + w, c, gc, reached, dx + Math.abs(y + 1 - gy));
             }
         }
-        return -1;
+        return failed(start, goal);
     }
 
     // the current search's inputs, so that relax needs few arguments
@@ -155,6 +157,8 @@ final class AStar {
     private int[] extra;
     private int extraStamp;
     private boolean[] settled;
+    private byte[] codes;
+    private int codeMask;
 
     /** The heuristic of cell {@code v}, whose Manhattan distance to the goal is {@code manhattan}. */
     private int h(int v, int manhattan) {
@@ -174,7 +178,7 @@ final class AStar {
         if (state == reached + 1 || (state == reached && rec[r + 1] <= gc)) {
             return;
         }
-        if (isBlocked(v, occupant, blockLo, blockHi, extra, extraStamp, settled)) {
+        if (blocked(v)) {
             if (boundaryLen < boundary.length) {
                 boundary[boundaryLen] = v;
             }
@@ -229,14 +233,7 @@ final class AStar {
             return false;
         }
         if (!sealBegun) {
-            if (sealMark == null) {
-                sealMark = new int[map.cells()];
-                sealQueue = new int[map.cells()];
-            }
-            if (++sealStamp == Integer.MAX_VALUE) {
-                java.util.Arrays.fill(sealMark, 0);
-                sealStamp = 1;
-            }
+            newSealStamp();
             sealBegun = true;
             sealHead = 0;
             sealTail = 0;
@@ -265,7 +262,7 @@ final class AStar {
                             sealMet = true; // the start, or a cell the search reached from it: the goal is reachable
                             return false;
                         }
-                        if (!isBlocked(n, occupant, blockLo, blockHi, extra, extraStamp, settled)) {
+                        if (!blocked(n)) {
                             sealQueue[tail++] = n;
                         } else {
                             if (walls < sealWalls.length) {
@@ -292,9 +289,10 @@ final class AStar {
 
     /*
      * The certificate of the last failed search: the cells that blocked it other than static obstacles,
-     * those next to the side it closed off (the start's component explored, or the goal's pocket). While
-     * each stays blocked, and start and goal stay, the same search fails again: that side can only shrink.
-     * MAX_BOUNDARY bounds it; a failure with more has none.
+     * those next to the side it closed off (the start's component explored, or the goal's pocket), each
+     * once, less those the side encloses ({@link WallTightening}). While each stays blocked, and start and goal stay,
+     * the same search fails again: that side can only shrink. MAX_BOUNDARY bounds it (counted before
+     * duplicates are dropped); a failure with more has none.
      */
     static final int MAX_BOUNDARY = 512;
     private int[] boundary = new int[MAX_BOUNDARY];
@@ -316,8 +314,8 @@ final class AStar {
 
     /*
      * The region of the last failed search: the cells of the side it closed off (the start's component, all
-     * of it expanded, or the goal's pocket, all of it in the seal check's queue), of which the certificate
-     * is the wall. A static wall or a certificate cell is next to every region cell's neighbour outside it,
+     * of it expanded, or the goal's pocket, all of it in the seal check's queue) with the blocked cells it
+     * encloses ({@link WallTightening}), of which the certificate is the wall. A static wall or a certificate cell is next to every region cell's neighbour outside it,
      * so while the certificate's cells stay blocked no path leaves or enters the region, whoever searches.
      */
     static final int MAX_REGION = 4096;
@@ -340,14 +338,58 @@ final class AStar {
         return len;
     }
 
+    /** Tightens the failed search's wall ({@link WallTightening}); returns -1, the search's result. O(wall). */
+    private int failed(int start, int goal) {
+        if (boundaryLen > boundary.length) {
+            return -1; // no certificate
+        }
+        long lengths;
+        if (regionFromSeal) {
+            // the goal's pocket and its wall carry the look's stamp, each wall cell listed once
+            lengths = WallTightening.tighten(map, boundary, boundaryLen, true, sealMark, sealStamp, rec, -1, sealQueue, sealTail,
+                    start, goal, sealNeighbours);
+            sealTail = (int) lengths;
+        } else {
+            // the start's side is its cells expanded; the wall is marked with a fresh stamp of the look's array
+            int stamp = newSealStamp(); // first: it makes the array
+            lengths = WallTightening.tighten(map, boundary, boundaryLen, false, sealMark, stamp, rec, reachedStamp + 1,
+                    explored, exploredLen, start, goal, sealNeighbours);
+            exploredLen = (int) lengths;
+        }
+        boundaryLen = (int) (lengths >>> 32);
+        return -1;
+    }
+
+    /** A stamp no cell of {@code sealMark} carries (the arrays made on first use). */
+    private int newSealStamp() {
+        if (sealMark == null) {
+            sealMark = new int[map.cells()];
+            sealQueue = new int[map.cells()];
+        }
+        if (++sealStamp == Integer.MAX_VALUE) {
+            java.util.Arrays.fill(sealMark, 0);
+            sealStamp = 1;
+        }
+        return sealStamp;
+    }
+
     /** Whether a 4-neighbour of {@code c} is blocked by an agent or a mark (a cheap hint that c may be walled in). */
     private boolean nextToBlocked(int c) {
         int w = map.width();
         int x = c % w;
-        return (c >= w && isBlocked(c - w, occupant, blockLo, blockHi, extra, extraStamp, settled))
-                || (x > 0 && isBlocked(c - 1, occupant, blockLo, blockHi, extra, extraStamp, settled))
-                || (x < w - 1 && isBlocked(c + 1, occupant, blockLo, blockHi, extra, extraStamp, settled))
-                || (c + w < map.cells() && isBlocked(c + w, occupant, blockLo, blockHi, extra, extraStamp, settled));
+        return (c >= w && blocked(c - w))
+                || (x > 0 && blocked(c - 1))
+                || (x < w - 1 && blocked(c + 1))
+                || (c + w < map.cells() && blocked(c + w));
+    }
+
+    /** Whether the request blocks {@code c}: one byte read when it gives the mover's codes, else the three arrays. */
+    private boolean blocked(int c) {
+        byte[] k = codes;
+        if (k != null) {
+            return (k[c] & codeMask) != 0;
+        }
+        return isBlocked(c, occupant, blockLo, blockHi, extra, extraStamp, settled);
     }
 
     private static boolean isBlocked(int c, int[] occupant, int lo, int hi, int[] extra, int stamp, boolean[] settled) {
