@@ -194,7 +194,7 @@ final class BlockedComponents {
 
     /**
      * True when failures have wasted a labelling's worth of work lately and the labels (of the map with
-     * {@code closed} cells blocked, for the team's current version) put start and goal apart; such a
+     * what blocks the team's planning closed, read from the cells' codes, for the team's current version) put start and goal apart; such a
      * failure is recorded for the agent.
      *
      * <p>The labels are made on demand: only the start's component is labelled, when a question first
@@ -204,7 +204,7 @@ final class BlockedComponents {
      * outside it: the same answer as a labelling of the whole map. Labels of earlier versions stay in the
      * array below {@link #labelBase}, so nothing is cleared per version.
      */
-    boolean apart(int agent, int start, int goal, Team team, Components.Closed closed) {
+    boolean apart(int agent, int start, int goal, Team team) {
         int t = team.ordinal();
         if (wastedThisPhase[t] + wastedLastPhase[t] < map.cells()) {
             return false;
@@ -227,9 +227,10 @@ final class BlockedComponents {
             labelledVersion = version;
         }
         int cs = component[start];
-        if (cs < labelBase && Components.open(map, closed, start)) {
+        int mask = team == Team.ATTACKERS ? MoverCells.BLOCKS_ATTACKERS : MoverCells.BLOCKS_DEFENDERS;
+        if (cs < labelBase && map.isPassable(start) && (scratch.planBlock[start] & mask) == 0) {
             cs = nextLabel++;
-            componentSize[cs - labelBase] = Components.labelFrom(map, closed, start, cs, labelBase, component, scratch.bfsQueue);
+            componentSize[cs - labelBase] = labelFrom(start, cs, mask);
         }
         if (cs >= labelBase && component[goal] == cs) {
             return false;
@@ -237,5 +238,48 @@ final class BlockedComponents {
         failedAtVersion[agent] = version + 1;
         wastedThisPhase[t] += cs >= labelBase ? componentSize[cs - labelBase] : 1;
         return true;
+    }
+
+    /**
+     * {@link Components#labelFrom} with the team's closed cells read from the cells' codes ({@code mask}:
+     * the team's bit, what {@code closed} of {@link #apart} tests), so the loop makes no call per cell: the
+     * same cells get {@code id}. O(the component's cells).
+     */
+    private int labelFrom(int seed, int id, int mask) {
+        int[] comp = component;
+        int[] queue = scratch.bfsQueue;
+        byte[] codes = scratch.planBlock;
+        int base = labelBase;
+        int w = map.width();
+        int cells = map.cells();
+        int head = 0;
+        int tail = 0;
+        comp[seed] = id;
+        queue[tail++] = seed;
+        while (head < tail) {
+            int c = queue[head++];
+            int x = c % w;
+            int n = c - w;
+            if (n >= 0 && comp[n] < base && map.isPassable(n) && (codes[n] & mask) == 0) {
+                comp[n] = id;
+                queue[tail++] = n;
+            }
+            n = c - 1;
+            if (x > 0 && comp[n] < base && map.isPassable(n) && (codes[n] & mask) == 0) {
+                comp[n] = id;
+                queue[tail++] = n;
+            }
+            n = c + 1;
+            if (x < w - 1 && comp[n] < base && map.isPassable(n) && (codes[n] & mask) == 0) {
+                comp[n] = id;
+                queue[tail++] = n;
+            }
+            n = c + w;
+            if (n < cells && comp[n] < base && map.isPassable(n) && (codes[n] & mask) == 0) {
+                comp[n] = id;
+                queue[tail++] = n;
+            }
+        }
+        return tail;
     }
 }

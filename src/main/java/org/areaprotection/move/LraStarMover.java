@@ -252,7 +252,7 @@ final class LraStarMover implements Mover {
         pathLen[a] = 0;
         boolean known = !repair && blocked.knownToFail(a, team);
         if (known || blocked.certified(a, start, goal[a], team, opponents, repair ? repairBlocked : null)
-                || blocked.apart(a, start, goal[a], team, opponents)) {
+                || blocked.apart(a, start, goal[a], team)) {
             if (!trustShortcuts) {
                 searchFinds(a, repair); // a path found here would change the moves: what the tests look for
             }
