@@ -138,40 +138,106 @@ public final class DistanceFields {
         return bfs(map, new int[] {source}, dist, queue);
     }
 
-    /** Multi-source BFS: the distance from each cell to the nearest of {@code sources}. */
+    /**
+     * Multi-source BFS: the distance from each cell to the nearest of {@code sources} into {@code dist}
+     * (every entry filled, returned); sources that are blocked are ignored, duplicates count once.
+     * {@code queue} is scratch of at least {@code cells} entries whose contents afterwards are unspecified.
+     * O(cells).
+     *
+     * <p>The search runs on the map's padded copy (see {@link #padded}): a wall border around the grid
+     * lets each cell test its four neighbours without bounds checks, and walls, visited and unvisited cells
+     * are told apart by one load of the working array. The distances are those of any BFS, whatever the
+     * order of visits.
+     *
+     * @throws ArrayIndexOutOfBoundsException if a source is not a cell of the map or an array is too short
+     */
     public static int[] bfs(GridMap map, int[] sources, int[] dist, int[] queue) {
-        Arrays.fill(dist, UNREACHABLE);
+        int w = map.width();
+        int pw = w + 2;
+        int[] template = map.distances().padded();
+        int size = template.length;
+        int[] work = PADDED_SCRATCH.get();
+        if (work.length < size) {
+            work = new int[size];
+            PADDED_SCRATCH.set(work);
+        }
+        System.arraycopy(template, 0, work, 0, size);
         int head = 0;
         int tail = 0;
         for (int s : sources) {
-            if (map.isPassable(s) && dist[s] != 0) {
-                dist[s] = 0;
-                queue[tail++] = s;
+            if (map.isPassable(s)) {
+                int p = s + (s / w) * 2 + pw + 1;
+                if (work[p] != 0) {
+                    work[p] = 0;
+                    queue[tail++] = p;
+                }
             }
         }
-        int w = map.width();
-        int cells = map.cells();
+        // Same neighbour order as the unpadded loop it replaced: up, left, right, down.
         while (head < tail) {
             int c = queue[head++];
-            int nd = dist[c] + 1;
-            int x = c % w;
-            if (c >= w && map.isPassable(c - w) && dist[c - w] == UNREACHABLE) {
-                dist[c - w] = nd;
-                queue[tail++] = c - w;
+            int nd = work[c] + 1;
+            if (work[c - pw] == UNREACHABLE) {
+                work[c - pw] = nd;
+                queue[tail++] = c - pw;
             }
-            if (x > 0 && map.isPassable(c - 1) && dist[c - 1] == UNREACHABLE) {
-                dist[c - 1] = nd;
+            if (work[c - 1] == UNREACHABLE) {
+                work[c - 1] = nd;
                 queue[tail++] = c - 1;
             }
-            if (x < w - 1 && map.isPassable(c + 1) && dist[c + 1] == UNREACHABLE) {
-                dist[c + 1] = nd;
+            if (work[c + 1] == UNREACHABLE) {
+                work[c + 1] = nd;
                 queue[tail++] = c + 1;
             }
-            if (c + w < cells && map.isPassable(c + w) && dist[c + w] == UNREACHABLE) {
-                dist[c + w] = nd;
-                queue[tail++] = c + w;
+            if (work[c + pw] == UNREACHABLE) {
+                work[c + pw] = nd;
+                queue[tail++] = c + pw;
             }
         }
+        // Walls hold WALL (-1), whose low 31 bits are UNREACHABLE; distances and UNREACHABLE keep theirs.
+        int h = map.height();
+        for (int y = 0, c = 0, p = pw + 1; y < h; y++, c += w, p += pw) {
+            for (int x = 0; x < w; x++) {
+                dist[c + x] = work[p + x] & UNREACHABLE;
+            }
+        }
+        if (dist.length > h * w) {
+            Arrays.fill(dist, h * w, dist.length, UNREACHABLE);
+        }
         return dist;
+    }
+
+    /** Value of a blocked cell in the padded template; never equal to UNREACHABLE or to a distance. */
+    private static final int WALL = -1;
+
+    /** Per-thread padded working array of {@link #bfs}, reused across calls and maps. */
+    private static final ThreadLocal<int[]> PADDED_SCRATCH = ThreadLocal.withInitial(() -> new int[0]);
+
+    /** The map's padded template, built on first use; racing threads build equal arrays. */
+    private volatile int[] padded;
+
+    /**
+     * The map framed by a border of walls, {@code (width + 2) * (height + 2)} entries, row-major: cell
+     * {@code (x, y)} is entry {@code (y + 1) * (width + 2) + x + 1}; {@link #UNREACHABLE} for a passable
+     * cell, {@link #WALL} for a blocked one or the border. Never modified after publication. O(cells) once.
+     */
+    int[] padded() {
+        int[] t = padded;
+        if (t == null) {
+            int w = map.width();
+            int h = map.height();
+            int pw = w + 2;
+            t = new int[pw * (h + 2)];
+            Arrays.fill(t, WALL);
+            for (int y = 0; y < h; y++) {
+                for (int x = 0; x < w; x++) {
+                    if (map.isPassable(y * w + x)) {
+                        t[(y + 1) * pw + x + 1] = UNREACHABLE;
+                    }
+                }
+            }
+            padded = t;
+        }
+        return t;
     }
 }
