@@ -156,10 +156,11 @@ public final class DistanceFields {
         int pw = w + 2;
         int[] template = map.distances().padded();
         int size = template.length;
-        int[] work = PADDED_SCRATCH.get();
-        if (work.length < size) {
+        SoftReference<int[]> held = PADDED_SCRATCH.get();
+        int[] work = held == null ? null : held.get();
+        if (work == null || work.length < size) {
             work = new int[size];
-            PADDED_SCRATCH.set(work);
+            PADDED_SCRATCH.set(new SoftReference<>(work));
         }
         System.arraycopy(template, 0, work, 0, size);
         int head = 0;
@@ -210,19 +211,24 @@ public final class DistanceFields {
     /** Value of a blocked cell in the padded template; never equal to UNREACHABLE or to a distance. */
     private static final int WALL = -1;
 
-    /** Per-thread padded working array of {@link #bfs}, reused across calls and maps. */
-    private static final ThreadLocal<int[]> PADDED_SCRATCH = ThreadLocal.withInitial(() -> new int[0]);
+    /**
+     * Per-thread padded working array of {@link #bfs}, reused across calls and maps. Held softly, like the
+     * template, so that on a map near the heap's limit (2000 x 2000: 16 MB each) the JVM may take both back.
+     */
+    private static final ThreadLocal<SoftReference<int[]>> PADDED_SCRATCH = new ThreadLocal<>();
 
-    /** The map's padded template, built on first use; racing threads build equal arrays. */
-    private volatile int[] padded;
+    /** The map's padded template, built on first use and held softly; racing threads build equal arrays. */
+    private volatile SoftReference<int[]> padded;
 
     /**
      * The map framed by a border of walls, {@code (width + 2) * (height + 2)} entries, row-major: cell
      * {@code (x, y)} is entry {@code (y + 1) * (width + 2) + x + 1}; {@link #UNREACHABLE} for a passable
-     * cell, {@link #WALL} for a blocked one or the border. Never modified after publication. O(cells) once.
+     * cell, {@link #WALL} for a blocked one or the border. Never modified after publication. O(cells) the first
+     * time (and again if the JVM has taken it back), O(1) after.
      */
     int[] padded() {
-        int[] t = padded;
+        SoftReference<int[]> ref = padded;
+        int[] t = ref == null ? null : ref.get();
         if (t == null) {
             int w = map.width();
             int h = map.height();
@@ -236,7 +242,7 @@ public final class DistanceFields {
                     }
                 }
             }
-            padded = t;
+            padded = new SoftReference<>(t);
         }
         return t;
     }
