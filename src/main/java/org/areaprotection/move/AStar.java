@@ -12,9 +12,9 @@ import org.areaprotection.grid.LongIntHeap;
  * primitive array sized once per map, so relaxing a neighbour touches one cache line of records; a
  * search-id stamp tells current records from stale ones, so starting a search clears nothing and a search
  * costs only what it visits. The open list is one reusable binary
- * heap of primitive keys ({@link LongIntHeap}). Blocked cells are given as arrays too: the occupant of each cell with the
- * range of agent ids that count as obstacles, and an optional stamp array of extra blocked cells
- * (local repair).
+ * heap of primitive keys ({@link LongIntHeap}). Blocked cells are given as arrays too: the mover's one byte of codes per
+ * cell with the bits that block ({@link MoverCells#planBlock}), or the occupant of each cell with the
+ * range of agent ids that count as obstacles and an optional stamp array of extra blocked cells.
  *
  * <p>The heuristic is the exact static-map distance to the goal, read from the goal's BFS field or from
  * {@link LazyDistances} (the same values), or, for runs with too many goals to keep a field each, the
@@ -67,7 +67,6 @@ final class AStar {
         this.blockHi = r.blockHi;
         this.extra = r.extra;
         this.extraStamp = r.extraStamp;
-        this.settled = r.settled;
         this.codes = r.codes;
         this.codeMask = r.codeMask;
         this.gx = goal % map.width();
@@ -156,7 +155,6 @@ final class AStar {
     private int blockHi;
     private int[] extra;
     private int extraStamp;
-    private boolean[] settled;
     private byte[] codes;
     private int codeMask;
 
@@ -383,18 +381,14 @@ final class AStar {
                 || (c + w < map.cells() && blocked(c + w));
     }
 
-    /** Whether the request blocks {@code c}: one byte read when it gives the mover's codes, else the three arrays. */
+    /** Whether the request blocks {@code c}: one byte read when it gives the mover's codes, else its occupant range and marks. */
     private boolean blocked(int c) {
         byte[] k = codes;
         if (k != null) {
             return (k[c] & codeMask) != 0;
         }
-        return isBlocked(c, occupant, blockLo, blockHi, extra, extraStamp, settled);
-    }
-
-    private static boolean isBlocked(int c, int[] occupant, int lo, int hi, int[] extra, int stamp, boolean[] settled) {
         int o = occupant[c];
-        return (o >= lo && o < hi) || (extra != null && extra[c] == stamp) || (settled != null && settled[c]);
+        return (o >= blockLo && o < blockHi) || (extra != null && extra[c] == extraStamp);
     }
 
     private int writePath(int start, int goal, int[] out) {

@@ -24,7 +24,7 @@ import org.areaprotection.grid.GridMap;
  * them back and forth (on an open map with no defenders about a fifth of the attackers never arrive).
  *
  * <p>Cost: per phase O(agents) plus the searches. The per-cell arrays (occupants, settled cells, claims,
- * repair marks, the codes A* reads, A*'s records) are borrowed from the map's scratch pool and given back by
+ * the codes A* reads (a repair's marks among them), A*'s records) are borrowed from the map's scratch pool and given back by
  * {@link #release}; nothing is allocated per step except when a path outgrows its buffer.
  *
  * <p>Not thread-safe: one mover per run.
@@ -316,13 +316,16 @@ final class LraStarMover implements Mover {
         }
     }
 
-    /** Marks a cell settled or not, telling the owner team's shortcuts when that changes. */
+    /**
+     * Marks a cell settled or not, telling the owner team's shortcuts when that changes, and sets its code
+     * for A* (its occupant may just have changed too).
+     */
     private void setSettled(int c, boolean on, int agent) {
         if (settled[c] != on) {
             settled[c] = on;
-            recode(c);
             blocked.changedForTeamOf(agent);
         }
+        recode(c);
     }
 
     /**
@@ -353,7 +356,6 @@ final class LraStarMover implements Mover {
             if (resolver.moves(a)) {
                 occupant[cell[a]] = NO_CELL;
                 setSettled(cell[a], false, a);
-                recode(cell[a]);
             }
         }
         int moved = 0;
@@ -363,7 +365,6 @@ final class LraStarMover implements Mover {
                 cell[a] = resolver.wanted(a);
                 occupant[cell[a]] = a;
                 setSettled(cell[a], cell[a] == goal[a], a);
-                recode(cell[a]);
                 pathLen[a]--;
                 stuck[a] = 0;
                 moved++;

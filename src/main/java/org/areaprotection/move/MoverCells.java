@@ -8,7 +8,7 @@ import org.areaprotection.grid.GridMap;
  * pool} between runs so that a run costs what its agents do, not O(cells) of allocation.
  *
  * <p>Idle state, restored by the mover before it gives the object back: no cell has an occupant, no cell
- * is settled. The stamped arrays ({@code claim}, {@code repairMark}, A*'s records) are never cleared: their
+ * is settled, no cell has a code. The stamped arrays ({@code claim}, A*'s records) are never cleared: their
  * stamps only grow across runs, so old marks can never match a new stamp. Before a stamp could overflow
  * its array is cleared and the stamp restarts.
  */
@@ -22,7 +22,6 @@ final class MoverCells {
     final int[] occupant;      // cell -> agent standing there, or NO_CELL
     final boolean[] settled;   // cell -> holds an agent on its own goal
     final int[] claim;         // cell -> phase stamp of its claim
-    final int[] repairMark;    // cell -> repair stamp: the cells a local repair blocks
     /**
      * Cell -> what it blocks in A*, kept by the mover from the occupants, the settled cells and the current
      * repair's marks, so that a search reads one byte per cell instead of three arrays: {@link #BLOCKS_ATTACKERS}
@@ -36,7 +35,6 @@ final class MoverCells {
     private final int[] marked = new int[4];
     private int markedCount;
     int phaseStamp;
-    int repairStamp;
     // component labels, made on first use (only runs where searches keep failing need them)
     int[] component;
     int[] componentSize;
@@ -49,7 +47,6 @@ final class MoverCells {
         Arrays.fill(occupant, NO_CELL);
         settled = new boolean[cells];
         claim = new int[cells];
-        repairMark = new int[cells];
         planBlock = new byte[cells];
     }
 
@@ -100,18 +97,8 @@ final class MoverCells {
         map.scratch().give(this);
     }
 
-    /**
-     * Local repair: marks, with a new {@link #repairStamp} and the {@link #MARKED} bit (until
-     * {@link #clearMarks}), the occupied 4-neighbours of {@code c}. A run
-     * may repair more than 2^20 times (once per waiting agent and phase), so the stamp restarts here
-     * when it would overflow, not only between runs.
-     */
+    /** Local repair: gives the occupied 4-neighbours of {@code c} the {@link #MARKED} bit, until {@link #clearMarks}. */
     void markOccupiedAround(int c, GridMap map) {
-        if (repairStamp == Integer.MAX_VALUE) {
-            Arrays.fill(repairMark, 0);
-            repairStamp = 0;
-        }
-        repairStamp++;
         int w = map.width();
         int x = c % w;
         markIfOccupied(c - w, c >= w);
@@ -122,13 +109,12 @@ final class MoverCells {
 
     private void markIfOccupied(int c, boolean inside) {
         if (inside && occupant[c] != NO_CELL) {
-            repairMark[c] = repairStamp;
             planBlock[c] |= MARKED;
             marked[markedCount++] = c;
         }
     }
 
-    /** Takes the {@link #MARKED} bit off the last repair's cells (their stamps stay: the next repair's are new). */
+    /** Takes the {@link #MARKED} bit off the last repair's cells. */
     void clearMarks() {
         for (int i = 0; i < markedCount; i++) {
             planBlock[marked[i]] &= ~MARKED;
@@ -141,10 +127,6 @@ final class MoverCells {
         if (phaseStamp > RESTART_STAMPS_AT) {
             Arrays.fill(claim, 0);
             phaseStamp = 0;
-        }
-        if (repairStamp > RESTART_STAMPS_AT) {
-            Arrays.fill(repairMark, 0);
-            repairStamp = 0;
         }
     }
 

@@ -7,9 +7,9 @@ import org.areaprotection.grid.DistanceField;
  * mover keeps one request and rewrites its fields for each search, so searching allocates nothing.
  *
  * <p>A cell is blocked when statically blocked, when {@code occupant[c]} lies in
- * {@code [blockLo, blockHi)}, when {@code extra != null && extra[c] == extraStamp} (local repair), or when
- * {@code settled != null && settled[c]}; or, when {@code codes} is set, when {@code (codes[c] & codeMask) != 0}
- * (the mover's per-cell codes, {@link MoverCells#planBlock}: one array read per cell instead of three). The heuristic is {@code field} (with {@code withManhattan} when
+ * {@code [blockLo, blockHi)} or when {@code extra != null && extra[c] == extraStamp}; or, when {@code codes}
+ * is set, when {@code (codes[c] & codeMask) != 0} (the mover's per-cell codes, {@link MoverCells#planBlock}:
+ * its opponents, settled cells and a local repair's marks in one array read per cell). The heuristic is {@code field} (with {@code withManhattan} when
  * it is a set's field) or, when {@code field} is null, {@code lazy} at {@code slot}.
  */
 final class SearchRequest {
@@ -24,7 +24,6 @@ final class SearchRequest {
     int blockHi;
     int[] extra;
     int extraStamp;
-    boolean[] settled;
     byte[] codes;
     int codeMask;
 
@@ -59,7 +58,6 @@ final class SearchRequest {
         this.blockHi = hi;
         this.extra = null;
         this.extraStamp = 0;
-        this.settled = null;
         this.codes = null;
         return this;
     }
@@ -76,12 +74,6 @@ final class SearchRequest {
     SearchRequest alsoMarked(int[] marks, int stamp) {
         this.extra = marks;
         this.extraStamp = stamp;
-        return this;
-    }
-
-    /** Also the cells flagged in {@code flags} (null: none). */
-    SearchRequest alsoSettled(boolean[] flags) {
-        this.settled = flags;
         return this;
     }
 }
