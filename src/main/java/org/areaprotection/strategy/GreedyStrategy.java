@@ -5,7 +5,6 @@ import java.util.List;
 import java.util.SplittableRandom;
 import org.areaprotection.grid.DistanceFields;
 import org.areaprotection.grid.GridMap;
-import org.areaprotection.grid.LayeredBfs;
 
 /**
  * Greedy (docs/model.md §5): defenders in index order each take the nearest still-free target by static-map
@@ -18,9 +17,9 @@ import org.areaprotection.grid.LayeredBfs;
  * again when the searches grow wide) and stops once it has every free target of the nearest distance, so
  * the cost is the cells on near-shortest paths to the targets, not a distance field per target nor the
  * whole ball within that distance (what the layer-by-layer search it replaced cost; the answers are the
- * same, see OutwardSearchEquivalenceTest): memory is four int arrays of the map's size (the search's and
- * the BFS's, reused through the map's scratch pool), four bit sets and the search's stacks, whatever the
- * number of targets. A search that runs out of cells marks its component as holding no free target, so
+ * same, see OutwardSearchEquivalenceTest): memory is three int arrays of the map's size (the search's,
+ * reused through the map's scratch pool), four bit sets and the search's stacks, whatever the number of
+ * targets. A search that runs out of cells marks its component as holding no free target, so
  * the defenders after it there do not search again.
  */
 final class GreedyStrategy implements Strategy {
@@ -41,17 +40,16 @@ final class GreedyStrategy implements Strategy {
         int assigned = Math.min(n, m);
         FreeTargets free = new FreeTargets(map, view.targets());
         NearestTargets search = map.scratch().take(NearestTargets.class, () -> new NearestTargets(map));
-        LayeredBfs bfs = map.scratch().take(LayeredBfs.class, () -> new LayeredBfs(map));
         try {
             if (assigned > 0) {
-                search.aim(view.targets(), bfs);
+                search.aim(view.targets());
             }
             for (int d = 0; d < assigned; d++) {
                 int start = view.defenderStart(d);
                 int best = -1;
                 int bestDist = DistanceFields.UNREACHABLE;
                 if (!free.knownDry(start)) {
-                    search.reaimIfWide(free, bfs);
+                    search.reaimIfWide(free);
                     best = search.nearest(start, free);
                     if (best >= 0) {
                         bestDist = search.distance();
@@ -70,7 +68,6 @@ final class GreedyStrategy implements Strategy {
         } finally {
             search.reset(); // idle: no search's marks left
             map.scratch().give(search);
-            map.scratch().give(bfs); // idle between searches by construction
         }
         if (n > m) {
             java.util.Arrays.fill(goals, m, n, -1);

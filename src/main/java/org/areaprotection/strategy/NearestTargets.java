@@ -3,7 +3,6 @@ package org.areaprotection.strategy;
 import java.util.Arrays;
 import org.areaprotection.grid.DistanceFields;
 import org.areaprotection.grid.GridMap;
-import org.areaprotection.grid.LayeredBfs;
 
 /**
  * The free targets nearest a cell, for greedy's "each defender takes the nearest free target" without a
@@ -23,7 +22,7 @@ import org.areaprotection.grid.LayeredBfs;
  * which it then lists ({@link #reachedCell}) so that {@link FreeTargets#markDry} can skip later searches
  * there. A start whose component holds no target at all costs nothing.
  *
- * <p>Memory: two int arrays of the map's size and a bit set, allocated once; the stacks grow to the cells
+ * <p>Memory: three int arrays of the map's size (the heuristic, the best g, the BFS's queue) and a bit set, allocated once; the stacks grow to the cells
  * of the largest search. Idle between allocations (every cell's best g unknown, no cell expanded), so one
  * object may be kept in the map's scratch pool; not thread-safe.
  */
@@ -33,6 +32,7 @@ final class NearestTargets {
     private final int[] h; // distance to the nearest target of the current allocation's list, UNREACHABLE if none
     private final int[] bestG; // best start distance found by the current search, UNKNOWN outside it
     private final long[] expanded; // bit per cell: expanded by the current search
+    private final int[] queue; // the heuristic's BFS
     private int[] touched = new int[64]; // cells whose bestG the current search set, to reset afterwards
     private int touchedCount;
     private final int[][] stacks = {new int[64], new int[64], new int[64]}; // f, f + 1, f + 2 (rotating)
@@ -46,6 +46,7 @@ final class NearestTargets {
         this.bestG = new int[map.cells()];
         Arrays.fill(bestG, UNKNOWN);
         this.expanded = new long[(map.cells() + 63) >>> 6];
+        this.queue = new int[map.cells()];
     }
 
     /** The map searched. */
@@ -58,14 +59,8 @@ final class NearestTargets {
      * include every target still free when they search (the allocation's targets, or those still free).
      * O(cells).
      */
-    void aim(int[] targets, LayeredBfs bfs) {
-        Arrays.fill(h, DistanceFields.UNREACHABLE);
-        bfs.start(targets);
-        do {
-            for (int i = 0; i < bfs.layerSize(); i++) {
-                h[bfs.layerCell(i)] = bfs.distance();
-            }
-        } while (bfs.nextLayer());
+    void aim(int[] targets) {
+        DistanceFields.bfs(map, targets, h, queue);
     }
 
     /**
@@ -76,9 +71,9 @@ final class NearestTargets {
      * cheaper than such searches. Whether it aims changes no answer, only what the searches cost. O(cells)
      * when it aims, else O(1).
      */
-    void reaimIfWide(FreeTargets free, LayeredBfs bfs) {
+    void reaimIfWide(FreeTargets free) {
         if (touchedCount > map.cells() / 5) {
-            aim(free.freeCells(), bfs);
+            aim(free.freeCells());
         }
     }
 
