@@ -4,8 +4,9 @@ import java.util.Arrays;
 
 /**
  * Connected components of a map's open cells, 4-connected as every search here moves: one labelling
- * kernel for the mover (passable minus opponents and settled agents), the path estimator (passable minus
- * a forbidden set) and the lazy distances (passable cells). Labels are numbered from 0 in the order of
+ * kernel for the path estimator (passable minus a forbidden set), the lazy distances (passable cells),
+ * the attackers' grid and map windows. (The mover labels on demand with a loop of its own that reads its
+ * per-cell codes, in {@code move.BlockedComponents}, to save a call per cell.) Labels are numbered from 0 in the order of
  * each component's lowest cell; O(cells), nothing allocated: the caller owns the arrays.
  */
 public final class Components {
@@ -58,7 +59,7 @@ public final class Components {
      * @param queue scratch of at least the component's size
      * @return the component's number of cells
      */
-    public static int labelFrom(GridMap map, Closed closed, int seed, int id, int labelledFrom, int[] component, int[] queue) {
+    static int labelFrom(GridMap map, Closed closed, int seed, int id, int labelledFrom, int[] component, int[] queue) {
         int cells = map.cells();
         int w = map.width();
         int head = 0;
@@ -85,7 +86,7 @@ public final class Components {
     }
 
     /** Whether {@code c} is passable and not {@code closed} (null: none closed). */
-    public static boolean open(GridMap map, Closed closed, int c) {
+    static boolean open(GridMap map, Closed closed, int c) {
         return map.isPassable(c) && (closed == null || !closed.closed(c));
     }
 

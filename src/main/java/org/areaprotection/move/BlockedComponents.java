@@ -241,7 +241,7 @@ final class BlockedComponents {
     }
 
     /**
-     * {@link Components#labelFrom} with the team's closed cells read from the cells' codes ({@code mask}:
+     * {@code grid.Components.labelFrom} with the team's closed cells read from the cells' codes ({@code mask}:
      * the team's bit, what {@code closed} of {@link #apart} tests), so the loop makes no call per cell: the
      * same cells get {@code id}. O(the component's cells).
      */
