@@ -20,7 +20,7 @@ final class CutManning {
      * recur from plan to plan and seed to seed, and a field costs one such BFS once. On larger maps a
      * field costs more than the bounded searches it would spare, and memory besides. Same distances.
      */
-    static final int FIELD_CELLS = 1 << 16;
+    private static final int FIELD_CELLS = 1 << 16;
     /*
      * Above this many cells visited by unbounded searches in all (searches x cells), distances are found
      * in rounds of doubling radius, stopping at the first round that provably decides as all distances
@@ -66,6 +66,11 @@ final class CutManning {
         this.own = ownFields ? new OwnFields(map) : null;
         this.exact = fields || ownFields;
         this.roundCells = roundCells;
+    }
+
+    /** Whether this planner keeps fields of its own ({@link Distances#OWN_FIELDS} on a small map), so may be lent some. */
+    boolean keepsOwnFields() {
+        return own != null;
     }
 
     /**
@@ -340,11 +345,7 @@ final class CutManning {
     private int[] distancesToMembers(int start, int radius) {
         int[] out = new int[bfs.memberCount()];
         if (fields) {
-            DistanceField f = map.distances().field(start);
-            for (int j = 0; j < out.length; j++) {
-                int d = f.at(memberCells[j]);
-                out[j] = radius >= 0 && d <= radius ? d : BottleneckMatching.NONE;
-            }
+            readWithin(map.distances().field(start), memberCells, radius, out);
             return out;
         }
         if (own != null) {
@@ -354,6 +355,22 @@ final class CutManning {
         Arrays.fill(out, BottleneckMatching.NONE);
         bfs.distances(start, radius, out.length, out);
         return out;
+    }
+
+    /**
+     * Writes into {@code out[j]} the distance {@code f} gives for {@code members[j]} when it is at most
+     * {@code radius} (none when {@code radius} is negative), else {@link BottleneckMatching#NONE}: how the
+     * manning reads a whole field, the map's or a planner's own.
+     */
+    static void readWithin(DistanceField f, int[] members, int radius, int[] out) {
+        for (int j = 0; j < out.length; j++) {
+            out[j] = within(f.at(members[j]), radius);
+        }
+    }
+
+    /** {@code d} when at most {@code radius} (none when it is negative), else {@link BottleneckMatching#NONE}. */
+    static int within(int d, int radius) {
+        return radius >= 0 && d <= radius ? d : BottleneckMatching.NONE;
     }
 
     private static int[] cellsOf(int[] cellOf, int[] pick) {

@@ -131,6 +131,11 @@ final class CutPlanner {
         groups = new CellPieces(map);
     }
 
+    /** See {@link CutManning#keepsOwnFields}. */
+    boolean keepsOwnFields() {
+        return manning.keepsOwnFields();
+    }
+
     /** See {@link CutManning#lendFields}: exact fields the caller holds, read instead of the planner's own. */
     void lendFields(int[] cells, DistanceField[] fields) {
         manning.lendFields(cells, fields);

@@ -112,7 +112,7 @@ final class MultiStageStrategy implements Strategy {
         // multi-stage's fields are budgeted (multi-stage.fieldBudget: one per target at most), so its planner
         // adds none of its own to the map's cache: it keeps a few of its own for the run, bounded in memory
         planner = new CutPlanner(map, CutManning.Distances.OWN_FIELDS);
-        if (targetDistances.exact() && map.cells() <= CutManning.FIELD_CELLS) {
+        if (targetDistances.exact() && planner.keepsOwnFields()) {
             // the targets' fields are already made for learning: the manning reads them, not fields of its own
             DistanceField[] fields = new DistanceField[targets.length];
             for (int j = 0; j < targets.length; j++) {

@@ -7,7 +7,7 @@ import org.areaprotection.grid.GridMap;
 
 /**
  * The distance fields of a planner that may not use the map's cache (multi-stage's {@link CutManning},
- * one per run) on maps of at most {@link CutManning#FIELD_CELLS} cells: the cut cells and targets a run
+ * one per run) on maps of at most {@code CutManning.FIELD_CELLS} cells: the cut cells and targets a run
  * measures from recur from replan to replan, so each costs one BFS per run. At most
  * {@link #RUN_FIELD_INTS} ints (16 MB) in all, the oldest replaced first. Fields the caller already
  * holds (multi-stage's of its targets, made for learning) may be lent ({@link #lend}) and are read
@@ -66,17 +66,12 @@ final class OwnFields {
      */
     void distances(int start, int[] members, int radius, int[] out) {
         if (lentSlot != null && lentSlot[start] >= 0) {
-            DistanceField f = lent[lentSlot[start]];
-            for (int j = 0; j < out.length; j++) {
-                int d = f.at(members[j]);
-                out[j] = radius >= 0 && d <= radius ? d : BottleneckMatching.NONE;
-            }
+            CutManning.readWithin(lent[lentSlot[start]], members, radius, out);
             return;
         }
         int[] f = field(start);
         for (int j = 0; j < out.length; j++) {
-            int d = f[members[j]];
-            out[j] = radius >= 0 && d <= radius ? d : BottleneckMatching.NONE;
+            out[j] = CutManning.within(f[members[j]], radius);
         }
     }
 
