@@ -238,7 +238,6 @@ public final class Benchmark {
             double[] cpuMs = new double[moverRounds];
             java.lang.management.ThreadMXBean threads = ManagementFactory.getThreadMXBean();
             long expansions = 0;
-            boolean exact = false;
             String peak;
             try (HeapPeak heap = HeapPeak.start()) {
                 // a warm-up run first (it also fills the map's distance caches), then the timed rounds
